@@ -1,7 +1,9 @@
 // The renderer on headless llvmpipe (EGL surfaceless): a life-like 640x480 frame of the generated
-// avatar signing, and a sign picker's refresh: 48 outline thumbnails of 128x128 at the light level
-// of detail, drawn into one atlas framebuffer. Both include posing and skinning on the CPU and
-// end with glFinish (the GL work done, as before a swap); no pixels are read back.
+// avatar signing, and a sign picker's refresh: 48 outline thumbnails of 128x128 drawn with one
+// drawMany() into one atlas framebuffer. Both take the automatic level of detail, as the editor
+// does (the counter "level" says which: 1 light for the frame, 2 thumbnail for the thumbnails).
+// Both include posing and skinning on the CPU and end with glFinish (the GL work done, as before a
+// swap); no pixels are read back.
 //
 // Budgets (issue 7, this 2-core machine): frame <= 16 ms; 48 thumbnails <= 40 ms together.
 #include <benchmark/benchmark.h>
@@ -111,12 +113,23 @@ plugin::Scene sceneFor(const Posture& posture, std::size_t level, const char* st
   return scene;
 }
 
+// The level of detail an automatic scene gets in a framebuffer `height` pixels tall (reported so
+// that the figures say which mesh was drawn).
+double automaticLevel(const plugin::Scene& scene, int height) {
+  std::vector<float> spacings;
+  for (std::size_t l = 0; l < scene.bodyModel->levelOfDetailCount(); ++l) {
+    spacings.push_back(plugin::levelOfDetailSpacing(*scene.bodyModel->levelOfDetail(l)));
+  }
+  return static_cast<double>(
+      plugin::chooseLevelOfDetail(spacings, plugin::pixelsPerMetre(scene.camera, height)));
+}
+
 void BM_LifelikeFrame640x480(benchmark::State& state) {
   Fixture& f = fixture();
   Framebuffer target(640, 480);
   const Posture posture = signingPosture(5);
-  const plugin::Scene scene =
-      sceneFor(posture, avatar::kFineLevel, render::kLifelikeStyle, render::CameraPreset::Front);
+  const plugin::Scene scene = sceneFor(posture, plugin::kAutomaticLevelOfDetail,
+                                       render::kLifelikeStyle, render::CameraPreset::Front);
   const plugin::RenderTarget viewport{target.framebuffer, 0, 0, 640, 480};
   if (!f.renderer.draw(scene, viewport).ok()) state.SkipWithError("draw failed");
   glFinish();
@@ -125,6 +138,7 @@ void BM_LifelikeFrame640x480(benchmark::State& state) {
     benchmark::DoNotOptimize(drawn);
     glFinish();
   }
+  state.counters["level"] = automaticLevel(scene, 480);
 }
 BENCHMARK(BM_LifelikeFrame640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
@@ -136,20 +150,23 @@ void BM_OutlineThumbnails48x128(benchmark::State& state) {
   for (int i = 0; i < kColumns * kRows; ++i) postures.push_back(signingPosture(i));
   std::vector<plugin::Scene> scenes;
   for (const Posture& posture : postures) {
-    scenes.push_back(
-        sceneFor(posture, avatar::kLightLevel, render::kOutlineStyle, render::CameraPreset::Front));
+    scenes.push_back(sceneFor(posture, plugin::kAutomaticLevelOfDetail, render::kOutlineStyle,
+                              render::CameraPreset::Front));
   }
+  std::vector<plugin::RenderTarget> cells;
+  for (int i = 0; i < kColumns * kRows; ++i) {
+    cells.push_back(
+        {atlas.framebuffer, (i % kColumns) * kSize, (i / kColumns) * kSize, kSize, kSize});
+  }
+  // One drawMany() call, as the editor's sign picker makes.
   auto drawAll = [&] {
-    for (int i = 0; i < kColumns * kRows; ++i) {
-      const plugin::RenderTarget cell{atlas.framebuffer, (i % kColumns) * kSize,
-                                      (i / kColumns) * kSize, kSize, kSize};
-      if (!f.renderer.draw(scenes[static_cast<std::size_t>(i)], cell).ok()) return false;
-    }
+    const bool drawn = f.renderer.drawMany(scenes, cells).ok();
     glFinish();
-    return true;
+    return drawn;
   };
   if (!drawAll()) state.SkipWithError("draw failed");
   for (auto _ : state) drawAll();
+  state.counters["level"] = automaticLevel(scenes.front(), kSize);
 }
 BENCHMARK(BM_OutlineThumbnails48x128)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
@@ -157,8 +174,8 @@ BENCHMARK(BM_OutlineThumbnails48x128)->Unit(benchmark::kMillisecond)->UseRealTim
 void BM_LifelikeImage640x480WithReadback(benchmark::State& state) {
   Fixture& f = fixture();
   const Posture posture = signingPosture(5);
-  const plugin::Scene scene =
-      sceneFor(posture, avatar::kFineLevel, render::kLifelikeStyle, render::CameraPreset::Front);
+  const plugin::Scene scene = sceneFor(posture, plugin::kAutomaticLevelOfDetail,
+                                       render::kLifelikeStyle, render::CameraPreset::Front);
   for (auto _ : state) {
     auto image = f.renderer.drawImage(scene, 640, 480);
     benchmark::DoNotOptimize(image);

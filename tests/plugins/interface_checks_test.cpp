@@ -1,8 +1,11 @@
 // The interfaces' public functions check their preconditions once, before a plugin's do...()
 // runs, and check what the plugin answers. In-process implementations stand in for plugins here.
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <glm/trigonometric.hpp>
 
 #include "signwright/kernel/plugin/abi.hpp"
 #include "signwright/kernel/plugin/body_model.hpp"
@@ -31,7 +34,8 @@ TEST(PluginKinds, NamesAndInterfaceIdsRoundTrip) {
     const auto parts = splitInterfaceId(interfaceId(kind));
     ASSERT_TRUE(parts.has_value()) << interfaceId(kind);
     EXPECT_EQ(parts->name.rfind("org.signwright.", 0), 0u);
-    EXPECT_EQ(parts->version, "1");
+    // Every interface is at version 1 but the renderer's (2 added drawMany()).
+    EXPECT_EQ(parts->version, kind == PluginKind::Renderer ? "2" : "1");
   }
   EXPECT_EQ(interfaceId(PluginKind::NotationSystem), "org.signwright.NotationSystem/1");
   EXPECT_FALSE(kindFromName("avatar").has_value());
@@ -298,13 +302,23 @@ TEST(RendererChecks, TheSceneIsCheckedBeforeDrawing) {
   EXPECT_EQ(renderer.draws, 0);
 }
 
-TEST(RendererChecks, TargetsAndImagesAreSized) {
+// A fake renderer, a fake body and a scene of the body in the neutral posture.
+struct RendererSetup {
   FakeRenderer renderer;
   FakeBody body;
   Posture posture = Posture::neutral();
-  Scene scene;
-  scene.bodyModel = &body;
-  scene.posture = &posture;
+  Scene scene() const {
+    Scene s;
+    s.bodyModel = &body;
+    s.posture = &posture;
+    return s;
+  }
+};
+
+TEST(RendererChecks, TargetsAndImagesAreSized) {
+  RendererSetup setup;
+  FakeRenderer& renderer = setup.renderer;
+  Scene scene = setup.scene();
   EXPECT_EQ(renderer.draw(scene, {0, 0, 0, 0, 10}).error().message,
             "target: size 0x10 is outside 1x1 .. 16384x16384");
   EXPECT_EQ(renderer.drawImage(scene, 20000, 10).error().message,
@@ -318,6 +332,67 @@ TEST(RendererChecks, TargetsAndImagesAreSized) {
   scene.levelOfDetail = 1;
   EXPECT_EQ(renderer.drawImage(scene, 4, 3).error().message,
             "scene.levelOfDetail: 1 does not exist (the body model has 1)");
+}
+
+TEST(RendererChecks, DrawManyChecksEverySceneAndTargetBeforeDrawingAny) {
+  RendererSetup setup;
+  FakeRenderer& renderer = setup.renderer;
+  const Scene good = setup.scene();
+  Scene bad = good;
+  bad.style = "cartoon";
+  const std::vector<RenderTarget> targets(3, RenderTarget{0, 0, 0, 16, 16});
+  EXPECT_EQ(renderer.drawMany(std::vector<Scene>{good, good}, targets).error().message,
+            "2 scenes for 3 targets: give one target per scene");
+  EXPECT_EQ(renderer.drawMany(std::vector<Scene>{good, good, bad}, targets).error().message,
+            "scenes[2]: scene.style: 'cartoon' is not one of 'lifelike', 'outline'");
+  std::vector<RenderTarget> badTarget = targets;
+  badTarget[1].x = -1;
+  EXPECT_EQ(renderer.drawMany(std::vector<Scene>{good, good, good}, badTarget).error().message,
+            "scenes[1]: target: the viewport origin must not be negative");
+  EXPECT_EQ(renderer.draws, 0);
+  // By default a renderer draws them one by one.
+  EXPECT_TRUE(renderer.drawMany(std::vector<Scene>{good, good, good}, targets).ok());
+  EXPECT_EQ(renderer.draws, 3);
+  EXPECT_TRUE(renderer.drawMany({}, {}).ok());
+  EXPECT_EQ(renderer.draws, 3);
+}
+
+TEST(LevelOfDetail, TheCoarsestLevelWhoseSpacingStaysUnderThreeAndAHalfPixelsIsChosen) {
+  // A perspective camera 2 m from its target with a 30 degree field: 480 px cover 1.07 m.
+  Camera camera;
+  camera.position = {0, 0, 2};
+  camera.target = {0, 0, 0};
+  camera.verticalFieldOfView = 30.0f;
+  const float perMetre = pixelsPerMetre(camera, 480);
+  EXPECT_NEAR(perMetre, 480.0f / (4.0f * std::tan(glm::radians(15.0f))), 0.01f);
+  camera.orthographic = true;
+  camera.orthographicHeight = 2.0f;
+  EXPECT_FLOAT_EQ(pixelsPerMetre(camera, 480), 240.0f);
+
+  const std::vector<float> spacings{0.003f, 0.008f, 0.016f};
+  EXPECT_EQ(chooseLevelOfDetail(spacings, 900.0f), 0u);  // 2.7 px: only the finest
+  EXPECT_EQ(chooseLevelOfDetail(spacings, 350.0f), 1u);  // 2.8 px for the middle one
+  EXPECT_EQ(chooseLevelOfDetail(spacings, 100.0f), 2u);
+  EXPECT_EQ(chooseLevelOfDetail(spacings, 5000.0f), 0u);  // nothing is fine enough: the finest
+  EXPECT_EQ(chooseLevelOfDetail({}, 100.0f), 0u);
+}
+
+TEST(LevelOfDetail, SpacingIsTheMedianEdgeLength) {
+  LevelOfDetail level;
+  SkinnedMesh mesh;
+  // Two right triangles with legs of 1 cm: edges 1, 1, 1.41 cm each.
+  mesh.positions = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0.01f, 0}, {0.01f, 0.01f, 0}};
+  mesh.indices = {0, 1, 2, 1, 3, 2};
+  level.meshes.push_back(mesh);
+  EXPECT_FLOAT_EQ(levelOfDetailSpacing(level), 0.01f);
+  EXPECT_FLOAT_EQ(levelOfDetailSpacing(LevelOfDetail{}), 0.0f);
+}
+
+TEST(RendererChecks, AnAutomaticLevelOfDetailIsAlwaysValid) {
+  RendererSetup setup;
+  const Scene scene = setup.scene();
+  EXPECT_EQ(scene.levelOfDetail, kAutomaticLevelOfDetail);
+  EXPECT_TRUE(setup.renderer.draw(scene, {0, 0, 0, 10, 10}).ok());
 }
 
 // ---- InputDevice ------------------------------------------------------------------------------

@@ -16,6 +16,7 @@
 #include "avatar_test_support.hpp"
 #include "signwright/kernel/canonical_body.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
+#include "signwright/kernel/plugin/renderer.hpp"
 #include "signwright/renderer_gl/posed_body.hpp"
 
 namespace signwright {
@@ -134,15 +135,21 @@ TEST(GeneratedAvatar, PutsEveryCanonicalJointWhereTheCanonicalBodyDoes) {
   }
 }
 
-TEST(GeneratedAvatar, BothLevelsOfDetailPassTheInterfaceChecksAndTheLightOneIsSmall) {
+TEST(GeneratedAvatar, EveryLevelOfDetailPassesTheInterfaceChecksAndEachIsCoarserThanTheLast) {
   const plugin::BodyModel& model = generatedAvatar();
-  ASSERT_EQ(model.levelOfDetailCount(), 2u);
+  ASSERT_EQ(model.levelOfDetailCount(), 3u);
   auto fine = model.levelOfDetail(avatar::kFineLevel);
   ASSERT_TRUE(fine.ok()) << fine.error().message;
   auto light = model.levelOfDetail(avatar::kLightLevel);
   ASSERT_TRUE(light.ok()) << light.error().message;
+  auto thumbnail = model.levelOfDetail(avatar::kThumbnailLevel);
+  ASSERT_TRUE(thumbnail.ok()) << thumbnail.error().message;
   EXPECT_LT(triangleCount(*light) * 4, triangleCount(*fine));
-  for (const auto* level : {&*fine, &*light}) {
+  EXPECT_LT(triangleCount(*thumbnail) * 3, triangleCount(*light));
+  // The spacing automatic selection reads grows level by level.
+  EXPECT_LT(plugin::levelOfDetailSpacing(*fine) * 1.5f, plugin::levelOfDetailSpacing(*light));
+  EXPECT_LT(plugin::levelOfDetailSpacing(*light) * 1.5f, plugin::levelOfDetailSpacing(*thumbnail));
+  for (const auto* level : {&*fine, &*light, &*thumbnail}) {
     for (const char* name : {"body", "head", "rightHand", "leftHand", "rightEye", "leftEye"}) {
       const auto& mesh = level->meshes[meshIndex(*level, name)];
       EXPECT_GT(mesh.indices.size(), 300u) << name;

@@ -141,7 +141,7 @@ TEST_F(RenderCommand, RefusesWhatItCannotDraw) {
       {{"--size", "0x10"}, "--size: '0x10' is not WIDTHxHEIGHT"},
       {{"--background", "pink"}, "--background: 'pink' is not #rrggbb or r,g,b in [0, 1]"},
       {{"--character", "robot"}, "--character: variant 'robot' is not one of"},
-      {{"--lod", "7"}, "--lod: '7' is not a level of detail 0..1"},
+      {{"--lod", "7"}, "--lod: '7' is not auto or a level of detail 0..2"},
       {{"--time", "1"}, "--time and --fps need a gesture or a sign, not a posture"},
   };
   for (const Case& c : cases) {

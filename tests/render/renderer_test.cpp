@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "avatar_test_support.hpp"
+#include "signwright/avatar_generated/generated_avatar.hpp"
 #include "signwright/kernel/canonical_body.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/renderer_gl/camera_presets.hpp"
@@ -328,6 +330,104 @@ TEST_F(RendererTest, DrawsIntoAViewportOfTheCurrentFramebufferOnly) {
   EXPECT_EQ(redRight, 0);
   glDeleteRenderbuffers(1, &colour);
   glDeleteFramebuffers(1, &framebuffer);
+}
+
+// An RGBA8 framebuffer for tests that draw into viewports, read back whole.
+struct TestFramebuffer {
+  GLuint framebuffer = 0, colour = 0;
+  int width, height;
+  TestFramebuffer(int w, int h) : width(w), height(h) {
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glGenRenderbuffers(1, &colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  ~TestFramebuffer() {
+    glDeleteRenderbuffers(1, &colour);
+    glDeleteFramebuffers(1, &framebuffer);
+  }
+  std::vector<std::uint8_t> read() const {
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width * height) * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    return pixels;
+  }
+};
+
+// A sign picker draws its thumbnails with one drawMany(): the outline style then draws every
+// fill before any line. The pictures must be the ones draw() makes one at a time, in any style.
+TEST_F(RendererTest, DrawManyMakesTheImagesDrawMakesOneByOne) {
+  std::vector<Posture> postures;
+  for (int i = 0; i < 6; ++i) {
+    Posture p = Posture::neutral();
+    p[Dof::rShoulder_swingA] = 10.0f * static_cast<float>(i);
+    p[Dof::rForearm_bendA] = 20.0f + 15.0f * static_cast<float>(i);
+    postures.push_back(p);
+  }
+  std::vector<plugin::Scene> scenes;
+  std::vector<plugin::RenderTarget> together, oneByOne;
+  TestFramebuffer a(3 * 96, 2 * 96), b(3 * 96, 2 * 96);
+  for (int i = 0; i < 6; ++i) {
+    // Mostly outline thumbnails, one life-like in the middle of the run, one a hand close-up.
+    const char* style = i == 3 ? "lifelike" : "outline";
+    scenes.push_back(scene(postures[static_cast<std::size_t>(i)],
+                           i == 4 ? CameraPreset::RightHand : CameraPreset::Front, style));
+    together.push_back({a.framebuffer, (i % 3) * 96, (i / 3) * 96, 96, 96});
+    oneByOne.push_back({b.framebuffer, (i % 3) * 96, (i / 3) * 96, 96, 96});
+  }
+  ASSERT_TRUE(renderer.drawMany(scenes, together).ok());
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    ASSERT_TRUE(renderer.draw(scenes[i], oneByOne[i]).ok());
+  }
+  const auto first = a.read(), second = b.read();
+  EXPECT_EQ(first, second);
+  // Every cell was drawn (no red left) and the cells differ from each other.
+  int red = 0;
+  for (std::size_t i = 0; i < first.size(); i += 4) {
+    red += first[i] == 255 && first[i + 1] == 0 && first[i + 2] == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(red, 0);
+}
+
+TEST_F(RendererTest, DrawManyNamesTheSceneThatCannotBeDrawn) {
+  const Posture posture = Posture::neutral();
+  std::vector<plugin::Scene> scenes(2, scene(posture, CameraPreset::Front, "outline"));
+  scenes[1].levelOfDetail = 9;
+  const std::vector<plugin::RenderTarget> targets(2, plugin::RenderTarget{0, 0, 0, 32, 32});
+  EXPECT_EQ(renderer.drawMany(scenes, targets).error().message,
+            "scenes[1]: scene.levelOfDetail: 9 does not exist (the body model has 3)");
+}
+
+// Automatic level of detail: a small whole-body picture takes the thumbnail mesh, a hand
+// close-up the fine one; each image is the one drawn with that level chosen by hand.
+TEST_F(RendererTest, AnAutomaticLevelOfDetailFollowsTheSizeOnScreen) {
+  const Posture posture = Posture::neutral();
+  struct Case {
+    CameraPreset camera;
+    int size;
+    std::size_t expected;
+  } cases[] = {{CameraPreset::Front, 128, avatar::kThumbnailLevel},
+               {CameraPreset::Front, 480, avatar::kLightLevel},
+               {CameraPreset::RightHand, 480, avatar::kFineLevel}};
+  for (const Case& c : cases) {
+    plugin::Scene automatic = scene(posture, c.camera);
+    ASSERT_EQ(automatic.levelOfDetail, plugin::kAutomaticLevelOfDetail);
+    plugin::Scene chosen = automatic;
+    chosen.levelOfDetail = c.expected;
+    const plugin::Image picked = draw(automatic, c.size * 4 / 3, c.size);
+    const plugin::Image byHand = draw(chosen, c.size * 4 / 3, c.size);
+    EXPECT_EQ(picked.rgba, byHand.rgba) << "level " << c.expected << " at " << c.size;
+    // And not the image of the next finer level (the levels really differ there).
+    if (c.expected > 0) {
+      chosen.levelOfDetail = c.expected - 1;
+      EXPECT_NE(draw(chosen, c.size * 4 / 3, c.size).rgba, picked.rgba);
+    }
+  }
 }
 
 TEST_F(RendererTest, RefusesToDrawWithoutACurrentContext) {

@@ -192,7 +192,7 @@ struct ImageSettings {
   int height = 480;
   glm::vec4 background{0.93f, 0.94f, 0.96f, 1.0f};
   bool box = true;
-  std::size_t levelOfDetail = 0;
+  std::size_t levelOfDetail = plugin::kAutomaticLevelOfDetail;
 };
 
 std::optional<ImageSettings> readSettings(const CommandContext& ctx, const Arguments& args,
@@ -233,12 +233,13 @@ std::optional<ImageSettings> readSettings(const CommandContext& ctx, const Argum
     settings.background = *colour;
   }
   settings.box = !args.flag("--no-box");
-  if (const auto lod = args.option("--lod")) {
+  if (const auto lod = args.option("--lod"); lod && *lod != "auto") {
     const auto value = parseNumber(*lod);
     const std::size_t levels = session.bodyModel->levelOfDetailCount();
     if (!value || *value < 0 || *value >= static_cast<double>(levels) ||
         *value != std::floor(*value)) {
-      return bad("--lod: '" + *lod + "' is not a level of detail 0.." + std::to_string(levels - 1));
+      return bad("--lod: '" + *lod + "' is not auto or a level of detail 0.." +
+                 std::to_string(levels - 1));
     }
     settings.levelOfDetail = static_cast<std::size_t>(*value);
   }
@@ -650,7 +651,9 @@ const CommandRegistration render{
      "  --background C    #rrggbb (sRGB) or r,g,b (linear, each 0..1)\n"
      "  --no-box          leave out the environment box (floor and walls)\n"
      "  --character ID    a character of the body model (adult-female-medium, ...)\n"
-     "  --lod N           level of detail: 0 fine (default), 1 light (thumbnails)\n"
+     "  --lod N|auto      level of detail: auto (default) takes the coarsest that looks the\n"
+     "                    same at the image's size; 0 fine (close-ups), 1 light (whole body),\n"
+     "                    2 thumbnail (whole body, small)\n"
      "  --avatar ID, --renderer ID  plugins to use (default: the generated avatar and the\n"
      "                    OpenGL renderer)\n"
      "  --json            print a signwright.render/1 document listing the images\n\n"

@@ -1,7 +1,9 @@
 #include "signwright/kernel/plugin/renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -34,7 +36,7 @@ Status validateScene(const Scene& scene, std::span<const RenderStyle> styles) {
   } else if (Status finite = checkFinite(*scene.posture); !finite) {
     problems.add("scene." + finite.error().message);
   }
-  if (scene.bodyModel != nullptr) {
+  if (scene.bodyModel != nullptr && scene.levelOfDetail != kAutomaticLevelOfDetail) {
     const std::size_t levels = scene.bodyModel->levelOfDetailCount();
     if (scene.levelOfDetail >= levels) {
       problems.add("scene.levelOfDetail: " + std::to_string(scene.levelOfDetail) +
@@ -90,14 +92,90 @@ std::vector<RenderStyle> Renderer::styles() const noexcept {
   return doStyles();
 }
 
-Status Renderer::draw(const Scene& scene, const RenderTarget& target) noexcept {
-  if (Status valid = validateScene(scene, doStyles()); !valid) return valid;
+float pixelsPerMetre(const Camera& camera, int viewportHeight) {
+  const float pixels = static_cast<float>(std::max(viewportHeight, 1));
+  if (camera.orthographic) return pixels / std::max(camera.orthographicHeight, 1e-6f);
+  const float distance = std::max(glm::length(camera.target - camera.position), camera.nearPlane);
+  const float halfAngle = 0.5f * camera.verticalFieldOfView * 3.14159265f / 180.0f;
+  return pixels / (2.0f * distance * std::tan(halfAngle));
+}
+
+std::size_t chooseLevelOfDetail(std::span<const float> spacings, float pixelsPerMetre,
+                                float maxPixels) {
+  std::size_t chosen = 0;
+  for (std::size_t level = 0; level < spacings.size(); ++level) {
+    if (spacings[level] * pixelsPerMetre <= maxPixels) chosen = level;
+  }
+  return chosen;
+}
+
+float levelOfDetailSpacing(const LevelOfDetail& level) {
+  std::vector<float> lengths;
+  for (const SkinnedMesh& mesh : level.meshes) {
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+      for (int e = 0; e < 3; ++e) {
+        const std::uint32_t a = mesh.indices[i + static_cast<std::size_t>(e)];
+        const std::uint32_t b = mesh.indices[i + static_cast<std::size_t>((e + 1) % 3)];
+        if (a < mesh.positions.size() && b < mesh.positions.size()) {
+          lengths.push_back(glm::length(mesh.positions[a] - mesh.positions[b]));
+        }
+      }
+    }
+  }
+  if (lengths.empty()) return 0.0f;
+  auto middle = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
+  std::nth_element(lengths.begin(), middle, lengths.end());
+  return *middle;
+}
+
+namespace {
+
+Status checkTarget(const RenderTarget& target) {
   if (Status size = checkSize(target.width, target.height); !size) {
     return Error{"target: " + size.error().message};
   }
-  if (target.x < 0 || target.y < 0)
+  if (target.x < 0 || target.y < 0) {
     return Error{"target: the viewport origin must not be negative"};
+  }
+  return {};
+}
+
+}  // namespace
+
+Status Renderer::draw(const Scene& scene, const RenderTarget& target) noexcept {
+  if (Status valid = validateScene(scene, doStyles()); !valid) return valid;
+  if (Status usable = checkTarget(target); !usable) return usable;
   return doDraw(scene, target);
+}
+
+Status Renderer::drawMany(std::span<const Scene> scenes,
+                          std::span<const RenderTarget> targets) noexcept {
+  if (scenes.size() != targets.size()) {
+    return Error{std::to_string(scenes.size()) + " scenes for " + std::to_string(targets.size()) +
+                 " targets: give one target per scene"};
+  }
+  if (scenes.empty()) return {};
+  const std::vector<RenderStyle> styles = doStyles();
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const std::string where = "scenes[" + std::to_string(i) + "]: ";
+    if (Status valid = validateScene(scenes[i], styles); !valid) {
+      return Error{where + valid.error().message};
+    }
+    if (Status usable = checkTarget(targets[i]); !usable) {
+      return Error{where + usable.error().message};
+    }
+  }
+  return doDrawMany(scenes, targets);
+}
+
+Status Renderer::doDrawMany(std::span<const Scene> scenes,
+                            std::span<const RenderTarget> targets) noexcept {
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (Status drawn = doDraw(scenes[i], targets[i]); !drawn) {
+      return Error{"scenes[" + std::to_string(i) + "]: " + drawn.error().message};
+    }
+  }
+  return {};
 }
 
 Result<Image> Renderer::drawImage(const Scene& scene, int width, int height) noexcept {

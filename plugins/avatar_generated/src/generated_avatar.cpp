@@ -23,7 +23,8 @@ namespace {
 
 // Triangle budgets per mesh and level of detail, and how far simplification may move the surface
 // (metres). The fine level keeps fingers round and the lids' opening clean in a close-up; the
-// light one keeps every finger apart at thumbnail size.
+// light one keeps every finger round in a whole-body view; the thumbnail one keeps every finger
+// apart when the whole body is a hundred-odd pixels tall.
 struct Budget {
   std::size_t triangles;
   float error;
@@ -33,9 +34,10 @@ struct LevelBudget {
   Budget body, head, hand;
   int eyeRings, eyeSegments;
 };
-constexpr LevelBudget kBudgets[2] = {
+constexpr LevelBudget kBudgets[3] = {
     {{14000, 0.0015f, 0.040f}, {26000, 0.00025f, 0.006f}, {14000, 0.0002f, 0.0045f}, 24, 32},
     {{2400, 0.006f, 0.090f}, {4200, 0.0012f, 0.016f}, {3000, 0.0008f, 0.011f}, 12, 14},
+    {{900, 0.015f, 0.160f}, {1000, 0.004f, 0.040f}, {900, 0.0025f, 0.025f}, 7, 9},
 };
 
 plugin::SkinnedMesh toSkinnedMesh(AvatarMesh&& mesh) {

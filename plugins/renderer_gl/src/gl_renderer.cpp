@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -308,8 +309,11 @@ Status ensureMultisampled(Framebuffer& f, int width, int height, int samples) {
   return checkFramebuffer("the multisampled");
 }
 
+// Grows only: a batch uses the corner it needs (the edge pass reads within each cell).
 Status ensureOutline(Framebuffer& f, int width, int height) {
-  if (f.framebuffer && f.width == width && f.height == height) return {};
+  if (f.framebuffer && f.width >= width && f.height >= height) return {};
+  width = std::max(width, f.width);
+  height = std::max(height, f.height);
   destroy(f, true);
   glGenFramebuffers(1, &f.framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, f.framebuffer);
@@ -421,38 +425,138 @@ struct GlRenderer::Impl {
   }
 
   Status draw(const plugin::Scene& scene, const plugin::RenderTarget& target);
+  Status drawMany(std::span<const plugin::Scene> scenes,
+                  std::span<const plugin::RenderTarget> targets);
+
+ private:
+  // Poses the scene's body and writes its vertices into the mesh buffers (made when the level of
+  // detail is new). The vertex data is consumed when a draw call is made, so the next scene may
+  // overwrite the buffers right after drawing.
+  Result<PosedEntry*> poseAndUpload(ContextResources& gl, const plugin::Scene& scene,
+                                    std::size_t level);
+  // The scene's level of detail; an automatic one from the body's size in a framebuffer
+  // `pixelHeight` pixels tall.
+  Result<std::size_t> levelFor(const plugin::Scene& scene, int pixelHeight);
+  // Frees the buffers of posed bodies that left the cache.
+  void forgetStale(ContextResources& gl);
+  Status drawOutlines(ContextResources& gl, std::span<const plugin::Scene> scenes,
+                      std::span<const plugin::RenderTarget> targets);
+  Status drawShaded(ContextResources& gl, const plugin::Scene& scene,
+                    const plugin::RenderTarget& target);
   void drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry, bool meshIds);
+
+  std::vector<float> interleaved_;
+  // Each level's vertex spacing per body model and variant (measured once: the levels are
+  // fetched, which may generate them).
+  struct Spacings {
+    const plugin::BodyModel* model = nullptr;
+    std::string variant;
+    std::vector<float> perLevel;
+  };
+  std::vector<Spacings> spacings_;
 };
+
+namespace {
+
+struct ViewSetup {
+  glm::mat4 view{1.0f};
+  glm::mat4 viewProjection{1.0f};
+  glm::vec3 viewUp{0.0f, 1.0f, 0.0f};
+  glm::vec3 background{1.0f};  // sRGB
+};
+
+ViewSetup viewFor(const plugin::Scene& scene, int width, int height) {
+  const plugin::Camera& camera = scene.camera;
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  ViewSetup setup;
+  setup.view = glm::lookAt(camera.position, camera.target, camera.up);
+  glm::mat4 projection;
+  if (camera.orthographic) {
+    const float h = 0.5f * camera.orthographicHeight;
+    projection = glm::ortho(-h * aspect, h * aspect, -h, h, camera.nearPlane, camera.farPlane);
+  } else {
+    projection = glm::perspective(glm::radians(camera.verticalFieldOfView), aspect,
+                                  camera.nearPlane, camera.farPlane);
+  }
+  setup.viewProjection = projection * setup.view;
+  setup.viewUp = glm::normalize(glm::mat3(setup.view) * glm::vec3(0, 1, 0));
+  setup.background = encodeSrgb(glm::vec3(scene.backgroundColour));
+  return setup;
+}
+
+void setCommon(Program& program, const ViewSetup& setup) {
+  glUseProgram(program.id);
+  glUniformMatrix4fv(program["uViewProjection"], 1, GL_FALSE, glm::value_ptr(setup.viewProjection));
+  glUniformMatrix4fv(program["uView"], 1, GL_FALSE, glm::value_ptr(setup.view));
+}
+
+void drawBox(const MeshBuffers& box) {
+  glBindVertexArray(box.vao);
+  glDrawElements(GL_TRIANGLES, box.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void resetState(const plugin::RenderTarget& target) {
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glViewport(target.x, target.y, target.width, target.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+// The outline style's first pass lays the scenes of a batch out side by side in one framebuffer
+// (rows of cells, each uScale x its target), so that all of them are drawn before any line is:
+// every switch between drawing into a texture and reading it makes llvmpipe finish all queued
+// work first. A batch wider or taller than this starts a second framebuffer's worth.
+constexpr int kOutlineAtlasLimit = 2048;
+
+struct Cell {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+}  // namespace
 
 void GlRenderer::Impl::drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry,
                                     bool meshIds) {
   const auto meshes = entry.posed->meshes();
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     MeshBuffers& buffers = gl.meshes[{entry.id, m}];
-    if (meshIds) {
-      glUniform1f(program["uMeshId"], (static_cast<float>(m) + 1.5f) / 256.0f);
-    }
+    if (meshIds) glUniform1f(program["uMeshId"], static_cast<float>(m) + 1.0f);
     if (program["uMaterial"] >= 0) glUniform1i(program["uMaterial"], buffers.material);
     glBindVertexArray(buffers.vao);
     glDrawElements(GL_TRIANGLES, buffers.indexCount, GL_UNSIGNED_INT, nullptr);
   }
 }
 
-Status GlRenderer::Impl::draw(const plugin::Scene& scene, const plugin::RenderTarget& target) {
-  while (glGetError() != GL_NO_ERROR) {
+Result<std::size_t> GlRenderer::Impl::levelFor(const plugin::Scene& scene, int pixelHeight) {
+  if (scene.levelOfDetail != plugin::kAutomaticLevelOfDetail) return scene.levelOfDetail;
+  const plugin::BodyModel& model = *scene.bodyModel;
+  const std::string variant = model.selectedVariant();
+  auto known = std::find_if(spacings_.begin(), spacings_.end(), [&](const Spacings& s) {
+    return s.model == &model && s.variant == variant;
+  });
+  if (known == spacings_.end()) {
+    Spacings measured{&model, variant, {}};
+    for (std::size_t level = 0; level < model.levelOfDetailCount(); ++level) {
+      auto lod = model.levelOfDetail(level);
+      if (!lod.ok()) return lod.error();
+      measured.perLevel.push_back(plugin::levelOfDetailSpacing(*lod));
+    }
+    spacings_.push_back(std::move(measured));
+    known = spacings_.end() - 1;
   }
-  auto context = resources();
-  if (!context.ok()) return context.error();
-  ContextResources& gl = **context;
+  return plugin::chooseLevelOfDetail(known->perLevel,
+                                     plugin::pixelsPerMetre(scene.camera, pixelHeight));
+}
 
-  PosedEntry& entry = posedFor(scene.bodyModel, scene.levelOfDetail);
-  if (Status posedOk = entry.posed->pose(*scene.bodyModel, scene.levelOfDetail, *scene.posture);
-      !posedOk) {
-    return posedOk;
+Result<PosedEntry*> GlRenderer::Impl::poseAndUpload(ContextResources& gl,
+                                                    const plugin::Scene& scene, std::size_t level) {
+  PosedEntry& entry = posedFor(scene.bodyModel, level);
+  if (Status posedOk = entry.posed->pose(*scene.bodyModel, level, *scene.posture); !posedOk) {
+    return posedOk.error();
   }
-  // Vertex buffers: made when the level of detail is new, rewritten with every posture.
   const auto meshes = entry.posed->meshes();
-  std::vector<float> interleaved;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     MeshBuffers& buffers = gl.meshes[{entry.id, m}];
     if (buffers.generation != entry.posed->generation()) {
@@ -461,18 +565,20 @@ Status GlRenderer::Impl::draw(const plugin::Scene& scene, const plugin::RenderTa
       buffers.generation = entry.posed->generation();
     }
     const auto& mesh = meshes[m];
-    interleaved.resize(mesh.positions.size() * 6);
+    interleaved_.resize(mesh.positions.size() * 6);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      std::memcpy(&interleaved[v * 6], &mesh.positions[v], sizeof(glm::vec3));
-      std::memcpy(&interleaved[v * 6 + 3], &mesh.normals[v], sizeof(glm::vec3));
+      std::memcpy(&interleaved_[v * 6], &mesh.positions[v], sizeof(glm::vec3));
+      std::memcpy(&interleaved_[v * 6 + 3], &mesh.normals[v], sizeof(glm::vec3));
     }
+    // New storage for the buffer (the old one may still be read by queued draws), then the data.
     glBindBuffer(GL_ARRAY_BUFFER, buffers.dynamicBuffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
-                 nullptr, GL_STREAM_DRAW);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
-                    interleaved.data());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved_.size() * sizeof(float)),
+                 interleaved_.data(), GL_STREAM_DRAW);
   }
-  // Forget the buffers of posed bodies that left the cache.
+  return &entry;
+}
+
+void GlRenderer::Impl::forgetStale(ContextResources& gl) {
   for (auto it = gl.meshes.begin(); it != gl.meshes.end();) {
     const bool live = std::any_of(posed.begin(), posed.end(),
                                   [&](const PosedEntry& e) { return e.id == it->first.first; });
@@ -483,153 +589,233 @@ Status GlRenderer::Impl::draw(const plugin::Scene& scene, const plugin::RenderTa
       it = gl.meshes.erase(it);
     }
   }
-  if (scene.environment.visible) makeBox(gl.box, scene.environment);
+}
 
-  const plugin::Camera& camera = scene.camera;
-  const float aspect = static_cast<float>(target.width) / static_cast<float>(target.height);
-  const glm::mat4 view = glm::lookAt(camera.position, camera.target, camera.up);
-  glm::mat4 projection;
-  if (camera.orthographic) {
-    const float h = 0.5f * camera.orthographicHeight;
-    projection = glm::ortho(-h * aspect, h * aspect, -h, h, camera.nearPlane, camera.farPlane);
-  } else {
-    projection = glm::perspective(glm::radians(camera.verticalFieldOfView), aspect,
-                                  camera.nearPlane, camera.farPlane);
+Status GlRenderer::Impl::drawMany(std::span<const plugin::Scene> scenes,
+                                  std::span<const plugin::RenderTarget> targets) {
+  while (glGetError() != GL_NO_ERROR) {
   }
-  const glm::mat4 viewProjection = projection * view;
-  const glm::vec3 viewUp = glm::normalize(glm::mat3(view) * glm::vec3(0, 1, 0));
-  const glm::vec3 background = encodeSrgb(glm::vec3(scene.backgroundColour));
+  auto context = resources();
+  if (!context.ok()) return context.error();
+  ContextResources& gl = **context;
+  // Every target must be usable before anything is drawn.
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (i > 0 && targets[i].framebuffer == targets[i - 1].framebuffer) continue;
+    glBindFramebuffer(GL_FRAMEBUFFER, targets[i].framebuffer);
+    if (Status complete = checkFramebuffer("the target"); !complete) {
+      if (targets.size() == 1) return complete;
+      return Error{"scenes[" + std::to_string(i) + "]: " + complete.error().message};
+    }
+  }
+  // Runs of outline scenes are drawn together; the other styles one by one.
+  Status status;
+  std::size_t i = 0;
+  while (i < scenes.size() && status) {
+    const std::string& style = scenes[i].style.empty() ? kLifelikeStyle : scenes[i].style;
+    if (style == kOutlineStyle) {
+      std::size_t end = i + 1;
+      while (end < scenes.size() && scenes[end].style == kOutlineStyle) ++end;
+      status = drawOutlines(gl, scenes.subspan(i, end - i), targets.subspan(i, end - i));
+      i = end;
+    } else {
+      status = drawShaded(gl, scenes[i], targets[i]);
+      ++i;
+    }
+  }
+  forgetStale(gl);
+  resetState(targets[std::min(i, targets.size()) - 1]);
+  if (!status) return status;
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR) return Error{glErrorText(error)};
+  return {};
+}
 
-  // Is the target usable?
-  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-  if (Status complete = checkFramebuffer("the target"); !complete) return complete;
+Status GlRenderer::Impl::draw(const plugin::Scene& scene, const plugin::RenderTarget& target) {
+  return drawMany(std::span(&scene, 1), std::span(&target, 1));
+}
 
-  auto setCommon = [&](Program& program) {
-    glUseProgram(program.id);
-    glUniformMatrix4fv(program["uViewProjection"], 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniformMatrix4fv(program["uView"], 1, GL_FALSE, glm::value_ptr(view));
-  };
-  const std::string style = scene.style.empty() ? kLifelikeStyle : scene.style;
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  glDisable(GL_BLEND);
-  glDisable(GL_SCISSOR_TEST);
+Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plugin::Scene> scenes,
+                                      std::span<const plugin::RenderTarget> targets) {
+  const int scale = std::clamp(options.outlineScale, 1, 4);
+  std::size_t begin = 0;
+  std::vector<Cell> cells;
+  while (begin < scenes.size()) {
+    // Shelf packing: cells left to right, a new row when the row is full, a new batch when the
+    // framebuffer is. A cell larger than the limit is a batch of its own.
+    cells.clear();
+    int x = 0, y = 0, rowHeight = 0, width = 0, height = 0;
+    std::size_t end = begin;
+    for (; end < scenes.size(); ++end) {
+      const int w = targets[end].width * scale, h = targets[end].height * scale;
+      if (x > 0 && x + w > kOutlineAtlasLimit) {
+        y += rowHeight;
+        x = 0;
+        rowHeight = 0;
+      }
+      if (end > begin && y + h > kOutlineAtlasLimit) break;
+      cells.push_back({x, y, w, h});
+      x += w;
+      rowHeight = std::max(rowHeight, h);
+      width = std::max(width, x);
+      height = std::max(height, y + rowHeight);
+    }
+    if (Status made = ensureOutline(gl.outline, width, height); !made) return made;
 
-  if (style == kOutlineStyle) {
-    const int scale = std::clamp(options.outlineScale, 1, 4);
-    const int w = target.width * scale, h = target.height * scale;
-    if (Status made = ensureOutline(gl.outline, w, h); !made) return made;
+    // First pass: fills, normals, distances and mesh ids of every scene, each in its cell.
     glBindFramebuffer(GL_FRAMEBUFFER, gl.outline.framebuffer);
     const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, buffers);
-    glViewport(0, 0, w, h);
-    const float fillClear[4] = {background.x, background.y, background.z, 0.0f};
-    const float zero[4] = {0, 0, 0, 0};
-    glClearBufferfv(GL_COLOR, 0, fillClear);
-    glClearBufferfv(GL_COLOR, 1, zero);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
-    setCommon(gl.outlineFill);
-    if (scene.environment.visible) {
-      glUniform1f(gl.outlineFill["uMeshId"], 0.5f / 256.0f);
-      glBindVertexArray(gl.box.vao);
-      glDrawElements(GL_TRIANGLES, gl.box.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDepthFunc(GL_LESS);
+    // One clear of the whole framebuffer (llvmpipe clears whole tiles without shading them):
+    // distance 0 marks "nothing drawn", where the line pass shows each scene's background, so
+    // the fill colour needs no clearing.
+    glDisable(GL_SCISSOR_TEST);
+    const float nothing[4] = {0, 0, 0, 0};
+    const float farthest = 1.0f;
+    glClearBufferfv(GL_COLOR, 1, nothing);
+    glClearBufferfv(GL_DEPTH, 0, &farthest);
+    glEnable(GL_SCISSOR_TEST);
+    std::vector<ViewSetup> setups;
+    setups.reserve(end - begin);
+    for (std::size_t i = begin; i < end; ++i) {
+      const plugin::Scene& scene = scenes[i];
+      const Cell& cell = cells[i - begin];
+      // The level that suits the target's size: supersampling smooths lines, it does not call
+      // for finer meshes.
+      auto level = levelFor(scene, targets[i].height);
+      if (!level.ok()) return level.error();
+      auto entry = poseAndUpload(gl, scene, *level);
+      if (!entry.ok()) return entry.error();
+      if (scene.environment.visible) makeBox(gl.box, scene.environment);
+      setups.push_back(viewFor(scene, targets[i].width, targets[i].height));
+      const ViewSetup& setup = setups.back();
+      glBindFramebuffer(GL_FRAMEBUFFER, gl.outline.framebuffer);
+      glViewport(cell.x, cell.y, cell.width, cell.height);
+      glScissor(cell.x, cell.y, cell.width, cell.height);
+      glEnable(GL_DEPTH_TEST);
+      setCommon(gl.outlineFill, setup);
+      drawSurfaces(gl, gl.outlineFill, **entry, true);
+      // The box last: where the body covers it, the depth test skips its fragments.
+      if (scene.environment.visible) {
+        glUniform1f(gl.outlineFill["uMeshId"], 0.0f);
+        drawBox(gl.box);
+      }
     }
-    drawSurfaces(gl, gl.outlineFill, entry, true);
-
-    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    glViewport(target.x, target.y, target.width, target.height);
+    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
-    glUseProgram(gl.outlineEdges.id);
+
+    // Second pass: the lines, averaged down into each target.
+    Program& edges = gl.outlineEdges;
+    glUseProgram(edges.id);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, gl.outline.colour);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, gl.outline.normalDepth);
-    Program& edges = gl.outlineEdges;
     glUniform1i(edges["uFill"], 0);
     glUniform1i(edges["uNormalDepth"], 1);
     glUniform1i(edges["uScale"], scale);
-    // Lines about 1.2 target pixels wide, a little wider on large images.
-    glUniform1i(edges["uLineRadius"],
-                std::max(1, scale * std::max(target.width, target.height) / 900));
-    glUniform2f(edges["uOrigin"], static_cast<float>(target.x), static_cast<float>(target.y));
-    glUniform3f(edges["uBackground"], background.x, background.y, background.z);
     glUniform3f(edges["uLineColour"], 0.08f, 0.08f, 0.10f);
     glUniform1f(edges["uFoldThreshold"], 0.004f);
     glUniform1f(edges["uCreaseThreshold"], 0.35f);
     glBindVertexArray(gl.emptyVao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    for (std::size_t i = begin; i < end; ++i) {
+      const plugin::RenderTarget& target = targets[i];
+      const Cell& cell = cells[i - begin];
+      const ViewSetup& setup = setups[i - begin];
+      glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+      glViewport(target.x, target.y, target.width, target.height);
+      // Lines about 1.2 target pixels wide, a little wider on large images.
+      glUniform1i(edges["uLineRadius"],
+                  std::max(1, scale * std::max(target.width, target.height) / 900));
+      glUniform2f(edges["uOrigin"], static_cast<float>(target.x), static_cast<float>(target.y));
+      glUniform2i(edges["uCellOrigin"], cell.x, cell.y);
+      glUniform2i(edges["uCellLast"], cell.x + cell.width - 1, cell.y + cell.height - 1);
+      glUniform3f(edges["uBackground"], setup.background.x, setup.background.y, setup.background.z);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, 0);
-  } else {
-    const int samples = std::clamp(options.samples, 1, std::max(1, gl.maxSamples));
-    if (Status made = ensureMultisampled(gl.multisampled, target.width, target.height, samples);
-        !made) {
-      return made;
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, gl.multisampled.framebuffer);
-    glViewport(0, 0, target.width, target.height);
-    glClearColor(background.x, background.y, background.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    if (style == kLifelikeStyle) {
-      Program& program = gl.lifelike;
-      setCommon(program);
-      glUniform3fv(program["uViewUp"], 1, glm::value_ptr(viewUp));
-      glUniform1f(program["uFloorY"], scene.environment.minimum.y);
-      const glm::vec3 centre = scene.posture->center();
-      glUniform3f(program["uShadow"], centre.x, centre.z, 0.38f);
-      if (scene.environment.visible) {
-        glUniform1i(program["uMaterial"], 3);
-        glBindVertexArray(gl.box.vao);
-        glDrawElements(GL_TRIANGLES, gl.box.indexCount, GL_UNSIGNED_INT, nullptr);
-      }
-      drawSurfaces(gl, program, entry, false);
-    } else {
-      Program& program = gl.wireframe;
-      setCommon(program);
-      if (scene.environment.visible) {
-        const glm::vec3 box = encodeSrgb(glm::vec3(scene.environment.colour));
-        glUniform1i(program["uUseVertexColour"], 0);
-        glUniform3f(program["uColour"], box.x, box.y, box.z);
-        glBindVertexArray(gl.box.vao);
-        glDrawElements(GL_TRIANGLES, gl.box.indexCount, GL_UNSIGNED_INT, nullptr);
-      }
-      // Hidden surfaces first (pushed back a little), then the edges on top.
-      const glm::vec3 hidden = glm::mix(background, glm::vec3(1.0f), 0.55f);
-      glUniform1i(program["uUseVertexColour"], 0);
-      glUniform3f(program["uColour"], hidden.x, hidden.y, hidden.z);
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.0f, 1.0f);
-      drawSurfaces(gl, program, entry, false);
-      glDisable(GL_POLYGON_OFFSET_FILL);
-      glUniform1i(program["uUseVertexColour"], 1);
-      glUniform1f(program["uDarken"], 0.55f);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-      glDepthFunc(GL_LEQUAL);
-      drawSurfaces(gl, program, entry, false);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-      glDepthFunc(GL_LESS);
-    }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.multisampled.framebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
-    glBlitFramebuffer(0, 0, target.width, target.height, target.x, target.y,
-                      target.x + target.width, target.y + target.height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    begin = end;
   }
-  glBindVertexArray(0);
-  glUseProgram(0);
-  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-  glViewport(target.x, target.y, target.width, target.height);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  if (const GLenum error = glGetError(); error != GL_NO_ERROR) return Error{glErrorText(error)};
+  return {};
+}
+
+Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& scene,
+                                    const plugin::RenderTarget& target) {
+  auto level = levelFor(scene, target.height);
+  if (!level.ok()) return level.error();
+  auto posedEntry = poseAndUpload(gl, scene, *level);
+  if (!posedEntry.ok()) return posedEntry.error();
+  const PosedEntry& entry = **posedEntry;
+  if (scene.environment.visible) makeBox(gl.box, scene.environment);
+  const ViewSetup setup = viewFor(scene, target.width, target.height);
+  const std::string& style = scene.style.empty() ? kLifelikeStyle : scene.style;
+
+  const int samples = std::clamp(options.samples, 1, std::max(1, gl.maxSamples));
+  if (Status made = ensureMultisampled(gl.multisampled, target.width, target.height, samples);
+      !made) {
+    return made;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, gl.multisampled.framebuffer);
+  glViewport(0, 0, target.width, target.height);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glDisable(GL_BLEND);
+  glClearColor(setup.background.x, setup.background.y, setup.background.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  if (style == kLifelikeStyle) {
+    Program& program = gl.lifelike;
+    setCommon(program, setup);
+    glUniform3fv(program["uViewUp"], 1, glm::value_ptr(setup.viewUp));
+    glUniform1f(program["uFloorY"], scene.environment.minimum.y);
+    const glm::vec3 centre = scene.posture->center();
+    glUniform3f(program["uShadow"], centre.x, centre.z, 0.38f);
+    drawSurfaces(gl, program, entry, false);
+    // The box last: where the body covers it, the depth test skips its fragments.
+    if (scene.environment.visible) {
+      glUniform1i(program["uMaterial"], 3);
+      drawBox(gl.box);
+    }
+  } else {
+    Program& program = gl.wireframe;
+    setCommon(program, setup);
+    if (scene.environment.visible) {
+      const glm::vec3 box = encodeSrgb(glm::vec3(scene.environment.colour));
+      glUniform1i(program["uUseVertexColour"], 0);
+      glUniform3f(program["uColour"], box.x, box.y, box.z);
+      drawBox(gl.box);
+    }
+    // Hidden surfaces first (pushed back a little), then the edges on top.
+    const glm::vec3 hidden = glm::mix(setup.background, glm::vec3(1.0f), 0.55f);
+    glUniform1i(program["uUseVertexColour"], 0);
+    glUniform3f(program["uColour"], hidden.x, hidden.y, hidden.z);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    drawSurfaces(gl, program, entry, false);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glUniform1i(program["uUseVertexColour"], 1);
+    glUniform1f(program["uDarken"], 0.55f);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glDepthFunc(GL_LEQUAL);
+    drawSurfaces(gl, program, entry, false);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDepthFunc(GL_LESS);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.multisampled.framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+  glBlitFramebuffer(0, 0, target.width, target.height, target.x, target.y, target.x + target.width,
+                    target.y + target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   return {};
 }
 
@@ -650,6 +836,11 @@ std::vector<plugin::RenderStyle> GlRenderer::doStyles() const noexcept {
 
 Status GlRenderer::doDraw(const plugin::Scene& scene, const plugin::RenderTarget& target) noexcept {
   return plugin::guarded("draw", [&]() -> Status { return impl_->draw(scene, target); });
+}
+
+Status GlRenderer::doDrawMany(std::span<const plugin::Scene> scenes,
+                              std::span<const plugin::RenderTarget> targets) noexcept {
+  return plugin::guarded("drawMany", [&]() -> Status { return impl_->drawMany(scenes, targets); });
 }
 
 Result<plugin::Image> GlRenderer::doDrawImage(const plugin::Scene& scene, int width,

@@ -100,7 +100,9 @@ Result<QImage> OffscreenRenderer::renderPosture(const Posture& posture, const Or
   if (!bodyModel) return Error{services_.bodyModelProblem().toStdString()};
   OrbitCamera framed = camera;
   const plugin::Camera view = rendererCamera(framed, jointWorldPositions(posture));
-  const std::size_t level = std::min(levelOfDetail, coarsestLevelOfDetail(*bodyModel));
+  const std::size_t level = levelOfDetail == plugin::kAutomaticLevelOfDetail
+                                ? levelOfDetail
+                                : std::min(levelOfDetail, coarsestLevelOfDetail(*bodyModel));
   return render(makeScene(bodyModel.get(), posture, view, settings, level), width, height);
 }
 
@@ -124,8 +126,7 @@ Result<QImage> OffscreenRenderer::renderHandShape(const HandConfiguration& confi
   iconSettings.showRoom = false;
   const auto bodyModel = services_.bodyModel(settings.character);
   if (!bodyModel) return Error{services_.bodyModelProblem().toStdString()};
-  return renderPosture(posture, camera, iconSettings, size, size,
-                       coarsestLevelOfDetail(*bodyModel));
+  return renderPosture(posture, camera, iconSettings, size, size);
 }
 
 }  // namespace signwright::editor

@@ -31,10 +31,11 @@ class OffscreenRenderer {
   Result<QImage> render(const plugin::Scene& scene, int width, int height);
 
   // A scene for `posture` seen through `camera` with the document's scene settings (background,
-  // room, character, style); the body model comes from the services.
+  // room, character, style); the body model comes from the services. By default the renderer
+  // takes the level of detail that suits the picture's size.
   Result<QImage> renderPosture(const Posture& posture, const OrbitCamera& camera,
                                const SceneSettings& settings, int width, int height,
-                               std::size_t levelOfDetail = 0);
+                               std::size_t levelOfDetail = plugin::kAutomaticLevelOfDetail);
 
   // The right hand of a posture whose right hand has `configuration`, the icon camera.
   Result<QImage> renderHandShape(const HandConfiguration& configuration,

@@ -176,7 +176,8 @@ void AvatarView::paintGL() {
     if (!bodyModel) {
       trouble = services_->bodyModelProblem();
     } else {
-      const plugin::Scene scene = makeScene(bodyModel.get(), posture, currentCamera(), settings, 0);
+      const plugin::Scene scene = makeScene(bodyModel.get(), posture, currentCamera(), settings,
+                                            plugin::kAutomaticLevelOfDetail);
       const plugin::RenderTarget target{defaultFramebufferObject(), 0, 0, pixelWidth, pixelHeight};
       painter.beginNativePainting();
       const Status drawn = renderer_->draw(scene, target);

@@ -167,7 +167,7 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
       camera.offset = {0.0f, 0.32f, 0.0f};
       camera.distance = 1.7f;
       const int pixels = static_cast<int>(size * devicePixelRatioF());
-      auto image = renderer->renderPosture(posture, camera, document_->scene(), pixels, pixels, 99);
+      auto image = renderer->renderPosture(posture, camera, document_->scene(), pixels, pixels);
       if (!image.ok()) return {};
       QImage picture = image.value();
       picture.setDevicePixelRatio(devicePixelRatioF());

@@ -23,7 +23,7 @@
 #include "signwright/kernel/posture.hpp"
 #include "signwright/kernel/result.hpp"
 
-#define SIGNWRIGHT_RENDERER_INTERFACE_ID "org.signwright.Renderer/1"
+#define SIGNWRIGHT_RENDERER_INTERFACE_ID "org.signwright.Renderer/2"
 
 namespace signwright::plugin {
 
@@ -52,10 +52,15 @@ struct EnvironmentBox {
   glm::vec4 colour{0.85f, 0.85f, 0.85f, 1.0f};  // linear RGBA, each in [0, 1]
 };
 
+// Scene::levelOfDetail for "as fine as this view needs": the renderer takes the coarsest level
+// that looks the same at the size the body is drawn (chooseLevelOfDetail below).
+inline constexpr std::size_t kAutomaticLevelOfDetail = static_cast<std::size_t>(-1);
+
 struct Scene {
   const BodyModel* bodyModel = nullptr;  // not owned; required; used only during the call
   const Posture* posture = nullptr;      // not owned; required
-  std::size_t levelOfDetail = 0;         // < bodyModel->levelOfDetailCount()
+  // < bodyModel->levelOfDetailCount(), or kAutomaticLevelOfDetail.
+  std::size_t levelOfDetail = kAutomaticLevelOfDetail;
   EnvironmentBox environment;
   glm::vec4 backgroundColour{1.0f, 1.0f, 1.0f, 1.0f};  // linear RGBA, each in [0, 1]
   Camera camera;      // several views (front, side) are several draws into several viewports
@@ -90,6 +95,11 @@ class Renderer : public PluginInterface {
   // Draws into `target` of the current context. Checks the scene (required pointers, level of
   // detail, style, camera, box, colours) and the target first.
   Status draw(const Scene& scene, const RenderTarget& target) noexcept;
+  // Draws scenes[i] into targets[i] for every i, as that many draw() calls in order would, so
+  // that a renderer can share work between them (a sign picker's thumbnails: one pass for all
+  // their surfaces, then one for all their lines). Checks every scene and target first and
+  // draws nothing when one is bad (the message names its index).
+  Status drawMany(std::span<const Scene> scenes, std::span<const RenderTarget> targets) noexcept;
   // Draws offscreen at width x height and reads the pixels back (a GL renderer needs a current
   // context; a surfaceless one will do).
   Result<Image> drawImage(const Scene& scene, int width, int height) noexcept;
@@ -99,9 +109,30 @@ class Renderer : public PluginInterface {
  private:
   virtual std::vector<RenderStyle> doStyles() const noexcept = 0;
   virtual Status doDraw(const Scene& scene, const RenderTarget& target) noexcept = 0;
+  // Called with checked scenes and targets of the same, non-zero count. By default, doDraw()
+  // each in turn, stopping at the first failure.
+  virtual Status doDrawMany(std::span<const Scene> scenes,
+                            std::span<const RenderTarget> targets) noexcept;
   virtual Result<Image> doDrawImage(const Scene& scene, int width, int height) noexcept = 0;
   virtual void doReleaseGraphicsResources() noexcept = 0;
 };
+
+// How many pixels a metre at the camera's target covers in a viewport `viewportHeight` pixels
+// tall (perspective: at the target's distance; orthographic: everywhere).
+float pixelsPerMetre(const Camera& camera, int viewportHeight);
+
+// Automatic level of detail. `spacings` holds each level's typical distance between neighbouring
+// vertices in metres (finest level first, coarser after); the answer is the coarsest level whose
+// spacing covers at most `maxPixels` pixels at `pixelsPerMetre`, or 0 when none is that fine.
+// With smooth normals, edges of three and a half pixels show no facets on a silhouette or in the
+// shading (compared by eye on the generated avatar's levels at 480 to 520 pixels tall and at
+// 128x128); a finer mesh only costs time.
+inline constexpr float kLevelOfDetailPixels = 3.5f;
+std::size_t chooseLevelOfDetail(std::span<const float> spacings, float pixelsPerMetre,
+                                float maxPixels = kLevelOfDetailPixels);
+
+// The typical spacing of a level: the median length of its triangles' edges, metres.
+float levelOfDetailSpacing(const LevelOfDetail& level);
 
 // The checks draw() and drawImage() apply to a scene, given the renderer's styles.
 Status validateScene(const Scene& scene, std::span<const RenderStyle> styles);

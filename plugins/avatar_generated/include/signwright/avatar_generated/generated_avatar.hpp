@@ -19,8 +19,11 @@
 namespace signwright::avatar {
 
 // Levels of detail of the generated avatar.
-inline constexpr std::size_t kFineLevel = 0;   // the editor, close-ups, image sequences
-inline constexpr std::size_t kLightLevel = 1;  // thumbnails (~10x fewer triangles)
+// A renderer given plugin::kAutomaticLevelOfDetail takes the coarsest that looks the same at the
+// size the body is drawn (signwright::plugin::chooseLevelOfDetail).
+inline constexpr std::size_t kFineLevel = 0;       // close-ups, large views (~100,000 triangles)
+inline constexpr std::size_t kLightLevel = 1;      // a whole body up to ~1000 px tall (~20,000)
+inline constexpr std::size_t kThumbnailLevel = 2;  // a whole body in a small thumbnail (~5,000)
 
 struct GeneratedAvatarOptions {
   std::string character = "adult-female-medium";  // a character id of the pool

@@ -38,6 +38,8 @@ class GlRenderer final : public plugin::Renderer {
  private:
   std::vector<plugin::RenderStyle> doStyles() const noexcept override;
   Status doDraw(const plugin::Scene& scene, const plugin::RenderTarget& target) noexcept override;
+  Status doDrawMany(std::span<const plugin::Scene> scenes,
+                    std::span<const plugin::RenderTarget> targets) noexcept override;
   Result<plugin::Image> doDrawImage(const plugin::Scene& scene, int width,
                                     int height) noexcept override;
   void doReleaseGraphicsResources() noexcept override;
