@@ -1,151 +1,24 @@
-// The GUI tests' main: starts Xvfb unless a display is given (SIGNWRIGHT_TEST_DISPLAY), points the
-// XDG directories at a scratch directory, runs the tests inside a QApplication and stops Xvfb by
-// its pid. Listing the tests (CTest's discovery) needs none of that.
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// The GUI tests' main: sets up the private X server and directories (GuiEnvironment), runs the
+// tests inside a QApplication and takes the environment down. Listing the tests (CTest's
+// discovery) needs none of that.
 #include <QApplication>
-#include <QSurfaceFormat>
 
-#include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iostream>
-#include <string>
 
 #include <gtest/gtest.h>
 
 #include "gui_environment.hpp"
-#include "signwright/lexicon/user_lexicon.hpp"
-
-namespace signwright::test {
-
-namespace {
-
-std::filesystem::path& scratch() {
-  static std::filesystem::path directory;
-  return directory;
-}
-
-QString& display() {
-  static QString name;
-  return name;
-}
-
-// Starts Xvfb on the first free display: Xvfb picks the number itself and writes it to the pipe
-// given by -displayfd. Answers its pid, or -1.
-pid_t startXvfb(std::string& displayName) {
-  int ends[2];
-  if (pipe(ends) != 0) return -1;
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(ends[0]);
-    // Xvfb's chatter (probing taken display numbers) goes to a log beside the tests' files.
-    const std::string log = (scratch() / "xvfb.log").string();
-    if (FILE* file = std::fopen(log.c_str(), "w")) dup2(fileno(file), STDERR_FILENO);
-    const std::string fd = std::to_string(ends[1]);
-    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1200x24", "-nolisten",
-           "tcp", "-noreset", static_cast<char*>(nullptr));
-    std::fprintf(stderr, "signwright gui tests: cannot run Xvfb (install xvfb)\n");
-    _exit(127);
-  }
-  close(ends[1]);
-  if (pid < 0) {
-    close(ends[0]);
-    return -1;
-  }
-  std::string number;
-  char c = 0;
-  while (read(ends[0], &c, 1) == 1 && c != '\n') number += c;
-  close(ends[0]);
-  if (number.empty()) {
-    waitpid(pid, nullptr, 0);
-    return -1;
-  }
-  displayName = ":" + number;
-  return pid;
-}
-
-}  // namespace
-
-const std::filesystem::path& guiScratchDirectory() {
-  return scratch();
-}
-
-QString guiDisplay() {
-  return display();
-}
-
-std::filesystem::path copyOfDefaultLexicon(const std::string& name) {
-  const std::filesystem::path target = scratch() / name;
-  std::filesystem::remove(target);
-  auto ensured = lexicon::ensureLexiconAt(target);
-  if (!ensured.ok()) {
-    ADD_FAILURE() << "no default lexicon: " << ensured.error().message;
-    return {};
-  }
-  return target;
-}
-
-}  // namespace signwright::test
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--gtest_list_tests", 18) == 0) return RUN_ALL_TESTS();
   }
-  char pattern[] = "/tmp/signwright-gui-XXXXXX";
-  if (mkdtemp(pattern) == nullptr) {
-    std::perror("signwright gui tests: mkdtemp");
-    return 1;
-  }
-  signwright::test::scratch() = pattern;
-  for (const char* variable : {"XDG_DATA_HOME", "XDG_CONFIG_HOME", "XDG_CACHE_HOME"}) {
-    const auto directory = signwright::test::scratch() / variable;
-    std::filesystem::create_directories(directory);
-    setenv(variable, directory.c_str(), 1);
-  }
-  setenv("XDG_RUNTIME_DIR", signwright::test::scratch().c_str(), 1);
-
-  pid_t xvfb = -1;
-  std::string displayName;
-  if (const char* given = std::getenv("SIGNWRIGHT_TEST_DISPLAY"); given != nullptr && *given) {
-    displayName = given;
-  } else {
-    xvfb = signwright::test::startXvfb(displayName);
-    if (xvfb < 0) {
-      std::cerr << "signwright gui tests: could not start Xvfb (see "
-                << (signwright::test::scratch() / "xvfb.log").string() << ")\n";
-      return 1;
-    }
-  }
-  setenv("DISPLAY", displayName.c_str(), 1);
-  setenv("QT_QPA_PLATFORM", "xcb", 1);
-  unsetenv("WAYLAND_DISPLAY");
-  signwright::test::display() = QString::fromStdString(displayName);
-
-  int status = 1;
-  {
-    QGuiApplication::setHighDpiScaleFactorRoundingPolicy(
-        Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
-    QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
-    int qtArgc = 1;
-    QApplication application(qtArgc, argv);
-    QApplication::setApplicationName(QStringLiteral("signwright"));
-    QApplication::setOrganizationName(QStringLiteral("signwright"));
-    status = RUN_ALL_TESTS();
-  }
-  if (xvfb > 0) {
-    kill(xvfb, SIGTERM);
-    waitpid(xvfb, nullptr, 0);
-  }
-  std::filesystem::remove_all(signwright::test::scratch());
-  return status;
+  signwright::test::GuiEnvironment environment("signwright gui tests");
+  if (!environment.ready()) return 1;
+  int qtArgc = 1;
+  QApplication application(qtArgc, argv);
+  QApplication::setApplicationName(QStringLiteral("signwright"));
+  QApplication::setOrganizationName(QStringLiteral("signwright"));
+  return RUN_ALL_TESTS();
 }

@@ -443,7 +443,10 @@ struct GlRenderer::Impl {
                       std::span<const plugin::RenderTarget> targets);
   Status drawShaded(ContextResources& gl, const plugin::Scene& scene,
                     const plugin::RenderTarget& target);
-  void drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry, bool meshIds);
+  // Draws the posed meshes that can be in view (a hand close-up leaves the head and the other
+  // hand out: most of the fine level's triangles).
+  void drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry, bool meshIds,
+                    const glm::mat4& viewProjection);
 
   std::vector<float> interleaved_;
   // Each level's vertex spacing per body model and variant (measured once: the levels are
@@ -517,10 +520,33 @@ struct Cell {
 
 }  // namespace
 
+namespace {
+
+// Whether a world-space box lies wholly outside one plane of the view volume.
+bool outsideView(const glm::mat4& viewProjection, glm::vec3 minimum, glm::vec3 maximum) {
+  glm::vec4 corners[8];
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p((i & 1) ? maximum.x : minimum.x, (i & 2) ? maximum.y : minimum.y,
+                      (i & 4) ? maximum.z : minimum.z);
+    corners[i] = viewProjection * glm::vec4(p, 1.0f);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float side : {-1.0f, 1.0f}) {
+      bool allOutside = true;
+      for (const glm::vec4& c : corners) allOutside = allOutside && side * c[axis] > c.w;
+      if (allOutside) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 void GlRenderer::Impl::drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry,
-                                    bool meshIds) {
+                                    bool meshIds, const glm::mat4& viewProjection) {
   const auto meshes = entry.posed->meshes();
   for (std::size_t m = 0; m < meshes.size(); ++m) {
+    if (outsideView(viewProjection, meshes[m].minimum, meshes[m].maximum)) continue;
     MeshBuffers& buffers = gl.meshes[{entry.id, m}];
     if (meshIds) glUniform1f(program["uMeshId"], static_cast<float>(m) + 1.0f);
     if (program["uMaterial"] >= 0) glUniform1i(program["uMaterial"], buffers.material);
@@ -698,7 +724,7 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
       glScissor(cell.x, cell.y, cell.width, cell.height);
       glEnable(GL_DEPTH_TEST);
       setCommon(gl.outlineFill, setup);
-      drawSurfaces(gl, gl.outlineFill, **entry, true);
+      drawSurfaces(gl, gl.outlineFill, **entry, true, setup.viewProjection);
       // The box last: where the body covers it, the depth test skips its fragments.
       if (scene.environment.visible) {
         glUniform1f(gl.outlineFill["uMeshId"], 0.0f);
@@ -781,7 +807,7 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
     glUniform1f(program["uFloorY"], scene.environment.minimum.y);
     const glm::vec3 centre = scene.posture->center();
     glUniform3f(program["uShadow"], centre.x, centre.z, 0.38f);
-    drawSurfaces(gl, program, entry, false);
+    drawSurfaces(gl, program, entry, false, setup.viewProjection);
     // The box last: where the body covers it, the depth test skips its fragments.
     if (scene.environment.visible) {
       glUniform1i(program["uMaterial"], 3);
@@ -802,13 +828,13 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
     glUniform3f(program["uColour"], hidden.x, hidden.y, hidden.z);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
-    drawSurfaces(gl, program, entry, false);
+    drawSurfaces(gl, program, entry, false, setup.viewProjection);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glUniform1i(program["uUseVertexColour"], 1);
     glUniform1f(program["uDarken"], 0.55f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glDepthFunc(GL_LEQUAL);
-    drawSurfaces(gl, program, entry, false);
+    drawSurfaces(gl, program, entry, false, setup.viewProjection);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glDepthFunc(GL_LESS);
   }

@@ -169,6 +169,8 @@ Status PosedBody::pose(const plugin::BodyModel& model, std::size_t levelIndex,
       lo = glm::min(lo, p);
       hi = glm::max(hi, p);
     }
+    out.minimum = lo;
+    out.maximum = hi;
     if (count > 0) {
       minimum_ = glm::min(minimum_, lo);
       maximum_ = glm::max(maximum_, hi);

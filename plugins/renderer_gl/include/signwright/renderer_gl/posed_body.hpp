@@ -27,8 +27,9 @@ namespace signwright::render {
 class PosedBody {
  public:
   struct Mesh {
-    std::vector<glm::vec3> positions;  // world, metres
-    std::vector<glm::vec3> normals;    // unit
+    std::vector<glm::vec3> positions;        // world, metres
+    std::vector<glm::vec3> normals;          // unit
+    glm::vec3 minimum{0.0f}, maximum{0.0f};  // world-space bounds of the positions
   };
 
   // Poses `model` at `level` for `posture`. The first call for a model, variant or level fetches
