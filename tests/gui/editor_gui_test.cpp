@@ -25,6 +25,7 @@
 #include "body_posture_panel.hpp"
 #include "dof_labels.hpp"
 #include "editor_fixture.hpp"
+#include "facial_signal_panel.hpp"
 #include "gesture_model.hpp"
 #include "gesture_panel.hpp"
 #include "hand_configuration_model.hpp"
@@ -377,6 +378,40 @@ TEST(SignPanel, ASignSavedWithRelatedWordsIsFoundByKeyword) {
       << editor.window().statusBar()->currentMessage().toStdString();
   EXPECT_EQ(sign->relatedList()->count(), 2);
   EXPECT_EQ(sign->partsList()->count(), 3);
+}
+
+// Features are chosen by name: the combo boxes write the kernel's codes (10 x brow + lid for an
+// eye, 100 x cheeks + 10 x opening + lips for the mouth), one undo step each.
+TEST(FacialSignalPanel, FeaturesAreChosenByNameAndUndone) {
+  EditorWindow editor;
+  editor.window().showPanel(editor::Panel::Face);
+  auto* panel = editor.window().facialPanel();
+  auto choose = [](QComboBox* combo, int index) {
+    reveal(combo);
+    combo->setCurrentIndex(index);
+    emit combo->activated(index);
+  };
+  ASSERT_EQ(panel->browChoice(0)->count(), 3);
+  EXPECT_EQ(panel->browChoice(0)->itemText(1), QStringLiteral("Raised"));
+  choose(panel->browChoice(0), 1);  // right brow raised: a yes/no question
+  EXPECT_EQ(editor.posture()[Field::head_rEyeID], 10);
+  EXPECT_EQ(editor.posture()[Field::head_lEyeID], 0);
+  choose(panel->lidChoice(1), 2);  // left eye squinting
+  EXPECT_EQ(editor.posture()[Field::head_lEyeID], 2);
+  choose(panel->openingChoice(), 2);  // mouth wide open ("cha")
+  choose(panel->cheeksChoice(), 1);
+  EXPECT_EQ(editor.posture()[Field::head_mouthID], 120);
+  editor.undo();
+  EXPECT_EQ(editor.posture()[Field::head_mouthID], 20);
+  EXPECT_EQ(panel->cheeksChoice()->currentIndex(), 0) << "the panel follows the undo";
+  editor.undo();
+  editor.undo();
+  EXPECT_EQ(editor.posture()[Field::head_mouthID], 0);
+  EXPECT_EQ(editor.posture()[Field::head_lEyeID], 0);
+  EXPECT_EQ(editor.posture()[Field::head_rEyeID], 10);
+  editor.redo();
+  EXPECT_EQ(editor.posture()[Field::head_lEyeID], 2);
+  EXPECT_EQ(panel->lidChoice(1)->currentIndex(), 2);
 }
 
 TEST(MainView, DraggingAJointTurnsItWithinItsLimits) {

@@ -15,6 +15,7 @@
 
 #include "avatar_test_support.hpp"
 #include "signwright/kernel/canonical_body.hpp"
+#include "signwright/kernel/facial_features.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/kernel/plugin/renderer.hpp"
 #include "signwright/renderer_gl/posed_body.hpp"
@@ -391,6 +392,42 @@ TEST(FaceRig, EyeAndMouthIdsSelectFeaturesDigitByDigit) {
   EXPECT_EQ(weightOf(model, posture, "mouthOpen"), 0.5f);
   posture[Field::head_mouthID] = 7;  // a lips digit without a feature: neutral
   EXPECT_EQ(weightOf(model, posture, "lipsRounded"), 0.0f);
+}
+
+// The avatar follows the kernel's feature codes (signwright/kernel/facial_features.hpp): every
+// component the editor offers by name gives its own morph target, and only that one.
+TEST(FaceRig, EveryNamedFeatureComponentHasItsShape) {
+  const plugin::BodyModel& model = generatedAvatar();
+  const char* lidShapes[] = {nullptr, "eyeWideRight", "eyeSquintRight", "eyeClosedRight"};
+  const char* browShapes[] = {nullptr, "browsRaisedRight", "browsFurrowedRight"};
+  for (int brow = 0; brow < static_cast<int>(kBrowNames.size()); ++brow) {
+    for (int lid = 0; lid < static_cast<int>(kLidNames.size()); ++lid) {
+      Posture posture = Posture::neutral();
+      posture[Field::head_rEyeID] =
+          encodeEyeFeature({static_cast<Brow>(brow), static_cast<Lid>(lid)});
+      for (int other = 1; other < 4; ++other) {
+        EXPECT_EQ(weightOf(model, posture, lidShapes[other]), other == lid ? 1.0f : 0.0f)
+            << kBrowNames[static_cast<std::size_t>(brow)] << " "
+            << kLidNames[static_cast<std::size_t>(lid)];
+      }
+      for (int other = 1; other < 3; ++other) {
+        EXPECT_EQ(weightOf(model, posture, browShapes[other]), other == brow ? 1.0f : 0.0f);
+      }
+    }
+  }
+  const char* lipsShapes[] = {nullptr, "lipsRounded", "lipsStretched", "lipsPressed"};
+  for (int lips = 1; lips < static_cast<int>(kLipsNames.size()); ++lips) {
+    Posture posture = Posture::neutral();
+    posture[Field::head_mouthID] =
+        encodeMouthFeature({static_cast<Lips>(lips), MouthOpening::Half});
+    EXPECT_EQ(weightOf(model, posture, lipsShapes[lips]), 1.0f);
+    EXPECT_EQ(weightOf(model, posture, "mouthOpen"), 0.5f);
+  }
+  Posture puffed = Posture::neutral();
+  puffed[Field::head_mouthID] =
+      encodeMouthFeature({Lips::Neutral, MouthOpening::Wide, Cheeks::Puffed});
+  EXPECT_EQ(weightOf(model, puffed, "cheeksPuffed"), 1.0f);
+  EXPECT_EQ(weightOf(model, puffed, "mouthOpen"), 1.0f);
 }
 
 // Möller-Trumbore: distance along the ray to the nearest triangle of the mesh, or infinity.

@@ -877,20 +877,116 @@ Pfeiltasten: Links/Rechts wählen ein Gelenk, Tab seine nächste Bewegung, Auf/A
         <translation>Augen, Brauen und Mund</translation>
     </message>
     <message>
-        <source>Right eye and brow:</source>
-        <translation>Rechtes Auge und Braue:</translation>
+        <source>&lt;b&gt;Right eye&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Rechtes Auge&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>Left eye and brow:</source>
-        <translation>Linkes Auge und Braue:</translation>
+        <source>&lt;b&gt;Left eye&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Linkes Auge&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>Mouth:</source>
-        <translation>Mund:</translation>
+        <source>&lt;b&gt;Mouth&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Mund&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>A feature shape of the avatar by number; 0 is neutral. The avatar&apos;s documentation lists its shapes.</source>
-        <translation>Eine Form des Avatars nach Nummer; 0 ist neutral. Die Dokumentation des Avatars führt seine Formen auf.</translation>
+        <source>Neutral</source>
+        <translation>Neutral</translation>
+    </message>
+    <message>
+        <source>Raised</source>
+        <translation>Gehoben</translation>
+    </message>
+    <message>
+        <source>Furrowed</source>
+        <translation>Zusammengezogen</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Offen</translation>
+    </message>
+    <message>
+        <source>Wide</source>
+        <translation>Weit</translation>
+    </message>
+    <message>
+        <source>Squint</source>
+        <translation>Zusammengekniffen</translation>
+    </message>
+    <message>
+        <source>Closed</source>
+        <translation>Geschlossen</translation>
+    </message>
+    <message>
+        <source>Rounded (oo)</source>
+        <translation>Gerundet (oo)</translation>
+    </message>
+    <message>
+        <source>Stretched</source>
+        <translation>Breitgezogen</translation>
+    </message>
+    <message>
+        <source>Pressed (mm)</source>
+        <translation>Gepresst (mm)</translation>
+    </message>
+    <message>
+        <source>Half open</source>
+        <translation>Halb offen</translation>
+    </message>
+    <message>
+        <source>Wide open (cha)</source>
+        <translation>Weit offen (cha)</translation>
+    </message>
+    <message>
+        <source>Puffed</source>
+        <translation>Aufgeblasen</translation>
+    </message>
+    <message>
+        <source>Brow:</source>
+        <translation>Braue:</translation>
+    </message>
+    <message>
+        <source>Eyelid:</source>
+        <translation>Lid:</translation>
+    </message>
+    <message>
+        <source>Raised brows mark yes/no questions, furrowed brows wh-questions.</source>
+        <translation>Gehobene Brauen markieren Ja/Nein-Fragen, zusammengezogene W-Fragen.</translation>
+    </message>
+    <message>
+        <source>How open the eye is.</source>
+        <translation>Wie weit das Auge geöffnet ist.</translation>
+    </message>
+    <message>
+        <source>Lips:</source>
+        <translation>Lippen:</translation>
+    </message>
+    <message>
+        <source>Opening:</source>
+        <translation>Öffnung:</translation>
+    </message>
+    <message>
+        <source>Cheeks:</source>
+        <translation>Wangen:</translation>
+    </message>
+    <message>
+        <source>The shape of the lips (mouth morphemes such as oo, mm).</source>
+        <translation>Die Form der Lippen (Mundmorpheme wie oo, mm).</translation>
+    </message>
+    <message>
+        <source>How far the jaw drops.</source>
+        <translation>Wie weit sich der Kiefer senkt.</translation>
+    </message>
+    <message>
+        <source>Puffed cheeks (for example for large or heavy things).</source>
+        <translation>Aufgeblasene Wangen (etwa für Großes oder Schweres).</translation>
+    </message>
+    <message>
+        <source>code %1</source>
+        <translation>Code %1</translation>
+    </message>
+    <message>
+        <source>the body model&apos;s own code %1</source>
+        <translation>eigener Code %1 des Körpermodells</translation>
     </message>
     <message>
         <source>Facial signals in the lexicon</source>

@@ -1,6 +1,7 @@
 #include "facial_signal_panel.hpp"
 
 #include <QButtonGroup>
+#include <QComboBox>
 #include <QEvent>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -10,12 +11,15 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalBlocker>
-#include <QSpinBox>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <iterator>
 
 #include "dof_labels.hpp"
 #include "facial_signal_model.hpp"
 #include "lexicon_session.hpp"
+#include "signwright/kernel/facial_features.hpp"
 #include "value_controls.hpp"
 
 namespace signwright::editor {
@@ -63,23 +67,35 @@ FacialSignalPanel::FacialSignalPanel(FacialSignalModel& model, LexiconSession* s
   }
   layout->addWidget(headBox_, 3);
 
+  // Eye, brow and mouth features as named components (signwright/kernel/facial_features.hpp):
+  // each eye a brow and a lid, the mouth its lips, opening and cheeks.
   featuresBox_ = new QGroupBox(this);
   auto* featureLayout = new QGridLayout(featuresBox_);
+  auto addChoice = [&](QComboBox*& combo, QLabel*& label, int count, int row, int column) {
+    label = new QLabel(featuresBox_);
+    combo = new QComboBox(featuresBox_);
+    for (int i = 0; i < count; ++i) combo->addItem(QString(), i);
+    label->setBuddy(combo);
+    featureLayout->addWidget(label, row, column);
+    featureLayout->addWidget(combo, row + 1, column);
+    connect(combo, &QComboBox::activated, this, &FacialSignalPanel::featureChosen);
+  };
   for (std::size_t i = 0; i < 3; ++i) {
     featureLabels_[i] = new QLabel(featuresBox_);
-    features_[i] = new QSpinBox(featuresBox_);
-    const FieldInfo& info = fieldInfo(kFeatureFields[i]);
-    features_[i]->setRange(static_cast<int>(info.min),
-                           static_cast<int>(std::min<std::int64_t>(info.max, 999)));
-    featureLabels_[i]->setBuddy(features_[i]);
-    featureLayout->addWidget(featureLabels_[i], static_cast<int>(i), 0);
-    featureLayout->addWidget(features_[i], static_cast<int>(i), 1);
-    const Field field = kFeatureFields[i];
-    connect(features_[i], &QSpinBox::valueChanged, this,
-            [this, field](int value) { model_.setFeature(field, value); });
+    codes_[i] = new QLabel(featuresBox_);
+    featureLayout->addWidget(featureLabels_[i], static_cast<int>(3 * i), 0, 1, 3);
+    featureLayout->addWidget(codes_[i], static_cast<int>(3 * i), 2, Qt::AlignRight);
   }
-  featureLayout->setRowStretch(3, 1);
-  layout->addWidget(featuresBox_, 2);
+  for (std::size_t eye = 0; eye < 2; ++eye) {
+    const int row = static_cast<int>(3 * eye) + 1;
+    addChoice(brows_[eye], browLabels_[eye], static_cast<int>(kBrowNames.size()), row, 0);
+    addChoice(lids_[eye], lidLabels_[eye], static_cast<int>(kLidNames.size()), row, 1);
+  }
+  addChoice(lips_, lipsLabel_, static_cast<int>(kLipsNames.size()), 7, 0);
+  addChoice(opening_, openingLabel_, static_cast<int>(kOpeningNames.size()), 7, 1);
+  addChoice(cheeks_, cheeksLabel_, static_cast<int>(kCheeksNames.size()), 7, 2);
+  featureLayout->setRowStretch(9, 1);
+  layout->addWidget(featuresBox_, 3);
 
   lexiconBox_ = new QGroupBox(this);
   auto* lexiconLayout = new QGridLayout(lexiconBox_);
@@ -144,14 +160,44 @@ void FacialSignalPanel::retranslate() {
                                        QT_TR_NOOP("Gaze left/right"), QT_TR_NOOP("Gaze up/down")};
   for (std::size_t i = 0; i < head_.size(); ++i) head_[i]->setTitle(tr(kHeadTitles[i]));
   featuresBox_->setTitle(tr("Eye, brow and mouth features"));
-  featureLabels_[0]->setText(tr("Right eye and brow:"));
-  featureLabels_[1]->setText(tr("Left eye and brow:"));
-  featureLabels_[2]->setText(tr("Mouth:"));
-  for (QSpinBox* box : features_) {
-    box->setToolTip(
-        tr("A feature shape of the avatar by number; 0 is neutral. The avatar's "
-           "documentation lists its shapes."));
+  featureLabels_[0]->setText(tr("<b>Right eye</b>"));
+  featureLabels_[1]->setText(tr("<b>Left eye</b>"));
+  featureLabels_[2]->setText(tr("<b>Mouth</b>"));
+  // The components' names in the kernel's order (kBrowNames, kLidNames, ...).
+  static const char* kBrows[] = {QT_TR_NOOP("Neutral"), QT_TR_NOOP("Raised"),
+                                 QT_TR_NOOP("Furrowed")};
+  static const char* kLids[] = {QT_TR_NOOP("Open"), QT_TR_NOOP("Wide"), QT_TR_NOOP("Squint"),
+                                QT_TR_NOOP("Closed")};
+  static const char* kLips[] = {QT_TR_NOOP("Neutral"), QT_TR_NOOP("Rounded (oo)"),
+                                QT_TR_NOOP("Stretched"), QT_TR_NOOP("Pressed (mm)")};
+  static const char* kOpenings[] = {QT_TR_NOOP("Closed"), QT_TR_NOOP("Half open"),
+                                    QT_TR_NOOP("Wide open (cha)")};
+  static const char* kCheeks[] = {QT_TR_NOOP("Neutral"), QT_TR_NOOP("Puffed")};
+  static_assert(std::size(kBrows) == kBrowNames.size() && std::size(kLids) == kLidNames.size() &&
+                std::size(kLips) == kLipsNames.size() &&
+                std::size(kOpenings) == kOpeningNames.size() &&
+                std::size(kCheeks) == kCheeksNames.size());
+  auto name = [](QComboBox* combo, const char* const* names) {
+    for (int i = 0; i < combo->count(); ++i) combo->setItemText(i, tr(names[i]));
+  };
+  for (std::size_t eye = 0; eye < 2; ++eye) {
+    name(brows_[eye], kBrows);
+    name(lids_[eye], kLids);
+    browLabels_[eye]->setText(tr("Brow:"));
+    lidLabels_[eye]->setText(tr("Eyelid:"));
+    brows_[eye]->setToolTip(tr("Raised brows mark yes/no questions, furrowed brows wh-questions."));
+    lids_[eye]->setToolTip(tr("How open the eye is."));
   }
+  name(lips_, kLips);
+  name(opening_, kOpenings);
+  name(cheeks_, kCheeks);
+  lipsLabel_->setText(tr("Lips:"));
+  openingLabel_->setText(tr("Opening:"));
+  cheeksLabel_->setText(tr("Cheeks:"));
+  lips_->setToolTip(tr("The shape of the lips (mouth morphemes such as oo, mm)."));
+  opening_->setToolTip(tr("How far the jaw drops."));
+  cheeks_->setToolTip(tr("Puffed cheeks (for example for large or heavy things)."));
+  refresh();
   lexiconBox_->setTitle(tr("Facial signals in the lexicon"));
   use_->setText(tr("&Use"));
   use_->setToolTip(
@@ -171,9 +217,45 @@ void FacialSignalPanel::refresh() {
   degree_->setValue(model_.degree());
   degree_->setEnabled(expression.has_value());
   for (DofControl* control : head_) control->setValue(model_.headValue(control->dof()));
-  for (std::size_t i = 0; i < 3; ++i) {
-    const QSignalBlocker blocker(features_[i]);
-    features_[i]->setValue(static_cast<int>(model_.feature(kFeatureFields[i])));
+  auto show = [](QComboBox* combo, int index, bool known) {
+    const QSignalBlocker blocker(combo);
+    combo->setCurrentIndex(known ? index : -1);
+  };
+  for (std::size_t eye = 0; eye < 2; ++eye) {
+    const std::int64_t code = model_.feature(kFeatureFields[eye]);
+    const auto feature = decodeEyeFeature(code);
+    show(brows_[eye], feature ? static_cast<int>(feature->brow) : 0, feature.has_value());
+    show(lids_[eye], feature ? static_cast<int>(feature->lid) : 0, feature.has_value());
+    codes_[eye]->setText(codeText(code, feature.has_value()));
+  }
+  const std::int64_t mouthCode = model_.feature(kFeatureFields[2]);
+  const auto mouth = decodeMouthFeature(mouthCode);
+  show(lips_, mouth ? static_cast<int>(mouth->lips) : 0, mouth.has_value());
+  show(opening_, mouth ? static_cast<int>(mouth->opening) : 0, mouth.has_value());
+  show(cheeks_, mouth ? static_cast<int>(mouth->cheeks) : 0, mouth.has_value());
+  codes_[2]->setText(codeText(mouthCode, mouth.has_value()));
+}
+
+QString FacialSignalPanel::codeText(std::int64_t code, bool known) const {
+  const QString number = QString::number(code);
+  return known ? tr("code %1").arg(number) : tr("the body model's own code %1").arg(number);
+}
+
+void FacialSignalPanel::featureChosen() {
+  // A component chosen where the code was a body model's own starts from neutral.
+  auto index = [](QComboBox* combo) { return std::max(combo->currentIndex(), 0); };
+  for (std::size_t eye = 0; eye < 2; ++eye) {
+    const EyeFeature feature{static_cast<Brow>(index(brows_[eye])),
+                             static_cast<Lid>(index(lids_[eye]))};
+    if (decodeEyeFeature(model_.feature(kFeatureFields[eye])) != feature) {
+      model_.setFeature(kFeatureFields[eye], encodeEyeFeature(feature));
+    }
+  }
+  const MouthFeature mouth{static_cast<Lips>(index(lips_)),
+                           static_cast<MouthOpening>(index(opening_)),
+                           static_cast<Cheeks>(index(cheeks_))};
+  if (decodeMouthFeature(model_.feature(kFeatureFields[2])) != mouth) {
+    model_.setFeature(kFeatureFields[2], encodeMouthFeature(mouth));
   }
 }
 

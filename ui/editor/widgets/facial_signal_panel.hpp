@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 class QButtonGroup;
@@ -14,7 +15,7 @@ class QLabel;
 class QLineEdit;
 class QListWidget;
 class QPushButton;
-class QSpinBox;
+class QComboBox;
 
 namespace signwright::editor {
 
@@ -30,6 +31,13 @@ class FacialSignalPanel : public QWidget {
 
   QPushButton* expressionButton(int id) const { return expressions_[static_cast<std::size_t>(id)]; }
   DofControl* degreeControl() const { return degree_; }
+  // The feature components: brow and lid of each eye (0 right, 1 left), the mouth's lips,
+  // opening and cheeks; each lists the kernel's components in order.
+  QComboBox* browChoice(int eye) const { return brows_[static_cast<std::size_t>(eye)]; }
+  QComboBox* lidChoice(int eye) const { return lids_[static_cast<std::size_t>(eye)]; }
+  QComboBox* lipsChoice() const { return lips_; }
+  QComboBox* openingChoice() const { return opening_; }
+  QComboBox* cheeksChoice() const { return cheeks_; }
 
  signals:
   void message(const QString& text);
@@ -41,6 +49,8 @@ class FacialSignalPanel : public QWidget {
   void retranslate();
   void refresh();
   void refreshSignals();
+  void featureChosen();
+  QString codeText(std::int64_t code, bool known) const;
 
   FacialSignalModel& model_;
   LexiconSession* session_;
@@ -52,8 +62,16 @@ class FacialSignalPanel : public QWidget {
   std::array<QPushButton*, 7> expressions_{};  // none, then facialID 1..6
   DofControl* degree_ = nullptr;
   std::vector<DofControl*> head_;
-  std::array<QLabel*, 3> featureLabels_{};
-  std::array<QSpinBox*, 3> features_{};
+  std::array<QLabel*, 3> featureLabels_{};  // right eye, left eye, mouth
+  std::array<QLabel*, 3> codes_{};          // the code each makes
+  std::array<QComboBox*, 2> brows_{}, lids_{};
+  std::array<QLabel*, 2> browLabels_{}, lidLabels_{};
+  QComboBox* lips_ = nullptr;
+  QComboBox* opening_ = nullptr;
+  QComboBox* cheeks_ = nullptr;
+  QLabel* lipsLabel_ = nullptr;
+  QLabel* openingLabel_ = nullptr;
+  QLabel* cheeksLabel_ = nullptr;
   QListWidget* lexiconSignals_ = nullptr;
   QPushButton* use_ = nullptr;
   QLabel* nameLabel_ = nullptr;
