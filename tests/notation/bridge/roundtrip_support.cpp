@@ -75,6 +75,8 @@ RoundTrip roundTrip(const NotationCodec& codec, const notation::HandShapeCatalog
     result.failure = "location " + std::string(notation::locationName(before->dominant.location)) +
                      " came back as " +
                      std::string(notation::locationName(after->dominant.location));
+    // The seed's note says when the arm could not reach the location: the usual cause.
+    if (sign->contains("note")) result.failure += " (" + sign->at("note").get<std::string>() + ")";
   }
   return result;
 }

@@ -1,6 +1,6 @@
 // Notation -> posture -> notation keeps hand shape and location: for every sign of the test
-// fixture (all of them must survive) and of the default lexicon (lexicon/data; the rate per
-// system is printed and recorded as a test property).
+// fixture and of the default lexicon (lexicon/data; the rate per system is printed and recorded
+// as a test property). All of them must survive.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -74,5 +74,8 @@ TEST(NotationRoundTrip, ReportsTheRateOverTheDefaultLexicon) {
                                     std::to_string(rate.kept) + "/" + std::to_string(rate.total));
     EXPECT_GT(rate.total, 0u) << codec.system
                               << ": no sign of the default lexicon is written in it";
+    // Every default sign round-trips today; a change to the data, a parser or the bridge that
+    // loses one should say so rather than lower the printed rate.
+    EXPECT_EQ(rate.kept, rate.total) << codec.system << ": see the failures printed above";
   }
 }
