@@ -79,3 +79,41 @@ TEST(NotationRoundTrip, ReportsTheRateOverTheDefaultLexicon) {
     EXPECT_EQ(rate.kept, rate.total) << codec.system << ": see the failures printed above";
   }
 }
+
+// Every location class each system can write, near and touching, with a plain hand: the bridge
+// must place the hand there and find it there again.
+TEST(NotationRoundTrip, KeepsEveryLocationClass) {
+  const fs::path data = fs::path(SIGNWRIGHT_SOURCE_DIR) / "lexicon/data";
+  lexicon::LexiconContent content;
+  content.append(test::readLexiconFile(data / "10-hand-configurations.json"));
+  const notation::HandShapeCatalog catalog(content.handConfigurations);
+  std::vector<std::pair<std::string, std::string>> texts;  // system, text
+  for (const char* place : {"hamneutralspace", "hamheadtop", "hamforehead", "hameyes", "hamnose",
+                            "hamear", "hamcheek", "hamlips", "hamchin", "hamneck", "hamshouldertop",
+                            "hamchest", "hamstomach", "hambelowstomach"}) {
+    for (const char* contact : {"", ",hamtouch"}) {
+      texts.emplace_back("hamnosys",
+                         std::string("hamflathand,hamextfingeru,hampalml,") + place + contact);
+    }
+  }
+  for (const char* tab : {"", "u", "m", "l", "c", "k", "["}) {
+    texts.emplace_back("stokoe", std::string(tab) + "/B</)");
+    if (*tab) texts.emplace_back("stokoe", std::string(tab) + "/B</x");
+  }
+  // SignWriting: the flat hand drawn where each location is relative to a head at 482x483.
+  const std::pair<int, int> offsets[] = {{0, -30}, {0, -14}, {6, -6}, {0, 0},  {26, 0},
+                                         {20, 6},  {0, 10},  {0, 20}, {0, 31}, {32, 42},
+                                         {4, 52},  {4, 70},  {4, 86}};
+  for (const auto& [dx, dy] : offsets) {
+    const std::string at = std::to_string(488 + dx) + "x" + std::to_string(489 + dy);
+    texts.emplace_back("signwriting", "AS15a10M560x600S2ff00482x483S15a10" + at);
+  }
+  for (const auto& codec : test::notationCodecs()) {
+    for (const auto& [system, text] : texts) {
+      if (system != codec.system) continue;
+      const auto trip = test::roundTrip(codec, catalog, "PLACE", text);
+      EXPECT_TRUE(trip.failure.empty())
+          << text << " -> " << trip.transcribed << ": " << trip.failure;
+    }
+  }
+}
