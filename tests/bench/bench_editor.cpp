@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -46,8 +47,8 @@ class Editor {
     const auto path = test::copyOfDefaultLexicon("bench.sqlite");
     auto opened = lexicon::Lexicon::open(path);
     if (!opened.ok()) {
-      std::fprintf(stderr, "bench_editor: %s\n", opened.error().message.c_str());
-      std::exit(1);
+      problem_ = opened.error().message;
+      return;
     }
     session_ = std::make_unique<editor::LexiconSession>(std::move(opened).value());
     services_ = std::make_unique<editor::PluginServices>(std::vector<std::string>{});
@@ -60,12 +61,15 @@ class Editor {
     window_->show();
   }
   ~Editor() {
+    if (!window_) return;
     window_->document().undoStack()->setClean();  // no "save changes?" question
     window_->close();
     window_.reset();
     services_.reset();
     session_.reset();
   }
+  // Why there is no window ("" when there is one).
+  const std::string& problem() const { return problem_; }
   editor::MainWindow& window() { return *window_; }
   editor::AvatarView& mainView() { return *window_->view(editor::ViewId::Main); }
 
@@ -75,6 +79,7 @@ class Editor {
   }
 
  private:
+  std::string problem_;
   std::unique_ptr<editor::LexiconSession> session_;
   std::unique_ptr<editor::PluginServices> services_;
   std::unique_ptr<editor::MainWindow> window_;
@@ -89,6 +94,10 @@ double percentile(std::vector<double> values, double p) {
 
 void BM_DialDragMainViewFrames(benchmark::State& state) {
   Editor editor;
+  if (!editor.problem().empty()) {
+    state.SkipWithError(editor.problem().c_str());
+    return;
+  }
   if (!editor.waitForFirstFrame()) {
     state.SkipWithError("the main view presented no frame");
     return;
@@ -162,13 +171,17 @@ BENCHMARK(BM_DialDragMainViewFrames)->Iterations(1)->UseManualTime()->Unit(bench
 
 void BM_ColdStartFirstFrame(benchmark::State& state) {
   {
-    Editor warm;
+    Editor warm;  // the mesh cache and icon cache on disk
+    if (!warm.problem().empty()) {
+      state.SkipWithError(warm.problem().c_str());
+      return;
+    }
     warm.waitForFirstFrame();
-  }  // the mesh cache and icon cache on disk
+  }
   for (auto _ : state) {
     const auto start = Clock::now();
     Editor editor;
-    const bool shown = editor.waitForFirstFrame();
+    const bool shown = editor.problem().empty() && editor.waitForFirstFrame();
     state.SetIterationTime(std::chrono::duration<double>(Clock::now() - start).count());
     if (!shown) state.SkipWithError("the main view presented no frame");
   }
