@@ -2,6 +2,7 @@
 
 #include <signal.h>
 #include <stdlib.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,6 +36,9 @@ pid_t startXvfb(std::string& displayName) {
   if (pipe(ends) != 0) return -1;
   const pid_t pid = fork();
   if (pid == 0) {
+    // Xvfb ends with the program even when the program ends without tearing down (a crash, an
+    // exit from a test).
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
     close(ends[0]);
     // Xvfb's chatter (probing taken display numbers) goes to a log beside the other files.
     const std::string log = (scratch() / "xvfb.log").string();
