@@ -259,8 +259,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     ImportReport report;
     DeferredIndexes deferred(db, newCandidates(content));
     auto apply = [&db](const auto& entries, const std::vector<std::int64_t>& ids,
-                       std::int64_t& added, std::int64_t& replaced,
-                       std::vector<std::int64_t>* newIds = nullptr) {
+                       std::int64_t& added, std::int64_t& replaced) {
       for (std::size_t i = 0; i < entries.size(); ++i) {
         std::int64_t id = ids[i];
         if (id != 0) {
@@ -270,7 +269,6 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
           id = store::insert(db, entries[i]);
           ++added;
         }
-        if (newIds != nullptr) newIds->push_back(id);
       }
     };
     for (const SignLanguage& language : content.signLanguages) {
@@ -285,7 +283,22 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     apply(content.gestures, plan.gestures, report.added.gestures, report.replaced.gestures);
     std::vector<std::int64_t> signIds;
     signIds.reserve(content.signs.size());
-    apply(content.signs, plan.signs, report.added.signs, report.replaced.signs, &signIds);
+    {
+      // New signs many rows per statement; a replaced sign keeps what autocomplete learnt for it,
+      // row by row.
+      store::SignBulkWriter writer(db);
+      for (std::size_t i = 0; i < content.signs.size(); ++i) {
+        if (const std::int64_t id = plan.signs[i]; id != 0) {
+          store::replace(db, id, content.signs[i]);
+          signIds.push_back(id);
+          ++report.replaced.signs;
+        } else {
+          signIds.push_back(writer.insert(content.signs[i]));
+          ++report.added.signs;
+        }
+      }
+      writer.finish();
+    }
     for (std::size_t i = 0; i < content.signs.size(); ++i) {
       if (content.signs[i].links.empty() && plan.signs[i] == 0) continue;
       std::vector<std::int64_t> targets = linkTargets[i];
@@ -316,15 +329,10 @@ Result<ImportReport> Lexicon::importDocument(const Json& document, const ImportO
 }
 
 Result<ImportReport> Lexicon::importText(std::string_view text, const ImportOptions& options) {
-  Json document;
-  try {
-    document = Json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& error) {
-    return Error{"(document): not valid JSON: " + std::string(error.what())};
-  }
   std::string problems;
-  const LexiconContent content = readLexiconDocument(std::move(document), problems);
-  return runImport(*impl_, content, options, std::move(problems));
+  auto content = readLexiconText(text, problems);
+  if (!content) return content.error();
+  return runImport(*impl_, *content, options, std::move(problems));
 }
 
 Result<LexiconContent> Lexicon::exportContent(const ExportOptions& options) {

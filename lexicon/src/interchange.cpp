@@ -61,7 +61,7 @@ class EntryReader {
   Problems& problems() { return problems_; }
 
   const Json* find(std::string_view key) {
-    known_.insert(std::string(key));
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
     const auto it = object_.find(std::string(key));
     return it == object_.end() ? nullptr : &*it;
   }
@@ -140,7 +140,7 @@ class EntryReader {
   // output, ignored on input).
   void rejectUnknown(std::initializer_list<std::string_view> ignored = {}) {
     for (auto it = object_.begin(); it != object_.end(); ++it) {
-      if (known_.count(it.key()) != 0) continue;
+      if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
       bool skip = false;
       for (std::string_view name : ignored) skip = skip || name == it.key();
       if (!skip) problems_.add(at(it.key()), "unknown field");
@@ -152,7 +152,8 @@ class EntryReader {
   std::string path_;
   Problems& problems_;
   std::size_t before_;
-  std::set<std::string, std::less<>> known_;
+  // The keys asked for: string literals, few per entry (a vector is cheaper than a set here).
+  std::vector<std::string_view> known_;
 };
 
 std::vector<Notation> readNotations(EntryReader& reader) {
@@ -337,15 +338,19 @@ Json documentPart(const Json& value, Json* owned,
   auto isMetadata = [&](std::string_view key) {
     return std::find(metadata.begin(), metadata.end(), key) != metadata.end();
   };
+  // The keys are unique already; room for all of them up front, because an ordered_json object
+  // that grows copies its members (see ValueBuilder).
   Json document = Json::object();
+  auto& members = document.get_ref<Json::object_t&>();
+  members.reserve(value.size());
   if (owned != nullptr) {
     for (auto it = owned->begin(); it != owned->end(); ++it) {
-      if (!isMetadata(it.key())) document[it.key()] = std::move(it.value());
+      if (!isMetadata(it.key())) members.emplace_back(it.key(), std::move(it.value()));
     }
     return document;
   }
   for (auto it = value.begin(); it != value.end(); ++it) {
-    if (!isMetadata(it.key())) document[it.key()] = it.value();
+    if (!isMetadata(it.key())) members.emplace_back(it.key(), it.value());
   }
   return document;
 }
@@ -490,81 +495,317 @@ std::optional<SignLanguage> readSignLanguage(const Json& value, const std::strin
   return language;
 }
 
-// `Document` is const Json, or Json when the entries may be moved out of it.
-template <typename T, typename Document, typename ReadFn>
-void readList(Document& document, std::string_view key, ReadFn read, std::vector<T>& out,
-              std::vector<std::size_t>& origins, Problems& problems) {
-  const auto it = document.find(std::string(key));
-  if (it == document.end()) return;
-  if (!it->is_array()) {
-    problems.add(std::string(key), "expected an array, not " + typeName(*it));
-    return;
+// The top-level lists, in the order their problems are reported.
+constexpr std::string_view kLists[] = {"signLanguages", "handConfigurations", "postures",
+                                       "facialSignals", "gestures",           "signs"};
+
+std::optional<std::size_t> listIndex(std::string_view key) {
+  for (std::size_t list = 0; list < std::size(kLists); ++list) {
+    if (kLists[list] == key) return list;
   }
-  out.reserve(it->size());
-  origins.reserve(it->size());
-  for (std::size_t i = 0; i < it->size(); ++i) {
-    if (auto entry = read((*it)[i], std::string(key) + "[" + std::to_string(i) + "]", problems)) {
-      out.push_back(std::move(*entry));
-      origins.push_back(i);
+  return std::nullopt;
+}
+
+// Calls `use(entries, origins)` with list `list` of `content` and the origins of its entries.
+template <typename Use>
+void withList(std::size_t list, LexiconContent& content, Use use) {
+  auto& origins = content.origins;
+  switch (list) {
+    case 0:
+      return use(content.signLanguages, origins.signLanguages);
+    case 1:
+      return use(content.handConfigurations, origins.handConfigurations);
+    case 2:
+      return use(content.postures, origins.postures);
+    case 3:
+      return use(content.facialSignals, origins.facialSignals);
+    case 4:
+      return use(content.gestures, origins.gestures);
+    default:
+      return use(content.signs, origins.signs);
+  }
+}
+
+// Reads entry `index` of the top-level list `list` into `content`. `owned` is the entry itself when
+// it may be taken apart: the sign and gesture documents are then moved out of it, not copied.
+void readEntry(std::size_t list, const Json& value, Json* owned, std::size_t index,
+               Problems& problems, LexiconContent& content) {
+  const std::string path = std::string(kLists[list]) + "[" + std::to_string(index) + "]";
+  withList(list, content, [&](auto& entries, std::vector<std::size_t>& origins) {
+    using Entry = typename std::decay_t<decltype(entries)>::value_type;
+    std::optional<Entry> entry;
+    if constexpr (std::is_same_v<Entry, SignLanguage>) {
+      entry = readSignLanguage(value, path, problems);
+    } else if constexpr (std::is_same_v<Entry, HandConfigurationEntry>) {
+      entry = readHandConfiguration(value, path, problems);
+    } else if constexpr (std::is_same_v<Entry, PostureEntry>) {
+      entry = readPostureEntry(value, path, problems);
+    } else if constexpr (std::is_same_v<Entry, FacialSignalEntry>) {
+      entry = readFacialSignal(value, path, problems);
+    } else if constexpr (std::is_same_v<Entry, GestureEntry>) {
+      entry = readGestureEntry(value, owned, path, problems);
+    } else {
+      entry = readSignEntry(value, owned, path, problems);
+    }
+    if (!entry) return;
+    entries.push_back(std::move(*entry));
+    origins.push_back(index);
+  });
+}
+
+// The document's own fields: format, description and source (the lists aside), and no others.
+void checkDocumentFields(const Json& document, Problems& problems) {
+  const auto format = document.find("format");
+  if (format == document.end()) {
+    problems.add("format", "missing (expected \"" + std::string(kLexiconFormat) + "\")");
+  } else if (!format->is_string() || format->get<std::string>() != kLexiconFormat) {
+    problems.add("format", format->dump() + " is not supported (expected \"" +
+                               std::string(kLexiconFormat) + "\")");
+  }
+  for (auto it = document.begin(); it != document.end(); ++it) {
+    const std::string& key = it.key();
+    const bool field = key == "format" || key == "description" || key == "source";
+    if (!field && !listIndex(key)) problems.add(key, "unknown field");
+    if ((key == "description" || key == "source") && !it->is_string()) {
+      problems.add(key, "expected a string");
     }
   }
 }
 
-// Reads a signwright.lexicon/1 document; `Document` as for readList.
+// Reads a signwright.lexicon/1 document; `Document` is const Json, or Json when the entries may be
+// taken apart.
 template <typename Document>
 LexiconContent readContent(Document& document, std::string& sink) {
-  constexpr bool kOwned = !std::is_const_v<Document>;
   Problems problems(sink);
   LexiconContent content;
   if (!document.is_object()) {
     problems.add("(document)", "expected a JSON object, not " + typeName(document));
     return content;
   }
-  const auto format = document.find("format");
-  if (format == document.end()) {
-    problems.add("format", "missing (expected \"" + std::string(kLexiconFormat) + "\")");
-  } else if (!format->is_string() || format->template get<std::string>() != kLexiconFormat) {
-    problems.add("format", format->dump() + " is not supported (expected \"" +
-                               std::string(kLexiconFormat) + "\")");
-  }
-  for (auto it = document.begin(); it != document.end(); ++it) {
-    static const std::set<std::string, std::less<>> kKnown = {
-        "format",   "description",   "source",   "signLanguages", "handConfigurations",
-        "postures", "facialSignals", "gestures", "signs"};
-    if (kKnown.count(it.key()) == 0) problems.add(it.key(), "unknown field");
-    if ((it.key() == "description" || it.key() == "source") && !it->is_string()) {
-      problems.add(it.key(), "expected a string");
+  checkDocumentFields(document, problems);
+  for (std::size_t list = 0; list < std::size(kLists); ++list) {
+    const auto it = document.find(std::string(kLists[list]));
+    if (it == document.end()) continue;
+    if (!it->is_array()) {
+      problems.add(std::string(kLists[list]), "expected an array, not " + typeName(*it));
+      continue;
+    }
+    withList(list, content, [n = it->size()](auto& entries, std::vector<std::size_t>& origins) {
+      entries.reserve(n);
+      origins.reserve(n);
+    });
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      auto& value = (*it)[i];
+      Json* owned = nullptr;
+      if constexpr (!std::is_const_v<Document>) owned = &value;
+      readEntry(list, value, owned, i, problems, content);
     }
   }
-  readList(document, "signLanguages", readSignLanguage, content.signLanguages,
-           content.origins.signLanguages, problems);
-  readList(document, "handConfigurations", readHandConfiguration, content.handConfigurations,
-           content.origins.handConfigurations, problems);
-  readList(document, "postures", readPostureEntry, content.postures, content.origins.postures,
-           problems);
-  readList(document, "facialSignals", readFacialSignal, content.facialSignals,
-           content.origins.facialSignals, problems);
-  auto owned = [](auto& value) -> Json* {
-    if constexpr (kOwned) {
-      return &value;
-    } else {
-      return nullptr;
-    }
-  };
-  readList(
-      document, "gestures",
-      [&](auto& value, const std::string& path, Problems& p) {
-        return readGestureEntry(value, owned(value), path, p);
-      },
-      content.gestures, content.origins.gestures, problems);
-  readList(
-      document, "signs",
-      [&](auto& value, const std::string& path, Problems& p) {
-        return readSignEntry(value, owned(value), path, p);
-      },
-      content.signs, content.origins.signs, problems);
   return content;
 }
+
+// Builds JSON values from parser events, as nlohmann's own parser does (a key given twice keeps its
+// first place and takes the last value). The members of an object are gathered first and moved
+// into it at once: an ordered_json object that grows member by member copies the members it holds
+// (their keys are const, so its vector cannot move them), which copied the parts of every sign
+// several times over.
+class ValueBuilder {
+ public:
+  bool building() const { return depth_ > 0; }
+
+  // A complete value when it was the outermost one, else nullopt.
+  std::optional<Json> scalar(Json&& value) { return put(std::move(value)); }
+  void start(bool object) {
+    if (frames_.size() == depth_) frames_.emplace_back();
+    frames_[depth_].object = object;
+    ++depth_;
+  }
+  void key(const std::string& key) {
+    Frame& frame = frames_[depth_ - 1];
+    auto& members = frame.members;
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      if (members[i].first == key) {
+        frame.slot = i;
+        return;
+      }
+    }
+    frame.slot = members.size();
+    members.emplace_back(key, Json());
+  }
+  std::optional<Json> end() {
+    Frame& frame = frames_[--depth_];
+    Json value;
+    if (frame.object) {
+      value = Json::object();
+      auto& object = value.get_ref<Json::object_t&>();
+      object.reserve(frame.members.size());
+      for (auto& [key, member] : frame.members)
+        object.emplace_back(std::move(key), std::move(member));
+      frame.members.clear();  // keeps its capacity for the next object at this depth
+    } else {
+      value = Json::array();
+      auto& array = value.get_ref<Json::array_t&>();
+      array.reserve(frame.items.size());
+      for (Json& item : frame.items) array.push_back(std::move(item));
+      frame.items.clear();
+    }
+    return put(std::move(value));
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::vector<std::pair<std::string, Json>> members;
+    std::vector<Json> items;
+    std::size_t slot = 0;  // the member the next value goes to
+  };
+
+  std::optional<Json> put(Json&& value) {
+    if (depth_ == 0) return std::move(value);
+    Frame& frame = frames_[depth_ - 1];
+    if (frame.object) {
+      frame.members[frame.slot].second = std::move(value);
+    } else {
+      frame.items.push_back(std::move(value));
+    }
+    return std::nullopt;
+  }
+
+  std::vector<Frame> frames_;  // frames_[d] is reused by every container at depth d
+  std::size_t depth_ = 0;
+};
+
+// Reads a lexicon document while it is parsed (nlohmann's SAX interface): each entry of a top-level
+// list is built as a JSON value of its own, read as readContent reads it and then dropped, so the
+// document never exists as one tree. Building, walking and freeing that tree took most of the time
+// of importing a large document. Problems come out as readContent reports them: the document's own
+// fields first, then each list in the order of kLists.
+class StreamReader {
+ public:
+  using number_integer_t = Json::number_integer_t;
+  using number_unsigned_t = Json::number_unsigned_t;
+  using number_float_t = Json::number_float_t;
+  using string_t = Json::string_t;
+  using binary_t = Json::binary_t;
+
+  bool null() { return value(Json(nullptr)); }
+  bool boolean(bool b) { return value(Json(b)); }
+  bool number_integer(number_integer_t n) { return value(Json(n)); }
+  bool number_unsigned(number_unsigned_t n) { return value(Json(n)); }
+  bool number_float(number_float_t n, const string_t&) { return value(Json(n)); }
+  bool string(string_t& text) { return value(Json(text)); }
+  bool binary(binary_t& bytes) { return value(Json::binary(bytes)); }
+
+  bool start_object(std::size_t) { return start(true); }
+  bool start_array(std::size_t) { return start(false); }
+  bool end_object() { return end(); }
+  bool end_array() { return end(); }
+
+  bool key(string_t& key) {
+    if (builder_.building()) {
+      builder_.key(key);
+    } else {  // a key of the document itself
+      key_ = key;
+      list_ = listIndex(key);
+      if (list_) {  // given again: the last one counts, as in a parsed document
+        clearList(*list_);
+      }
+    }
+    return true;
+  }
+
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& error) {
+    error_ = error.what();
+    return false;
+  }
+
+  const std::string& error() const { return error_; }
+
+  // The content read, with every problem appended to `sink`.
+  LexiconContent finish(std::string& sink) {
+    Problems problems(sink);
+    if (!rootType_.empty()) {
+      problems.add("(document)", "expected a JSON object, not " + rootType_);
+      return {};
+    }
+    checkDocumentFields(fields_, problems);
+    for (const std::string& lines : listProblems_) problems.addLines(lines);
+    return std::move(content_);
+  }
+
+ private:
+  // Where the parser is: in the document (depth 1), in one of its lists (depth 2), or below.
+  bool inList() const { return depth_ == 2 && listArray_; }
+
+  bool start(bool object) {
+    // depth_ counts the levels of the document that are not built as values.
+    if (builder_.building() ||
+        (rootType_.empty() && depth_ > 0 && !(depth_ == 1 && list_ && !object))) {
+      builder_.start(
+          object);  // in a value, or an entry, a list that is not an array, a field's value
+      return true;
+    }
+    if (depth_ == 0 && !object) rootType_ = "an array";
+    if (depth_ == 1 && rootType_.empty()) listArray_ = true;  // a list: its entries follow
+    ++depth_;
+    return true;
+  }
+
+  bool end() {
+    if (builder_.building()) {
+      if (auto done = builder_.end()) complete(std::move(*done));
+      return true;
+    }
+    --depth_;
+    if (depth_ == 1) listArray_ = false;
+    return true;
+  }
+
+  bool value(Json&& value) {
+    if (builder_.building()) {
+      if (auto done = builder_.scalar(std::move(value))) complete(std::move(*done));
+    } else if (depth_ == 0) {
+      rootType_ = typeName(value);
+    } else if (rootType_.empty()) {
+      complete(std::move(value));
+    }
+    return true;
+  }
+
+  // A whole value at the top of the builder: an entry of a list, or a value of the document.
+  void complete(Json&& value) {
+    if (inList()) {
+      Problems problems(listProblems_[*list_]);
+      readEntry(*list_, value, &value, entries_[*list_]++, problems, content_);
+    } else if (list_) {
+      Problems(listProblems_[*list_])
+          .add(std::string(kLists[*list_]), "expected an array, not " + typeName(value));
+    } else {
+      fields_[key_] = std::move(value);
+    }
+  }
+
+  void clearList(std::size_t list) {
+    withList(list, content_, [](auto& entries, std::vector<std::size_t>& origins) {
+      entries.clear();
+      origins.clear();
+    });
+    listProblems_[list].clear();
+    entries_[list] = 0;
+  }
+
+  ValueBuilder builder_;
+  std::size_t depth_ = 0;
+  std::string rootType_;             // set when the document is not an object
+  std::string key_;                  // the document's key being read
+  std::optional<std::size_t> list_;  // ... when it names a list
+  bool listArray_ = false;           // ... and its value is an array
+  Json fields_ = Json::object();     // the document's values other than its lists
+  LexiconContent content_;
+  std::string listProblems_[std::size(kLists)];
+  std::size_t entries_[std::size(kLists)] = {};
+  std::string error_;
+};
 
 }  // namespace
 
@@ -596,15 +837,18 @@ LexiconContent readLexiconDocument(Json&& document, std::string& problems) {
   return readContent(owned, problems);
 }
 
-Result<LexiconContent> parseLexiconDocument(std::string_view text) {
-  Json document;
-  try {
-    document = Json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& error) {
-    return Error{"(document): not valid JSON: " + std::string(error.what())};
+Result<LexiconContent> readLexiconText(std::string_view text, std::string& problems) {
+  StreamReader reader;
+  if (!Json::sax_parse(text.begin(), text.end(), &reader)) {
+    return Error{"(document): not valid JSON: " + reader.error()};
   }
+  return reader.finish(problems);
+}
+
+Result<LexiconContent> parseLexiconDocument(std::string_view text) {
   std::string problems;
-  LexiconContent content = readLexiconDocument(std::move(document), problems);
+  auto content = readLexiconText(text, problems);
+  if (!content) return content;
   if (!problems.empty()) return Error{problems};
   return content;
 }

@@ -51,6 +51,12 @@ Statement& Statement::bind(int index, std::string_view text) {
   return *this;
 }
 
+Statement& Statement::bindRef(int index, std::string_view text) {
+  check(db_,
+        sqlite3_bind_text64(stmt_, index, text.data(), text.size(), SQLITE_STATIC, SQLITE_UTF8));
+  return *this;
+}
+
 Statement& Statement::bindBlob(int index, std::span<const std::uint8_t> bytes) {
   check(db_, sqlite3_bind_blob64(stmt_, index, bytes.data(), bytes.size(), SQLITE_TRANSIENT));
   return *this;
@@ -186,6 +192,40 @@ std::int64_t Database::scalar(std::string_view sql) {
 
 void Database::busyTimeout(int milliseconds) {
   check(db_, sqlite3_busy_timeout(db_, milliseconds));
+}
+
+BatchInsert::BatchInsert(Database& db, std::string_view table,
+                         std::initializer_list<std::string_view> columns, int rowsPerStatement,
+                         BatchInsert* parent)
+    : parent_(parent), columns_(static_cast<int>(columns.size())), rows_(rowsPerStatement) {
+  std::string sql = "INSERT INTO " + std::string(table) + " (";
+  for (std::string_view column : columns) {
+    if (column != *columns.begin()) sql += ", ";
+    sql += column;
+  }
+  sql += ") SELECT * FROM (VALUES ";
+  std::string row = "(";
+  for (int c = 0; c < columns_; ++c) row += c == 0 ? "?" : ", ?";
+  row += ")";
+  for (int r = 0; r < rows_; ++r) sql += (r == 0 ? "" : ", ") + row;
+  sql += ") WHERE column1 IS NOT NULL";
+  // Cached: a connection that imports again reuses the statement.
+  statement_ = &db.cached(sql);
+}
+
+BatchInsert& BatchInsert::row() {
+  if (filled_ == rows_) flush();
+  base_ = filled_ * columns_;
+  ++filled_;
+  return *this;
+}
+
+void BatchInsert::flush() {
+  if (filled_ == 0) return;
+  if (parent_ != nullptr) parent_->flush();
+  // run() resets the statement and sets every parameter to NULL again.
+  statement_->run();
+  filled_ = 0;
 }
 
 Transaction::Transaction(Database& db, Mode mode) : db_(db) {

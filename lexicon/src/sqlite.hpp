@@ -3,6 +3,7 @@
 // throw SqliteError inside the library; the public Lexicon API turns them into Error values.
 
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <span>
@@ -10,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 struct sqlite3;
@@ -47,6 +49,8 @@ class Statement {
   Statement& bind(int index, const std::string& text) {
     return bind(index, std::string_view(text));
   }
+  // Binds text without copying it: it must stay as it is until the statement has run.
+  Statement& bindRef(int index, std::string_view text);
   Statement& bindBlob(int index, std::span<const std::uint8_t> bytes);
   Statement& bindNull(int index);
 
@@ -98,6 +102,45 @@ class Database {
   explicit Database(sqlite3* db) : db_(db) {}
   sqlite3* db_ = nullptr;
   std::unordered_map<std::string, std::unique_ptr<Statement>> cache_;
+};
+
+// Writes many rows of one table with one statement: INSERT INTO t (columns) SELECT * FROM (VALUES
+// (...), (...), ...) WHERE column1 IS NOT NULL. Each execution of an INSERT opens and closes
+// cursors on the table and each of its indexes and checks the statement's constraints once, which
+// costs more than writing one small row; a statement of many rows pays that once for all of them.
+// A statement runs when it is full and on flush(); the rows not filled then are left NULL and
+// skipped, so the first column must never be NULL. With a `parent` (a table this one refers to
+// through a foreign key, checked at each statement), the parent's waiting rows are written first.
+class BatchInsert {
+ public:
+  BatchInsert(Database& db, std::string_view table, std::initializer_list<std::string_view> columns,
+              int rowsPerStatement, BatchInsert* parent = nullptr);
+  BatchInsert(const BatchInsert&) = delete;
+  BatchInsert& operator=(const BatchInsert&) = delete;
+
+  // Starts the next row (running the statement first when it is full); bind its values with the
+  // 0-based column index.
+  BatchInsert& row();
+  template <typename T>
+  BatchInsert& bind(int column, T&& value) {
+    statement_->bind(base_ + column + 1, std::forward<T>(value));
+    return *this;
+  }
+  // Text that stays as it is until the statement runs (flush() at the latest): not copied.
+  BatchInsert& bindRef(int column, std::string_view text) {
+    statement_->bindRef(base_ + column + 1, text);
+    return *this;
+  }
+  // Writes the rows bound so far.
+  void flush();
+
+ private:
+  Statement* statement_ = nullptr;
+  BatchInsert* parent_;
+  int columns_;
+  int rows_;
+  int filled_ = 0;
+  int base_ = 0;
 };
 
 // Runs `body` inside BEGIN IMMEDIATE ... COMMIT; rolls back if it throws. IMMEDIATE takes the write

@@ -1,5 +1,6 @@
 #include "store_writes.hpp"
 
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -73,27 +74,64 @@ LearntUses learntUses(sql::Database& db, EntryKind kind, std::int64_t id) {
   return uses;
 }
 
-void addCompletion(sql::Database& db, EntryKind kind, std::int64_t id, std::string_view language,
+std::int64_t learntUsesOf(const LearntUses& learnt, std::string_view source,
+                          std::string_view system, const std::string& folded) {
+  if (learnt.empty()) return 0;
+  const auto it = learnt.find({std::string(source), std::string(system), folded});
+  return it == learnt.end() ? 0 : it->second;
+}
+
+// Rows written one statement each: edits of single entries, replacements, small imports.
+class RowStatements {
+ public:
+  explicit RowStatements(sql::Database& db) : db_(db) {}
+
+  void notation(std::int64_t id, const Notation& n) {
+    sql::Statement& insert =
+        db_.cached("INSERT INTO sign_notation (sign_id, system, code) VALUES (?1, ?2, ?3)");
+    insert.bind(1, id).bind(2, n.system).bind(3, n.code);
+    insert.run();
+  }
+  void word(std::int64_t id, const SignWord& w, const std::string& folded, int position) {
+    sql::Statement& insert = db_.cached(
+        "INSERT INTO sign_word (sign_id, relation, folded, word, weight, position) VALUES (?1, ?2, "
+        "?3, ?4, ?5, ?6)");
+    insert.bind(1, id).bind(2, wordRelationName(w.relation)).bind(3, folded).bind(4, w.word);
+    insert.bind(5, w.weight).bind(6, position);
+    insert.run();
+  }
+  void search(std::int64_t id, const std::string& gloss, const std::string& keywords,
+              const std::string& related, const std::string& notations) {
+    sql::Statement& insert = db_.cached(
+        "INSERT INTO sign_search (rowid, gloss, keywords, related, notations) VALUES (?1, ?2, ?3, "
+        "?4, ?5)");
+    insert.bind(1, id).bind(2, gloss).bind(3, keywords).bind(4, related).bind(5, notations);
+    insert.run();
+  }
+  void completion(EntryKind kind, std::int64_t id, std::string_view language,
+                  std::string_view source, std::string_view system, const std::string& text,
+                  const std::string& folded, double weight, std::int64_t uses) {
+    sql::Statement& insert = db_.cached(
+        "INSERT INTO completion (folded, text, source, system, entry_kind, entry_id, language, "
+        "weight, uses) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+    insert.bind(1, folded).bind(2, text).bind(3, source).bind(4, system);
+    insert.bind(5, completionKind(kind)).bind(6, id).bind(7, language).bind(8, weight);
+    insert.bind(9, uses);
+    insert.run();
+  }
+
+ private:
+  sql::Database& db_;
+};
+
+template <typename Rows>
+void addCompletion(Rows& rows, EntryKind kind, std::int64_t id, std::string_view language,
                    std::string_view source, std::string_view system, const std::string& text,
                    double weight, const LearntUses& learnt) {
   const std::string folded = foldText(text);
-  std::int64_t uses = 0;
-  if (const auto it = learnt.find({std::string(source), std::string(system), folded});
-      it != learnt.end()) {
-    uses = it->second;
-  }
-  sql::Statement& insert = db.cached(
-      "INSERT INTO completion (folded, text, source, system, entry_kind, entry_id, language, "
-      "weight, uses) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
-  insert.bind(1, folded)
-      .bind(2, text)
-      .bind(3, source)
-      .bind(4, system)
-      .bind(5, completionKind(kind))
-      .bind(6, id);
-  insert.bind(7, language).bind(8, weight).bind(9, uses);
-  insert.run();
+  rows.completion(kind, id, language, source, system, text, folded, weight,
+                  learntUsesOf(learnt, source, system, folded));
 }
 
 void dropCompletions(sql::Database& db, EntryKind kind, std::int64_t id) {
@@ -114,10 +152,11 @@ void writeHandDetails(sql::Database& db, std::int64_t id, const HandConfiguratio
     notation.bind(1, id).bind(2, n.system).bind(3, n.code);
     notation.run();
   }
-  addCompletion(db, EntryKind::HandConfiguration, id, "", "name", "", entry.name, kNameWeight,
+  RowStatements rows(db);
+  addCompletion(rows, EntryKind::HandConfiguration, id, "", "name", "", entry.name, kNameWeight,
                 learnt);
   for (const Notation& n : entry.notations) {
-    addCompletion(db, EntryKind::HandConfiguration, id, "", "notation", n.system, n.code,
+    addCompletion(rows, EntryKind::HandConfiguration, id, "", "notation", n.system, n.code,
                   kNotationWeight, learnt);
   }
 }
@@ -197,48 +236,39 @@ void bindFacial(sql::Statement& statement, const FacialSignalEntry& entry) {
 
 // ---- Signs ----
 
-void writeSignDetails(sql::Database& db, std::int64_t id, const SignEntry& entry,
+// A sign's rows besides its own: notations, words, the full-text row and the autocomplete
+// candidates. `Rows` writes them, one statement per row or many rows per statement.
+template <typename Rows>
+void writeSignDetails(Rows& rows, std::int64_t id, const SignEntry& entry,
                       const LearntUses& learnt) {
-  sql::Statement& notation =
-      db.cached("INSERT INTO sign_notation (sign_id, system, code) VALUES (?1, ?2, ?3)");
-  for (const Notation& n : entry.notations) {
-    notation.bind(1, id).bind(2, n.system).bind(3, n.code);
-    notation.run();
-  }
-  sql::Statement& word = db.cached(
-      "INSERT INTO sign_word (sign_id, relation, folded, word, weight, position) VALUES (?1, ?2, "
-      "?3, ?4, ?5, ?6)");
+  for (const Notation& n : entry.notations) rows.notation(id, n);
   std::string keywords, related;
   int position = 0;
   for (const SignWord& w : entry.words) {
-    word.bind(1, id)
-        .bind(2, wordRelationName(w.relation))
-        .bind(3, foldText(w.word))
-        .bind(4, w.word);
-    word.bind(5, w.weight).bind(6, position++);
-    word.run();
+    rows.word(id, w, foldText(w.word), position++);
     std::string& text = w.relation == WordRelation::Keyword ? keywords : related;
-    text += (text.empty() ? "" : " ") + w.word;
+    if (!text.empty()) text += ' ';
+    text += w.word;
   }
-  sql::Statement& search = db.cached(
-      "INSERT INTO sign_search (rowid, gloss, keywords, related, notations) VALUES (?1, ?2, ?3, "
-      "?4, ?5)");
-  search.bind(1, id)
-      .bind(2, entry.gloss)
-      .bind(3, keywords)
-      .bind(4, related)
-      .bind(5, notationSearchText(entry.notations));
-  search.run();
-  addCompletion(db, EntryKind::Sign, id, entry.language, "gloss", "", entry.gloss, kGlossWeight,
+  rows.search(id, entry.gloss, keywords, related, notationSearchText(entry.notations));
+  addCompletion(rows, EntryKind::Sign, id, entry.language, "gloss", "", entry.gloss, kGlossWeight,
                 learnt);
   for (const SignWord& w : entry.words) {
     if (w.relation != WordRelation::Keyword) continue;
-    addCompletion(db, EntryKind::Sign, id, entry.language, "keyword", "", w.word, w.weight, learnt);
+    addCompletion(rows, EntryKind::Sign, id, entry.language, "keyword", "", w.word, w.weight,
+                  learnt);
   }
   for (const Notation& n : entry.notations) {
-    addCompletion(db, EntryKind::Sign, id, entry.language, "notation", n.system, n.code,
+    addCompletion(rows, EntryKind::Sign, id, entry.language, "notation", n.system, n.code,
                   kNotationWeight, learnt);
   }
+}
+
+void bindSign(sql::Statement& statement, const SignEntry& entry) {
+  statement.bind(1, entry.gloss).bind(2, entry.language).bind(3, entry.document.dump());
+  statement.bind(4, entry.info.description)
+      .bind(5, reviewName(entry.info.review))
+      .bind(6, entry.info.source);
 }
 
 void dropSignDetails(sql::Database& db, std::int64_t id) {
@@ -402,13 +432,11 @@ std::int64_t insert(sql::Database& db, const SignEntry& entry) {
   sql::Statement& statement = db.cached(
       "INSERT INTO sign (gloss, language, document, description, review, source) VALUES (?1, ?2, "
       "?3, ?4, ?5, ?6)");
-  statement.bind(1, entry.gloss).bind(2, entry.language).bind(3, entry.document.dump());
-  statement.bind(4, entry.info.description)
-      .bind(5, reviewName(entry.info.review))
-      .bind(6, entry.info.source);
+  bindSign(statement, entry);
   statement.run();
   const std::int64_t id = db.lastInsertId();
-  writeSignDetails(db, id, entry, {});
+  RowStatements rows(db);
+  writeSignDetails(rows, id, entry, {});
   return id;
 }
 
@@ -418,14 +446,107 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
       "UPDATE sign SET (gloss, language, document, description, review, source) = (?1, ?2, ?3, ?4, "
       "?5, ?6) "
       "WHERE id = ?7");
-  statement.bind(1, entry.gloss).bind(2, entry.language).bind(3, entry.document.dump());
-  statement.bind(4, entry.info.description)
-      .bind(5, reviewName(entry.info.review))
-      .bind(6, entry.info.source);
+  bindSign(statement, entry);
   statement.bind(7, id);
   statement.run();
   dropSignDetails(db, id);
-  writeSignDetails(db, id, entry, learnt);
+  RowStatements rows(db);
+  writeSignDetails(rows, id, entry, learnt);
+}
+
+// Rows of many signs, written many rows per statement. The notations and words refer to their sign
+// through a foreign key, so their statements write the waiting signs first.
+// Rows of many signs, written many rows per statement. The notations and words refer to their sign
+// through a foreign key, so their statements write the waiting signs first. Text of the entries is
+// bound without a copy (bindRef): the entries outlive the statements (see finish()); text made
+// here is copied.
+struct SignBulkWriter::Batches {
+  explicit Batches(sql::Database& db)
+      : signs(db, "sign",
+              {"id", "gloss", "language", "document", "description", "review", "source"},
+              kRowsPerStatement),
+        notations(db, "sign_notation", {"sign_id", "system", "code"}, kRowsPerStatement, &signs),
+        words(db, "sign_word", {"sign_id", "relation", "folded", "word", "weight", "position"},
+              kRowsPerStatement, &signs),
+        searches(db, "sign_search", {"rowid", "gloss", "keywords", "related", "notations"},
+                 kRowsPerStatement),
+        completions(db, "completion",
+                    {"folded", "text", "source", "system", "entry_kind", "entry_id", "language",
+                     "weight", "uses"},
+                    kRowsPerStatement) {}
+
+  // Enough to make the cost of a statement small against its rows' (one statement per row wrote a
+  // completion row in about twice the time); more only makes longer statements.
+  static constexpr int kRowsPerStatement = 64;
+
+  void notation(std::int64_t id, const Notation& n) {
+    notations.row().bind(0, id).bindRef(1, n.system).bindRef(2, n.code);
+  }
+  void word(std::int64_t id, const SignWord& w, const std::string& folded, int position) {
+    words.row().bind(0, id).bindRef(1, wordRelationName(w.relation)).bindRef(3, w.word);
+    if (folded == w.word) {
+      words.bindRef(2, w.word);
+    } else {
+      words.bind(2, folded);
+    }
+    words.bind(4, w.weight).bind(5, position);
+  }
+  void search(std::int64_t id, const std::string& gloss, const std::string& keywords,
+              const std::string& related, const std::string& notationText) {
+    searches.row().bind(0, id).bindRef(1, gloss).bind(2, keywords).bind(3, related);
+    searches.bind(4, notationText);
+  }
+  // `text` is the entry's own; `source` and `system` are names or the entry's own.
+  void completion(EntryKind kind, std::int64_t id, std::string_view language,
+                  std::string_view source, std::string_view system, const std::string& text,
+                  const std::string& folded, double weight, std::int64_t uses) {
+    completions.row().bindRef(1, text).bindRef(2, source).bindRef(3, system);
+    if (folded == text) {
+      completions.bindRef(0, text);
+    } else {
+      completions.bind(0, folded);
+    }
+    completions.bindRef(4, completionKind(kind)).bind(5, id).bindRef(6, language);
+    completions.bind(7, weight).bind(8, uses);
+  }
+  void flush() {
+    signs.flush();
+    notations.flush();
+    words.flush();
+    searches.flush();
+    completions.flush();
+  }
+
+  sql::BatchInsert signs, notations, words, searches, completions;
+};
+
+SignBulkWriter::SignBulkWriter(sql::Database& db) : db_(db) {
+  // The ids INSERT would give: one more than the largest. (When the largest is the largest
+  // possible, SQLite picks unused ids at random; those signs go through store::insert.)
+  const std::int64_t last = db_.scalar("SELECT coalesce(max(id), 0) FROM sign");
+  if (last < std::numeric_limits<std::int64_t>::max()) nextId_ = last + 1;
+}
+
+SignBulkWriter::~SignBulkWriter() = default;
+
+std::int64_t SignBulkWriter::insert(const SignEntry& entry) {
+  if (nextId_ == 0) {
+    finish();
+    return store::insert(db_, entry);
+  }
+  if (batches_ == nullptr) batches_ = std::make_unique<Batches>(db_);
+  const std::int64_t id = nextId_;
+  nextId_ = id < std::numeric_limits<std::int64_t>::max() ? id + 1 : 0;
+  sql::BatchInsert& signs = batches_->signs;
+  signs.row().bind(0, id).bindRef(1, entry.gloss).bindRef(2, entry.language);
+  signs.bind(3, entry.document.dump()).bindRef(4, entry.info.description);
+  signs.bindRef(5, reviewName(entry.info.review)).bindRef(6, entry.info.source);
+  writeSignDetails(*batches_, id, entry, {});
+  return id;
+}
+
+void SignBulkWriter::finish() {
+  if (batches_ != nullptr) batches_->flush();
 }
 
 void writeLinks(sql::Database& db, std::int64_t signId, const std::vector<SignLink>& links,

@@ -3,6 +3,7 @@
 // the caller's transaction and throws sql::SqliteError on failure.
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,26 @@ void replace(sql::Database& db, std::int64_t id, const PostureEntry& entry);
 void replace(sql::Database& db, std::int64_t id, const FacialSignalEntry& entry);
 void replace(sql::Database& db, std::int64_t id, const GestureEntry& entry);
 void replace(sql::Database& db, std::int64_t id, const SignEntry& entry);
+// Adds new signs with statements of many rows each (for imports of many signs). Each sign gets the
+// id INSERT would give it (one more than the largest so far). Rows are written when a statement is
+// full; finish() writes the rest and must come before anything reads or refers to the new signs.
+// The entries are read when their rows are written: they must stay as they are until finish().
+class SignBulkWriter {
+ public:
+  explicit SignBulkWriter(sql::Database& db);
+  ~SignBulkWriter();
+  SignBulkWriter(const SignBulkWriter&) = delete;
+  SignBulkWriter& operator=(const SignBulkWriter&) = delete;
+  std::int64_t insert(const SignEntry& entry);  // returns the new sign's id
+  void finish();
+
+ private:
+  struct Batches;
+  sql::Database& db_;
+  std::unique_ptr<Batches> batches_;
+  std::int64_t nextId_ = 0;  // 0: the ids ran out, insert row by row
+};
+
 // Replaces a sign's links; every target must exist (targetIds gives their ids in order).
 void writeLinks(sql::Database& db, std::int64_t signId, const std::vector<SignLink>& links,
                 const std::vector<std::int64_t>& targetIds);

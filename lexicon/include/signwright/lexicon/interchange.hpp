@@ -47,6 +47,10 @@ LexiconContent readLexiconDocument(const nlohmann::ordered_json& document, std::
 // The same for a document the caller gives up: the sign and gesture documents are moved out of it
 // instead of copied.
 LexiconContent readLexiconDocument(nlohmann::ordered_json&& document, std::string& problems);
+// The same for JSON text, read while it is parsed (the document is never held as one JSON value,
+// which took most of the time and memory of reading a large one). Fails only when the text is not
+// JSON; the problems and the content are then as readLexiconDocument gives them.
+Result<LexiconContent> readLexiconText(std::string_view text, std::string& problems);
 // All or nothing: the content, or every problem.
 Result<LexiconContent> parseLexiconDocument(std::string_view text);
 

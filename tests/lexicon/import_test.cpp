@@ -1,0 +1,304 @@
+// Large imports: the text is read while it is parsed and new signs are written many rows per
+// statement. What they write must be what adding the same entries one by one writes, the text
+// reader must read what the parsed-document reader reads, and a large import stays all or nothing.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <string>
+#include <vector>
+
+#include "lexicon_test_support.hpp"
+
+namespace signwright::lexicon::test {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* const kBase = R"({
+  "format": "signwright.lexicon/1",
+  "signLanguages": [{"code": "ase", "name": "American Sign Language"}],
+  "handConfigurations": [{"name": "B", "hand": {"thumb": {"cmcFE": 25}}}],
+  "postures": [
+    {"name": "neutral", "posture": {}},
+    {"name": "chest", "posture": {"rShoulder": {"swingA": 20}, "rForearm": {"bendA": 90}}},
+    {"name": "side", "posture": {"rShoulder": {"raiseA": 40}}}
+  ]
+})";
+
+// Every row `sql` returns, each as "col|col|...|".
+std::vector<std::string> rowsOf(const std::filesystem::path& path, const char* sql) {
+  sqlite3* db = nullptr;
+  sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* stmt = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  std::vector<std::string> rows;
+  while (sqlite3_step(stmt) == SQLITE_ROW) {
+    std::string row;
+    for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
+      const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(stmt, c));
+      row += (text != nullptr ? std::string(text) : std::string("NULL")) + "|";
+    }
+    rows.push_back(std::move(row));
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  return rows;
+}
+
+// `count` signs with keywords (some in capitals, so their folded form differs), a related word,
+// notations (a SignWriting one with symbol keys for search) and links to earlier signs.
+std::vector<SignEntry> manySigns(int count) {
+  std::vector<SignEntry> signs;
+  for (int i = 0; i < count; ++i) {
+    SignEntry sign = sampleSign("MANY-" + std::to_string(i));
+    if (i % 2 == 1) sign.document = signDocument(sign.gloss, "ase", "side", "");
+    sign.words.push_back({"word" + std::to_string(i), WordRelation::Keyword, 1.0});
+    sign.words.push_back({"Shared" + std::to_string(i % 50), WordRelation::Keyword, 0.5});
+    sign.words.push_back({"w" + std::to_string(i % 7) + "x", WordRelation::Keyword, 0.25});
+    sign.words.push_back({"other" + std::to_string(i), WordRelation::Antonym, 0.7});
+    sign.notations.push_back({"stokoe", "B" + std::to_string(i % 13)});
+    if (i % 3 == 0) sign.notations.push_back({"signwriting", "M518x529S14c20481x471S27106503x489"});
+    if (i > 0 && i % 10 == 0) {
+      sign.links.push_back({"MANY-" + std::to_string(i - 1), "ase", LinkRelation::Variant});
+    }
+    sign.info.description = i % 4 == 0 ? "note " + std::to_string(i) : "";
+    sign.info.review = i % 5 == 0 ? Review::Reviewed : Review::Approximation;
+    signs.push_back(std::move(sign));
+  }
+  return signs;
+}
+
+// 2,000 signs write 10,667 autocomplete candidates: the import also rebuilds the autocomplete
+// indexes instead of updating them row by row.
+TEST(LexiconImport, ALargeImportWritesWhatAddingEachSignWrites) {
+  TempDir dir;
+  const auto bulkPath = dir / "bulk.sqlite";
+  const auto singlePath = dir / "single.sqlite";
+  {
+    Lexicon bulk = createLexicon(bulkPath);
+    Lexicon single = createLexicon(singlePath);
+    ASSERT_TRUE(bulk.importText(kBase));
+    ASSERT_TRUE(single.importText(kBase));
+    // A sign already there: the new ones get the ids after it.
+    ASSERT_TRUE(bulk.add(sampleSign("FIRST")));
+    ASSERT_TRUE(single.add(sampleSign("FIRST")));
+
+    const std::vector<SignEntry> signs = manySigns(2000);
+    LexiconContent content;
+    content.signs = signs;
+    const auto report = bulk.importText(writeLexiconDocument(content).dump());
+    ASSERT_TRUE(report) << report.error().message;
+    EXPECT_EQ(report->added.signs, 2000);
+    for (const SignEntry& sign : signs) {
+      const auto id = single.add(sign);
+      ASSERT_TRUE(id) << id.error().message;
+    }
+    EXPECT_EQ(writeLexiconDocument(*bulk.exportContent()).dump(),
+              writeLexiconDocument(*single.exportContent()).dump());
+  }
+  // Row for row, with the files closed.
+  for (const char* sql : {
+           "SELECT id, gloss, language, document, description, review, source, uses FROM sign "
+           "ORDER BY id",
+           "SELECT * FROM sign_notation ORDER BY sign_id, system",
+           "SELECT * FROM sign_word ORDER BY sign_id, position",
+           "SELECT * FROM sign_link ORDER BY sign_id, position",
+           "SELECT rowid, gloss, keywords, related, notations FROM sign_search ORDER BY rowid",
+           "SELECT folded, text, source, system, entry_kind, entry_id, language, weight, uses FROM "
+           "completion ORDER BY entry_kind, entry_id, source, system, folded",
+       }) {
+    const auto written = rowsOf(bulkPath, sql);
+    EXPECT_EQ(written, rowsOf(singlePath, sql)) << sql;
+    EXPECT_FALSE(written.empty()) << sql;
+  }
+  EXPECT_EQ(rowsOf(bulkPath, "SELECT min(id), max(id) FROM sign"),
+            std::vector<std::string>{"1|2001|"});
+
+  // Searchable and autocompletable through the rebuilt indexes.
+  auto reopened = Lexicon::open(bulkPath);
+  ASSERT_TRUE(reopened);
+  const auto hits = reopened->search("word1234");
+  ASSERT_TRUE(hits);
+  ASSERT_FALSE(hits->empty());
+  EXPECT_EQ(hits->front().gloss, "MANY-1234");
+  const auto bySymbol = reopened->search("S14c20");
+  ASSERT_TRUE(bySymbol);
+  EXPECT_FALSE(bySymbol->empty()) << "a SignWriting symbol key finds the signs that use it";
+  const auto candidates = reopened->complete("shared4");
+  ASSERT_TRUE(candidates);
+  ASSERT_FALSE(candidates->empty());
+  EXPECT_EQ(candidates->front().text, "Shared4");
+  const auto glosses = reopened->complete("m");
+  ASSERT_TRUE(glosses);
+  ASSERT_FALSE(glosses->empty());
+  EXPECT_EQ(glosses->front().source, CompletionSource::Gloss);
+}
+
+// Two problems far apart in a large document: both are named, and nothing is written.
+TEST(LexiconImport, ALargeImportWithALateErrorChangesNothing) {
+  TempDir dir;
+  const auto path = dir / "lexicon.sqlite";
+  {
+    Lexicon lexicon = createLexicon(path);
+    ASSERT_TRUE(lexicon.importText(kBase));
+  }
+  const std::uint64_t before = checksum(path);
+  LexiconContent content;
+  content.signs = manySigns(3000);
+  Json document = writeLexiconDocument(content);
+  document["signs"][1500]["keywords"][1]["weight"] = 1.5;
+  document["signs"][2999]["parts"][0]["use"]["posture"] = "nowhere";
+  {
+    auto lexicon = Lexicon::open(path);
+    ASSERT_TRUE(lexicon);
+    const auto report = lexicon->importText(document.dump());
+    ASSERT_FALSE(report);
+    const std::string& message = report.error().message;
+    for (const char* expected :
+         {"signs[1500].keywords[1].weight: 1.5 is outside (0, 1]",
+          "signs[2999].parts[0].use.posture: no posture named \"nowhere\""}) {
+      EXPECT_NE(message.find(expected), std::string::npos) << "missing: " << expected;
+    }
+    EXPECT_EQ(lexicon->stats()->signs, 0);
+  }
+  EXPECT_EQ(checksum(path), before) << "the file is byte for byte as it was";
+}
+
+// A failure while the rows are written (here a CHECK constraint: content built in code is not read
+// by the document reader, which would have refused the weight) rolls back the rows written so far.
+TEST(LexiconImport, AFailureWhileWritingRollsBackEveryRow) {
+  TempDir dir;
+  const auto path = dir / "lexicon.sqlite";
+  {
+    Lexicon lexicon = createLexicon(path);
+    ASSERT_TRUE(lexicon.importText(kBase));
+  }
+  const std::uint64_t before = checksum(path);
+  {
+    auto lexicon = Lexicon::open(path);
+    ASSERT_TRUE(lexicon);
+    LexiconContent content;
+    content.signs = manySigns(3000);
+    content.signs[2000].words[0].weight = 2.0;
+    const auto report = lexicon->importContent(content);
+    ASSERT_FALSE(report);
+    EXPECT_NE(report.error().message.find("CHECK constraint failed"), std::string::npos)
+        << report.error().message;
+    EXPECT_EQ(lexicon->stats()->signs, 0);
+    EXPECT_TRUE(lexicon->complete("word1")->empty());
+    EXPECT_TRUE(lexicon->search("word1")->empty());
+  }
+  EXPECT_EQ(checksum(path), before) << "the file is byte for byte as it was";
+}
+
+// Replacing and adding in one import: the replaced sign keeps its id and what autocomplete learnt.
+TEST(LexiconImport, ReplacedAndNewSignsInOneImport) {
+  TempDir dir;
+  Lexicon lexicon = createLexicon(dir / "lexicon.sqlite");
+  ASSERT_TRUE(lexicon.importText(kBase));
+  SignEntry old = sampleSign("OLD");
+  old.words.push_back({"ancient", WordRelation::Keyword, 0.5});
+  const auto oldId = lexicon.add(old);
+  ASSERT_TRUE(oldId);
+  const auto learnt = lexicon.complete("ancient");
+  ASSERT_TRUE(learnt);
+  ASSERT_EQ(learnt->size(), 1u);
+  ASSERT_TRUE(lexicon.choose(learnt->front().id));
+
+  LexiconContent content;
+  content.signs = manySigns(20);
+  SignEntry replacement = old;
+  replacement.words.push_back({"elderly", WordRelation::Keyword, 0.4});
+  replacement.links.push_back({"MANY-19", "ase", LinkRelation::Synonym});
+  content.signs.insert(content.signs.begin() + 10, replacement);
+  ImportOptions options;
+  options.replace = true;
+  const auto report = lexicon.importContent(content, options);
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_EQ(report->added.signs, 20);
+  EXPECT_EQ(report->replaced.signs, 1);
+
+  const auto replaced = lexicon.sign("OLD", "ase");
+  ASSERT_TRUE(replaced && *replaced);
+  EXPECT_EQ((*replaced)->id, *oldId);
+  ASSERT_EQ((*replaced)->links.size(), 1u);
+  EXPECT_EQ((*replaced)->links[0].gloss, "MANY-19");
+  const auto ancient = lexicon.complete("ancient");
+  ASSERT_TRUE(ancient);
+  ASSERT_EQ(ancient->size(), 1u);
+  EXPECT_EQ(ancient->front().uses, 1) << "what was learnt stays";
+  EXPECT_EQ(lexicon.complete("elderly")->size(), 1u);
+  const auto added = lexicon.sign("MANY-19", "ase");
+  ASSERT_TRUE(added && *added);
+  EXPECT_GT((*added)->id, *oldId);
+}
+
+// The text reader reads each document as readLexiconDocument reads it once parsed: the same
+// entries, origins and problems, in the same order.
+TEST(LexiconImport, TheTextReaderReadsAsTheDocumentReader) {
+  const std::vector<std::string> documents = {
+      kBase,
+      "{}",
+      "[1, {\"signs\": []}]",
+      "\"a string\"",
+      "null",
+      R"({"format": "signwright.lexicon/2", "colour": "red", "description": 5, "source": "x"})",
+      R"({"signs": {"gloss": "A"}, "postures": 3, "format": "signwright.lexicon/1"})",
+      // A list given twice: the last one counts.
+      R"({"format": "signwright.lexicon/1",
+          "postures": [{"name": "a", "posture": {}}, {"name": 1}],
+          "signLanguages": [{"code": "ase"}],
+          "postures": [{"name": "b", "posture": {"rForearm": {"bendA": 300}}}]})",
+      R"({"format": "signwright.lexicon/1", "signs": [{"gloss": "X"}], "signs": "none"})",
+      R"({"format": "signwright.lexicon/1", "signs": "none", "signs": [{"gloss": "X"}]})",
+      // Lists in another order than they are reported in; entries that are not objects; a key
+      // given twice inside an entry (its first place, its last value).
+      R"({"signs": [1, null, "x", [],
+            {"format": "signwright.sign/1", "gloss": "A", "language": "ase", "gloss": "B",
+             "parts": [{"kind": "hold", "duration": 0.2, "use": {"posture": "p"}}],
+             "keywords": ["b", {"word": "c", "weight": 0}], "related": [{"word": "d"}],
+             "relatedSigns": [{"gloss": "A", "relation": "twin"}], "colour": 1}],
+          "gestures": [{"format": "signwright.gesture/1", "name": "g", "keyframes": []},
+                       {"name": "h"}],
+          "facialSignals": [{"name": "f", "expression": "glee", "features": {"mouthID": 2}}],
+          "handConfigurations": [{"name": "B", "hand": {"thumb": {"cmcFE": 25, "x": 1}}}],
+          "format": "signwright.lexicon/1",
+          "signLanguages": [{"code": "xx"}, {"code": "ase", "name": "ASL", "extra": []}]})",
+  };
+  for (const std::string& text : documents) {
+    std::string parsedProblems, textProblems;
+    const LexiconContent parsed = readLexiconDocument(Json::parse(text), parsedProblems);
+    const auto read = readLexiconText(text, textProblems);
+    ASSERT_TRUE(read) << read.error().message;
+    EXPECT_EQ(textProblems, parsedProblems) << text;
+    EXPECT_EQ(writeLexiconDocument(*read).dump(), writeLexiconDocument(parsed).dump()) << text;
+    EXPECT_EQ(read->origins.postures, parsed.origins.postures) << text;
+    EXPECT_EQ(read->origins.signs, parsed.origins.signs) << text;
+    EXPECT_EQ(read->origins.signLanguages, parsed.origins.signLanguages) << text;
+  }
+}
+
+TEST(LexiconImport, TextThatIsNotJsonIsRefusedWithTheParsersMessage) {
+  for (const std::string text : {"{\"format\": ", "", "{\"signs\": [1,]}", "{} {}"}) {
+    std::string expected;
+    try {
+      const Json parsed = Json::parse(text);
+      ADD_FAILURE() << "parsed: " << parsed.dump();
+    } catch (const nlohmann::json::parse_error& error) {
+      expected = std::string("(document): not valid JSON: ") + error.what();
+    }
+    std::string problems;
+    const auto read = readLexiconText(text, problems);
+    ASSERT_FALSE(read) << text;
+    EXPECT_EQ(read.error().message, expected);
+  }
+  // A number too large for a double is an error, not an exception.
+  std::string problems;
+  const auto huge = readLexiconText(R"({"format": "signwright.lexicon/1", "x": 1e400})", problems);
+  ASSERT_FALSE(huge);
+  EXPECT_NE(huge.error().message.find("number overflow"), std::string::npos)
+      << huge.error().message;
+}
+
+}  // namespace
+}  // namespace signwright::lexicon::test
