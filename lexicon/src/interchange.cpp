@@ -738,11 +738,12 @@ class StreamReader {
   bool inList() const { return depth_ == 2 && listArray_; }
 
   bool start(bool object) {
-    // depth_ counts the levels of the document that are not built as values.
-    if (builder_.building() ||
-        (rootType_.empty() && depth_ > 0 && !(depth_ == 1 && list_ && !object))) {
-      builder_.start(
-          object);  // in a value, or an entry, a list that is not an array, a field's value
+    // depth_ counts the levels that are not built as values: the document and the array of a list
+    // (and every level of a document that is not an object, which is not read). Below them, an
+    // entry, a field's value or a list that is not an array is built as one value.
+    const bool ownLevel = depth_ == 0 || !rootType_.empty() || (depth_ == 1 && list_ && !object);
+    if (builder_.building() || !ownLevel) {
+      builder_.start(object);
       return true;
     }
     if (depth_ == 0 && !object) rootType_ = "an array";

@@ -198,7 +198,7 @@ BatchInsert::BatchInsert(Database& db, std::string_view table,
                          std::initializer_list<std::string_view> columns, int rowsPerStatement,
                          BatchInsert* parent)
     : parent_(parent), columns_(static_cast<int>(columns.size())), rows_(rowsPerStatement) {
-  std::string sql = "INSERT INTO " + std::string(table) + " (";
+  std::string sql = "INSERT OR FAIL INTO " + std::string(table) + " (";
   for (std::string_view column : columns) {
     if (column != *columns.begin()) sql += ", ";
     sql += column;

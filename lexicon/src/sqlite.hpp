@@ -104,13 +104,17 @@ class Database {
   std::unordered_map<std::string, std::unique_ptr<Statement>> cache_;
 };
 
-// Writes many rows of one table with one statement: INSERT INTO t (columns) SELECT * FROM (VALUES
-// (...), (...), ...) WHERE column1 IS NOT NULL. Each execution of an INSERT opens and closes
-// cursors on the table and each of its indexes and checks the statement's constraints once, which
-// costs more than writing one small row; a statement of many rows pays that once for all of them.
-// A statement runs when it is full and on flush(); the rows not filled then are left NULL and
-// skipped, so the first column must never be NULL. With a `parent` (a table this one refers to
-// through a foreign key, checked at each statement), the parent's waiting rows are written first.
+// Writes many rows of one table with one statement: INSERT OR FAIL INTO t (columns) SELECT * FROM
+// (VALUES (...), (...), ...) WHERE column1 IS NOT NULL. Each execution of an INSERT opens and
+// closes cursors on the table and each of its indexes, which costs more than writing one small
+// row; a statement of many rows pays that once for all of them. A statement runs when it is full
+// and on flush(); the rows not filled then are left NULL and skipped, so the first column must
+// never be NULL. With a `parent` (a table this one refers to through a foreign key), the parent's
+// waiting rows are written first.
+//
+// For use inside a transaction that is rolled back when a write fails. OR FAIL keeps the rows a
+// failing statement wrote before the failing one, so that SQLite needs no statement journal for a
+// table without foreign keys (a foreign key checked at each statement still needs one).
 class BatchInsert {
  public:
   BatchInsert(Database& db, std::string_view table, std::initializer_list<std::string_view> columns,

@@ -250,7 +250,8 @@ void writeSignDetails(Rows& rows, std::int64_t id, const SignEntry& entry,
     if (!text.empty()) text += ' ';
     text += w.word;
   }
-  rows.search(id, entry.gloss, keywords, related, notationSearchText(entry.notations));
+  rows.search(id, entry.gloss, std::move(keywords), std::move(related),
+              notationSearchText(entry.notations));
   addCompletion(rows, EntryKind::Sign, id, entry.language, "gloss", "", entry.gloss, kGlossWeight,
                 learnt);
   for (const SignWord& w : entry.words) {
@@ -454,22 +455,23 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
   writeSignDetails(rows, id, entry, learnt);
 }
 
-// Rows of many signs, written many rows per statement. The notations and words refer to their sign
-// through a foreign key, so their statements write the waiting signs first.
-// Rows of many signs, written many rows per statement. The notations and words refer to their sign
-// through a foreign key, so their statements write the waiting signs first. Text of the entries is
+// Rows of many signs, written many rows per statement (but for the full-text index). The notations
+// and words refer to their sign through a foreign key, so their statements write the waiting signs
+// first.
+// Rows of many signs, written many rows per statement (but for the full-text index). The notations
+// and words refer to their sign through a foreign key, so their statements write the waiting signs
+// first. Text of the entries is
 // bound without a copy (bindRef): the entries outlive the statements (see finish()); text made
 // here is copied.
 struct SignBulkWriter::Batches {
   explicit Batches(sql::Database& db)
-      : signs(db, "sign",
+      : rows(db),
+        signs(db, "sign",
               {"id", "gloss", "language", "document", "description", "review", "source"},
               kRowsPerStatement),
         notations(db, "sign_notation", {"sign_id", "system", "code"}, kRowsPerStatement, &signs),
         words(db, "sign_word", {"sign_id", "relation", "folded", "word", "weight", "position"},
               kRowsPerStatement, &signs),
-        searches(db, "sign_search", {"rowid", "gloss", "keywords", "related", "notations"},
-                 kRowsPerStatement),
         completions(db, "completion",
                     {"folded", "text", "source", "system", "entry_kind", "entry_id", "language",
                      "weight", "uses"},
@@ -491,10 +493,15 @@ struct SignBulkWriter::Batches {
     }
     words.bind(4, w.weight).bind(5, position);
   }
-  void search(std::int64_t id, const std::string& gloss, const std::string& keywords,
-              const std::string& related, const std::string& notationText) {
-    searches.row().bind(0, id).bindRef(1, gloss).bind(2, keywords).bind(3, related);
-    searches.bind(4, notationText);
+  // The full-text rows are written last, one statement per row. A statement of many rows into a
+  // table with a foreign key takes a savepoint, and at every savepoint FTS5 writes the terms it
+  // holds as a new segment: written in between, the full-text index came out in a segment per 64
+  // signs, which cost merging while writing and made searches slower afterwards. (A statement of
+  // many rows into the full-text table itself always takes a savepoint.)
+  void search(std::int64_t id, const std::string& gloss, std::string keywords, std::string related,
+              std::string notationText) {
+    searches.push_back(
+        {id, &gloss, std::move(keywords), std::move(related), std::move(notationText)});
   }
   // `text` is the entry's own; `source` and `system` are names or the entry's own.
   void completion(EntryKind kind, std::int64_t id, std::string_view language,
@@ -513,11 +520,22 @@ struct SignBulkWriter::Batches {
     signs.flush();
     notations.flush();
     words.flush();
-    searches.flush();
     completions.flush();
+    for (const SearchRow& row : searches) {
+      rows.search(row.id, *row.gloss, row.keywords, row.related, row.notations);
+    }
+    searches.clear();
   }
 
-  sql::BatchInsert signs, notations, words, searches, completions;
+  struct SearchRow {
+    std::int64_t id;
+    const std::string* gloss;
+    std::string keywords, related, notations;
+  };
+
+  RowStatements rows;
+  sql::BatchInsert signs, notations, words, completions;
+  std::vector<SearchRow> searches;
 };
 
 SignBulkWriter::SignBulkWriter(sql::Database& db) : db_(db) {

@@ -32,6 +32,7 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry);
 // id INSERT would give it (one more than the largest so far). Rows are written when a statement is
 // full; finish() writes the rest and must come before anything reads or refers to the new signs.
 // The entries are read when their rows are written: they must stay as they are until finish().
+// For a transaction that is rolled back if a write fails (see sql::BatchInsert).
 class SignBulkWriter {
  public:
   explicit SignBulkWriter(sql::Database& db);
