@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "base64.hpp"
 #include "document_checks.hpp"
