@@ -6,13 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <QApplication>
-#include <QSurfaceFormat>
-
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 
+#include "offscreen_renderer.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
 
 namespace signwright::test {
@@ -98,15 +96,7 @@ GuiEnvironment::GuiEnvironment(const char* who) {
   unsetenv("WAYLAND_DISPLAY");
   display() = QString::fromStdString(displayName);
 
-  QGuiApplication::setHighDpiScaleFactorRoundingPolicy(
-      Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
-  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  editor::prepareEditorApplication();  // the editor's own GL and scaling settings
   ready_ = true;
 }
 

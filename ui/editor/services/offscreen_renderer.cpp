@@ -1,5 +1,6 @@
 #include "offscreen_renderer.hpp"
 
+#include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
@@ -19,7 +20,9 @@ float toLinear(float srgb) {
   return srgb <= 0.04045f ? srgb / 12.92f : std::pow((srgb + 0.055f) / 1.055f, 2.4f);
 }
 
-QSurfaceFormat glFormat() {
+}  // namespace
+
+QSurfaceFormat editorGlFormat() {
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
   format.setVersion(3, 3);
@@ -28,7 +31,12 @@ QSurfaceFormat glFormat() {
   return format;
 }
 
-}  // namespace
+void prepareEditorApplication() {
+  QGuiApplication::setHighDpiScaleFactorRoundingPolicy(
+      Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
+  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QSurfaceFormat::setDefaultFormat(editorGlFormat());
+}
 
 plugin::Scene makeScene(const plugin::BodyModel* bodyModel, const Posture& posture,
                         const plugin::Camera& camera, const SceneSettings& settings,
@@ -54,7 +62,7 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(PluginServi
   auto renderer = services.createRenderer();
   if (!renderer.ok()) return renderer.error();
   auto context = std::make_unique<QOpenGLContext>();
-  context->setFormat(glFormat());
+  context->setFormat(editorGlFormat());
   if (!context->create()) return Error{"cannot create an OpenGL 3.3 context for pictures"};
   auto surface = std::make_unique<QOffscreenSurface>();
   surface->setFormat(context->format());

@@ -5,6 +5,7 @@
 
 #include <QImage>
 #include <QString>
+#include <QSurfaceFormat>
 
 #include <memory>
 
@@ -56,6 +57,13 @@ class OffscreenRenderer {
 plugin::Scene makeScene(const plugin::BodyModel* bodyModel, const Posture& posture,
                         const plugin::Camera& camera, const SceneSettings& settings,
                         std::size_t levelOfDetail);
+
+// The OpenGL the editor asks for: 3.3 core with a depth buffer.
+QSurfaceFormat editorGlFormat();
+
+// What the editor sets before making its QApplication: pass-through high-DPI scaling, shared GL
+// contexts, editorGlFormat() as the default format. The GUI tests and benchmarks call it too.
+void prepareEditorApplication();
 
 // The lowest level of detail a body model offers (for small pictures).
 std::size_t coarsestLevelOfDetail(const plugin::BodyModel& bodyModel);

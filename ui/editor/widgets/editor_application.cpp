@@ -7,7 +7,6 @@
 #include <QFile>
 #include <QScreen>
 #include <QSettings>
-#include <QSurfaceFormat>
 #include <QTextStream>
 #include <QTimer>
 
@@ -25,6 +24,7 @@
 #include "lexicon_session.hpp"
 #include "location_search_panel.hpp"
 #include "main_window.hpp"
+#include "offscreen_renderer.hpp"
 #include "plugin_services.hpp"
 #include "signwright_version.hpp"
 
@@ -132,15 +132,7 @@ std::optional<EditorOptions> parseEditorOptions(const QStringList& arguments, QS
 }
 
 int runEditor(int argc, char** argv) {
-  QGuiApplication::setHighDpiScaleFactorRoundingPolicy(
-      Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
-  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  prepareEditorApplication();
 
   trace("editor module entered");
   QApplication application(argc, argv);
