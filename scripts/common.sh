@@ -4,7 +4,7 @@ SIGNWRIGHT_PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libglm-dev nlohmann-json3-dev libboost-dev libsqlite3-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  qt6-base-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libgl1-mesa-dri libegl-mesa0
+  qt6-base-dev libqt6opengl6-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libgl1-mesa-dri libegl-mesa0
   libpng-dev
   libhidapi-dev libusb-1.0-0-dev
   xvfb xauth qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
