@@ -1,6 +1,6 @@
 # The OpenGL renderer (README.md). Three plain libraries that tests, benchmarks and the command line
 # link directly, and the Renderer plugin around them:
-#   signwright_render_core   camera presets and CPU skinning (PosedBody); no GL
+#   signwright_render_core   camera presets, CPU skinning (PosedBody) and the outline's contours; no GL
 #   signwright_gl_headless   an EGL surfaceless OpenGL 3.3 context (command line, tests)
 #   signwright_renderer_gl   the renderer (libepoxy)
 #   sw_renderer_gl           the plugin
@@ -8,7 +8,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/SignwrightEmbedFile.cmake)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(epoxy REQUIRED IMPORTED_TARGET epoxy)
 
-add_library(signwright_render_core STATIC src/camera_presets.cpp src/posed_body.cpp)
+add_library(signwright_render_core STATIC src/camera_presets.cpp src/contours.cpp src/posed_body.cpp)
 target_include_directories(signwright_render_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(signwright_render_core PUBLIC Signwright::kernel)
 signwright_warnings(signwright_render_core)
@@ -21,8 +21,10 @@ signwright_warnings(signwright_gl_headless)
 
 add_library(signwright_renderer_gl STATIC src/gl_renderer.cpp)
 foreach(shader surface.vert:surfaceVertex lifelike.frag:lifelikeFragment
-               outline_fill.frag:outlineFillFragment fullscreen.vert:fullscreenVertex
-               outline_edges.frag:outlineEdgesFragment wireframe.frag:wireframeFragment)
+               outline_fill.vert:outlineFillVertex outline_fill.frag:outlineFillFragment
+               fullscreen.vert:fullscreenVertex
+               outline_lines.vert:outlineLinesVertex outline_lines.frag:outlineLinesFragment
+               outline_resolve.frag:outlineResolveFragment wireframe.frag:wireframeFragment)
   string(REPLACE ":" ";" parts ${shader})
   list(GET parts 0 file)
   list(GET parts 1 function)

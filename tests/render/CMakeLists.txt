@@ -5,7 +5,7 @@ pkg_check_modules(render_test_epoxy REQUIRED IMPORTED_TARGET epoxy)
 find_package(PNG REQUIRED)
 
 signwright_add_test(avatar_generated_tests
-  SOURCES generated_avatar_test.cpp camera_presets_test.cpp avatar_test_support.cpp
+  SOURCES generated_avatar_test.cpp camera_presets_test.cpp contours_test.cpp avatar_test_support.cpp
   LIBS signwright_avatar_generated signwright_render_core LABELS unit)
 
 signwright_add_test(renderer_gl_tests

@@ -267,6 +267,46 @@ TEST_F(RendererTest, StylesLookAsTheySay) {
   EXPECT_GT(sharpSteps(wireframe), 2 * sharpSteps(lifelike));
 }
 
+// The outline's lines are found on the meshes (contours): wherever the figure meets the
+// background there is a line, for the whole body and for a hand close-up. A figure pixel beside a
+// background pixel must have a line's (dark) pixel within one pixel of it.
+TEST_F(RendererTest, OutlineLinesRunAlongTheWholeSilhouette) {
+  const Posture posture = test::armAt({-0.15f, 0.30f, 0.30f}, {0, 0, 1}, {0, 1, 0});
+  for (CameraPreset camera : {CameraPreset::Front, CameraPreset::RightHand}) {
+    plugin::Scene s = scene(posture, camera, "outline");
+    s.backgroundColour = {1, 1, 1, 1};
+    s.environment.visible = false;
+    const plugin::Image image = draw(s, 256, 256);
+    auto isBackground = [&](int x, int y) {
+      const Pixel p = pixelAt(image, x, y);
+      return p.r > 245 && p.g > 245 && p.b > 245;
+    };
+    auto isLine = [&](int x, int y) {
+      const Pixel p = pixelAt(image, x, y);
+      return p.r + p.g + p.b < 3 * 110;
+    };
+    int edges = 0, lined = 0;
+    for (int y = 1; y + 1 < image.height; ++y) {
+      for (int x = 1; x + 1 < image.width; ++x) {
+        if (isBackground(x, y)) continue;
+        if (!isBackground(x - 1, y) && !isBackground(x + 1, y) && !isBackground(x, y - 1) &&
+            !isBackground(x, y + 1)) {
+          continue;
+        }
+        ++edges;
+        bool line = false;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) line = line || isLine(x + dx, y + dy);
+        }
+        lined += line ? 1 : 0;
+      }
+    }
+    ASSERT_GT(edges, 200) << render::cameraPresetName(camera);
+    EXPECT_GT(lined, edges * 9 / 10) << render::cameraPresetName(camera) << ": " << lined
+                                     << " of " << edges << " silhouette pixels lined";
+  }
+}
+
 TEST_F(RendererTest, TheBackgroundColourFillsWhatIsNotTheSigner) {
   const Posture posture = Posture::neutral();
   for (const glm::vec4 colour :

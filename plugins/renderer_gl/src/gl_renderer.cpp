@@ -18,6 +18,7 @@
 
 #include "shader_sources.hpp"
 #include "signwright/kernel/plugin/plugin_interface.hpp"
+#include "signwright/renderer_gl/contours.hpp"
 #include "signwright/renderer_gl/posed_body.hpp"
 
 namespace signwright::render {
@@ -119,9 +120,8 @@ struct MeshBuffers {
 
 struct Framebuffer {
   GLuint framebuffer = 0;
-  GLuint colour = 0;       // renderbuffer (multisampled, readback) or texture (outline fill)
-  GLuint normalDepth = 0;  // outline only: texture
-  GLuint depth = 0;        // renderbuffer
+  GLuint colour = 0;  // renderbuffer (multisampled, readback) or texture (outline)
+  GLuint depth = 0;   // renderbuffer
   int width = 0, height = 0, samples = 0;
 };
 
@@ -129,7 +129,6 @@ void destroy(Framebuffer& f, bool textures) {
   if (f.framebuffer) glDeleteFramebuffers(1, &f.framebuffer);
   if (textures) {
     if (f.colour) glDeleteTextures(1, &f.colour);
-    if (f.normalDepth) glDeleteTextures(1, &f.normalDepth);
   } else if (f.colour) {
     glDeleteRenderbuffers(1, &f.colour);
   }
@@ -140,8 +139,9 @@ void destroy(Framebuffer& f, bool textures) {
 struct ContextResources {
   void* key = nullptr;
   GLuint sentinel = 0;  // a buffer that exists while these objects do
-  Program lifelike, outlineFill, outlineEdges, wireframe;
+  Program lifelike, outlineFill, outlineLines, outlineResolve, wireframe;
   GLuint emptyVao = 0;
+  GLuint lineVao = 0, lineBuffer = 0;  // the outline's segments, two points each
   MeshBuffers box;
   std::map<std::pair<std::uint64_t, std::size_t>, MeshBuffers> meshes;  // (posed id, mesh)
   Framebuffer multisampled, outline, readback;
@@ -151,12 +151,16 @@ struct ContextResources {
     for (auto& entry : meshes) releaseMesh(entry.second);
     meshes.clear();
     releaseMesh(box);
-    for (Program* program : {&lifelike, &outlineFill, &outlineEdges, &wireframe}) {
+    for (Program* program : {&lifelike, &outlineFill, &outlineLines, &outlineResolve, &wireframe}) {
       if (program->id) glDeleteProgram(program->id);
       *program = Program{};
     }
-    if (emptyVao) glDeleteVertexArrays(1, &emptyVao);
-    emptyVao = 0;
+    for (GLuint* vao : {&emptyVao, &lineVao}) {
+      if (*vao) glDeleteVertexArrays(1, vao);
+      *vao = 0;
+    }
+    if (lineBuffer) glDeleteBuffers(1, &lineBuffer);
+    lineBuffer = 0;
     destroy(multisampled, false);
     destroy(outline, true);
     destroy(readback, false);
@@ -327,9 +331,7 @@ Status ensureOutline(Framebuffer& f, int width, int height) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   };
   texture(f.colour, GL_RGBA8, GL_UNSIGNED_BYTE);
-  texture(f.normalDepth, GL_RGBA16F, GL_FLOAT);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, f.colour, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, f.normalDepth, 0);
   glGenRenderbuffers(1, &f.depth);
   glBindRenderbuffer(GL_RENDERBUFFER, f.depth);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
@@ -352,6 +354,20 @@ Status ensureReadback(Framebuffer& f, int width, int height) {
   f.width = width;
   f.height = height;
   return checkFramebuffer("the readback");
+}
+
+struct ViewSetup {
+  glm::mat4 view{1.0f};
+  glm::mat4 viewProjection{1.0f};
+  glm::vec3 viewUp{0.0f, 1.0f, 0.0f};
+  glm::vec3 background{1.0f};  // sRGB
+};
+
+// The outline's line width in target pixels: 1 on thumbnails (where a hand is a few pixels
+// across and wider lines would fill it in), 1.5 from about 300 pixels on, wider on large images.
+float outlineLineWidth(const plugin::RenderTarget& target) {
+  const float size = static_cast<float>(std::max(target.width, target.height));
+  return std::clamp(size / 200.0f, 1.0f, 1.5f) * std::max(1.0f, size / 900.0f);
 }
 
 // A posed body per (model, level), the most recently used first; a few are kept.
@@ -405,17 +421,32 @@ struct GlRenderer::Impl {
     auto lifelike = link(shaders::surfaceVertex(), shaders::lifelikeFragment(), "lifelike");
     if (!lifelike.ok()) return lifelike.error();
     made->lifelike = std::move(lifelike).value();
-    auto fill = link(shaders::surfaceVertex(), shaders::outlineFillFragment(), "outline fill");
+    auto fill = link(shaders::outlineFillVertex(), shaders::outlineFillFragment(), "outline fill");
     if (!fill.ok()) return fill.error();
     made->outlineFill = std::move(fill).value();
-    auto edges =
-        link(shaders::fullscreenVertex(), shaders::outlineEdgesFragment(), "outline edges");
-    if (!edges.ok()) return edges.error();
-    made->outlineEdges = std::move(edges).value();
+    auto lines = link(shaders::outlineLinesVertex(), shaders::outlineLinesFragment(),
+                      "outline lines");
+    if (!lines.ok()) return lines.error();
+    made->outlineLines = std::move(lines).value();
+    auto resolve =
+        link(shaders::fullscreenVertex(), shaders::outlineResolveFragment(), "outline resolve");
+    if (!resolve.ok()) return resolve.error();
+    made->outlineResolve = std::move(resolve).value();
     auto wire = link(shaders::surfaceVertex(), shaders::wireframeFragment(), "wireframe");
     if (!wire.ok()) return wire.error();
     made->wireframe = std::move(wire).value();
     glGenVertexArrays(1, &made->emptyVao);
+    // The segments: per instance, the start (attribute 0) and end (attribute 1) of one segment.
+    glGenVertexArrays(1, &made->lineVao);
+    glGenBuffers(1, &made->lineBuffer);
+    glBindVertexArray(made->lineVao);
+    glBindBuffer(GL_ARRAY_BUFFER, made->lineBuffer);
+    for (GLuint attribute : {0u, 1u}) {
+      glEnableVertexAttribArray(attribute);
+      glVertexAttribDivisor(attribute, 1);
+    }
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     glGenBuffers(1, &made->sentinel);
     glBindBuffer(GL_ARRAY_BUFFER, made->sentinel);  // a name is a buffer once bound
     glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -445,10 +476,14 @@ struct GlRenderer::Impl {
                     const plugin::RenderTarget& target);
   // Draws the posed meshes that can be in view (a hand close-up leaves the head and the other
   // hand out: most of the fine level's triangles).
-  void drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry, bool meshIds,
+  void drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry,
                     const glm::mat4& viewProjection);
 
   std::vector<float> interleaved_;
+  // The outline's batch: segments (two points each), each scene's (first, count) and view.
+  std::vector<glm::vec3> segments_;
+  std::vector<std::pair<std::size_t, std::size_t>> segmentRanges_;
+  std::vector<ViewSetup> setups_;
   // Each level's vertex spacing per body model and variant (measured once: the levels are
   // fetched, which may generate them).
   struct Spacings {
@@ -460,13 +495,6 @@ struct GlRenderer::Impl {
 };
 
 namespace {
-
-struct ViewSetup {
-  glm::mat4 view{1.0f};
-  glm::mat4 viewProjection{1.0f};
-  glm::vec3 viewUp{0.0f, 1.0f, 0.0f};
-  glm::vec3 background{1.0f};  // sRGB
-};
 
 ViewSetup viewFor(const plugin::Scene& scene, int width, int height) {
   const plugin::Camera& camera = scene.camera;
@@ -543,12 +571,11 @@ bool outsideView(const glm::mat4& viewProjection, glm::vec3 minimum, glm::vec3 m
 }  // namespace
 
 void GlRenderer::Impl::drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry,
-                                    bool meshIds, const glm::mat4& viewProjection) {
+                                    const glm::mat4& viewProjection) {
   const auto meshes = entry.posed->meshes();
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     if (outsideView(viewProjection, meshes[m].minimum, meshes[m].maximum)) continue;
     MeshBuffers& buffers = gl.meshes[{entry.id, m}];
-    if (meshIds) glUniform1f(program["uMeshId"], static_cast<float>(m) + 1.0f);
     if (program["uMaterial"] >= 0) glUniform1i(program["uMaterial"], buffers.material);
     glBindVertexArray(buffers.vao);
     glDrawElements(GL_TRIANGLES, buffers.indexCount, GL_UNSIGNED_INT, nullptr);
@@ -686,27 +713,25 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
     }
     if (Status made = ensureOutline(gl.outline, width, height); !made) return made;
 
-    // First pass: fills, normals, distances and mesh ids of every scene, each in its cell.
+    // First pass: every scene's fills and lines in its cell, with nothing read back in between
+    // (a framebuffer read makes llvmpipe finish all queued work first).
     glBindFramebuffer(GL_FRAMEBUFFER, gl.outline.framebuffer);
-    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, buffers);
+    const GLenum colourBuffer = GL_COLOR_ATTACHMENT0;
+    glDrawBuffers(1, &colourBuffer);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-    // One clear of the whole framebuffer (llvmpipe clears whole tiles without shading them):
-    // distance 0 marks "nothing drawn", where the line pass shows each scene's background, so
-    // the fill colour needs no clearing.
+    glDepthFunc(GL_LEQUAL);
+    // One clear of the whole depth buffer (llvmpipe clears whole tiles without shading them).
     glDisable(GL_SCISSOR_TEST);
-    const float nothing[4] = {0, 0, 0, 0};
+    glDepthMask(GL_TRUE);
     const float farthest = 1.0f;
-    glClearBufferfv(GL_COLOR, 1, nothing);
     glClearBufferfv(GL_DEPTH, 0, &farthest);
     glEnable(GL_SCISSOR_TEST);
-    std::vector<ViewSetup> setups;
-    setups.reserve(end - begin);
+    segments_.clear();
+    segmentRanges_.clear();
+    setups_.clear();
     for (std::size_t i = begin; i < end; ++i) {
       const plugin::Scene& scene = scenes[i];
       const Cell& cell = cells[i - begin];
@@ -717,55 +742,107 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
       auto entry = poseAndUpload(gl, scene, *level);
       if (!entry.ok()) return entry.error();
       if (scene.environment.visible) makeBox(gl.box, scene.environment);
-      setups.push_back(viewFor(scene, targets[i].width, targets[i].height));
-      const ViewSetup& setup = setups.back();
-      glBindFramebuffer(GL_FRAMEBUFFER, gl.outline.framebuffer);
+      setups_.push_back(viewFor(scene, targets[i].width, targets[i].height));
+      const ViewSetup& setup = setups_.back();
       glViewport(cell.x, cell.y, cell.width, cell.height);
       glScissor(cell.x, cell.y, cell.width, cell.height);
+      const float background[4] = {setup.background.x, setup.background.y, setup.background.z, 1};
+      glClearBufferfv(GL_COLOR, 0, background);
+      // Fills pushed back, the more the steeper they are seen (as they are beside a contour), so
+      // that the lines on them win the depth test where the surface turns away.
       glEnable(GL_DEPTH_TEST);
+      glDepthMask(GL_TRUE);
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(8.0f, 2.0f);
       setCommon(gl.outlineFill, setup);
-      drawSurfaces(gl, gl.outlineFill, **entry, true, setup.viewProjection);
+      drawSurfaces(gl, gl.outlineFill, **entry, setup.viewProjection);
       // The box last: where the body covers it, the depth test skips its fragments.
-      if (scene.environment.visible) {
-        glUniform1f(gl.outlineFill["uMeshId"], 0.0f);
-        drawBox(gl.box);
+      if (scene.environment.visible) drawBox(gl.box);
+      glDisable(GL_POLYGON_OFFSET_FILL);
+      // The contours of the meshes in view, and the box's edges.
+      const std::size_t first = segments_.size();
+      ContourView view;
+      view.eye = scene.camera.position;
+      view.forward = glm::normalize(scene.camera.target - scene.camera.position);
+      view.orthographic = scene.camera.orthographic;
+      const PosedBody& body = *(*entry)->posed;
+      const auto meshes = body.meshes();
+      for (std::size_t m = 0; m < meshes.size(); ++m) {
+        if (outsideView(setup.viewProjection, meshes[m].minimum, meshes[m].maximum)) continue;
+        appendContours(meshes[m].positions, meshes[m].normals, body.level().meshes[m].indices,
+                       view, segments_);
       }
+      if (scene.environment.visible) {
+        appendBoxEdges(scene.environment.minimum, scene.environment.maximum, segments_);
+      }
+      segmentRanges_.emplace_back(first / 2, (segments_.size() - first) / 2);
     }
+
+    // Then the lines of every scene over its fills: depth-tested, not written.
+    glBindVertexArray(gl.lineVao);
+    glBindBuffer(GL_ARRAY_BUFFER, gl.lineBuffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(segments_.size() * sizeof(glm::vec3)),
+                 segments_.data(), GL_STREAM_DRAW);
+    Program& lines = gl.outlineLines;
+    glUseProgram(lines.id);
+    glUniform3f(lines["uLineColour"], 0.08f, 0.08f, 0.10f);
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_FALSE);
+    for (std::size_t i = begin; i < end; ++i) {
+      const Cell& cell = cells[i - begin];
+      const auto [firstSegment, count] = segmentRanges_[i - begin];
+      if (count == 0) continue;
+      glViewport(cell.x, cell.y, cell.width, cell.height);
+      glScissor(cell.x, cell.y, cell.width, cell.height);
+      glUniformMatrix4fv(lines["uViewProjection"], 1, GL_FALSE,
+                         glm::value_ptr(setups_[i - begin].viewProjection));
+      glUniform2f(lines["uHalfViewport"], 0.5f * static_cast<float>(cell.width),
+                  0.5f * static_cast<float>(cell.height));
+      const float halfWidth = 0.5f * static_cast<float>(scale) * outlineLineWidth(targets[i]);
+      glUniform1f(lines["uHalfWidth"], halfWidth);
+      // The pull towards the camera: one half width, as a fraction of the view's height.
+      const plugin::Camera& camera = scenes[i].camera;
+      const float pullFraction = halfWidth / static_cast<float>(cell.height);
+      if (camera.orthographic) {
+        const glm::vec3 pull = glm::normalize(camera.position - camera.target) * pullFraction *
+                               camera.orthographicHeight;
+        glUniform1f(lines["uPull"], 0.0f);
+        glUniform3f(lines["uPullVector"], pull.x, pull.y, pull.z);
+      } else {
+        glUniform1f(lines["uPull"],
+                    pullFraction * 2.0f * std::tan(glm::radians(camera.verticalFieldOfView) / 2.0f));
+        glUniform3f(lines["uPullVector"], 0.0f, 0.0f, 0.0f);
+      }
+      glUniform3fv(lines["uEye"], 1, glm::value_ptr(camera.position));
+      const auto offset = static_cast<std::uintptr_t>(firstSegment * 2 * sizeof(glm::vec3));
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 2 * sizeof(glm::vec3),
+                            reinterpret_cast<const void*>(offset));
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 2 * sizeof(glm::vec3),
+                            reinterpret_cast<const void*>(offset + sizeof(glm::vec3)));
+      // Two triangles an instance (instanced four-corner strips lose segments on llvmpipe).
+      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(count));
+    }
+    glDepthMask(GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
 
-    // Second pass: the lines, averaged down into each target.
-    Program& edges = gl.outlineEdges;
-    glUseProgram(edges.id);
+    // Second pass: each cell averaged down into its target.
+    Program& resolve = gl.outlineResolve;
+    glUseProgram(resolve.id);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, gl.outline.colour);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, gl.outline.normalDepth);
-    glUniform1i(edges["uFill"], 0);
-    glUniform1i(edges["uNormalDepth"], 1);
-    glUniform1i(edges["uScale"], scale);
-    glUniform3f(edges["uLineColour"], 0.08f, 0.08f, 0.10f);
-    glUniform1f(edges["uFoldThreshold"], 0.004f);
-    glUniform1f(edges["uCreaseThreshold"], 0.35f);
+    glUniform1i(resolve["uColour"], 0);
+    glUniform1i(resolve["uScale"], scale);
     glBindVertexArray(gl.emptyVao);
     for (std::size_t i = begin; i < end; ++i) {
       const plugin::RenderTarget& target = targets[i];
       const Cell& cell = cells[i - begin];
-      const ViewSetup& setup = setups[i - begin];
       glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
       glViewport(target.x, target.y, target.width, target.height);
-      // Lines about 1.2 target pixels wide, a little wider on large images.
-      glUniform1i(edges["uLineRadius"],
-                  std::max(1, scale * std::max(target.width, target.height) / 900));
-      glUniform2f(edges["uOrigin"], static_cast<float>(target.x), static_cast<float>(target.y));
-      glUniform2i(edges["uCellOrigin"], cell.x, cell.y);
-      glUniform2i(edges["uCellLast"], cell.x + cell.width - 1, cell.y + cell.height - 1);
-      glUniform3f(edges["uBackground"], setup.background.x, setup.background.y, setup.background.z);
+      glUniform2f(resolve["uOrigin"], static_cast<float>(target.x), static_cast<float>(target.y));
+      glUniform2i(resolve["uCellOrigin"], cell.x, cell.y);
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, 0);
     begin = end;
   }
@@ -807,7 +884,7 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
     glUniform1f(program["uFloorY"], scene.environment.minimum.y);
     const glm::vec3 centre = scene.posture->center();
     glUniform3f(program["uShadow"], centre.x, centre.z, 0.38f);
-    drawSurfaces(gl, program, entry, false, setup.viewProjection);
+    drawSurfaces(gl, program, entry, setup.viewProjection);
     // The box last: where the body covers it, the depth test skips its fragments.
     if (scene.environment.visible) {
       glUniform1i(program["uMaterial"], 3);
@@ -828,13 +905,13 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
     glUniform3f(program["uColour"], hidden.x, hidden.y, hidden.z);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
-    drawSurfaces(gl, program, entry, false, setup.viewProjection);
+    drawSurfaces(gl, program, entry, setup.viewProjection);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glUniform1i(program["uUseVertexColour"], 1);
     glUniform1f(program["uDarken"], 0.55f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glDepthFunc(GL_LEQUAL);
-    drawSurfaces(gl, program, entry, false, setup.viewProjection);
+    drawSurfaces(gl, program, entry, setup.viewProjection);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glDepthFunc(GL_LESS);
   }
@@ -855,7 +932,7 @@ std::vector<plugin::RenderStyle> GlRenderer::doStyles() const noexcept {
   return {
       {kLifelikeStyle, "Life-like", "Lit, smooth surfaces with soft skin and highlights"},
       {kOutlineStyle, "Outline",
-       "Flat fills with silhouette and crease lines: fast and readable as thumbnails"},
+       "Flat fills with contour lines: fast and readable as thumbnails"},
       {kWireframeStyle, "Wireframe", "The triangles of the meshes over hidden surfaces"},
   };
 }

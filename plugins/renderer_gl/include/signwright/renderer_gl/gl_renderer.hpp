@@ -6,8 +6,9 @@
 //
 // Styles:
 //   lifelike   lit, smooth surfaces with per-material highlights, 4x multisampled;
-//   outline    flat two-tone fills with silhouette, fold, crease and part-border lines, rendered
-//              at twice the size and averaged down (fast and readable at thumbnail size);
+//   outline    flat two-tone fills with lines along the meshes' contours (contours.hpp) and the
+//              box's edges, rendered at twice the size and averaged down (fast and readable at
+//              thumbnail size);
 //   wireframe  the triangles' edges over hidden surfaces, multisampled.
 // Each draws the environment box (floor with a grid and a soft shadow, walls) and the background
 // colour where the box is not.

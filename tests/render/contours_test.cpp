@@ -1,0 +1,212 @@
+// The outline style's contours (signwright/renderer_gl/contours.hpp) on plain meshes and on the
+// posed avatar, and the posed normals they are found from.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "avatar_test_support.hpp"
+#include "signwright/renderer_gl/contours.hpp"
+#include "signwright/renderer_gl/posed_body.hpp"
+
+namespace signwright {
+namespace {
+
+using test::generatedAvatar;
+
+// Per vertex, the angle (degrees) between its normal and the area-weighted normal of the triangles
+// around it.
+std::vector<float> normalDeviation(std::span<const glm::vec3> positions,
+                                   std::span<const glm::vec3> normals,
+                                   std::span<const std::uint32_t> indices) {
+  std::vector<glm::vec3> faces(positions.size(), glm::vec3(0.0f));
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const glm::vec3 a = positions[indices[t]], b = positions[indices[t + 1]],
+                    c = positions[indices[t + 2]];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    for (int k = 0; k < 3; ++k) faces[indices[t + k]] += n;
+  }
+  std::vector<float> out(positions.size(), 0.0f);
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const float length = glm::length(faces[v]);
+    if (length <= 0.0f) continue;
+    const float c = std::clamp(glm::dot(faces[v] / length, normals[v]), -1.0f, 1.0f);
+    out[v] = std::acos(c) * 180.0f / std::numbers::pi_v<float>;
+  }
+  return out;
+}
+
+// A UV sphere of radius r about c: rings x segments quads, two triangles each.
+struct Sphere {
+  std::vector<glm::vec3> positions, normals;
+  std::vector<std::uint32_t> indices;
+};
+Sphere sphere(glm::vec3 c, float r, int rings, int segments) {
+  Sphere s;
+  for (int i = 0; i <= rings; ++i) {
+    const float theta = std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(rings);
+    for (int j = 0; j <= segments; ++j) {
+      const float phi =
+          2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / static_cast<float>(segments);
+      const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                        std::sin(theta) * std::sin(phi));
+      s.normals.push_back(n);
+      s.positions.push_back(c + r * n);
+    }
+  }
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (segments + 1) + j); };
+  for (int i = 0; i < rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      s.indices.insert(s.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      s.indices.insert(s.indices.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  }
+  return s;
+}
+
+// Seen along -z, a sphere's contour is its equator in the plane z = c.z: a closed circle of
+// radius r, with segments all the way round.
+TEST(Contours, OfASphereSeenOrthographicallyAreItsRimCircle) {
+  const glm::vec3 centre(0.1f, 0.2f, -0.3f);
+  const float radius = 0.05f;
+  const Sphere s = sphere(centre, radius, 24, 48);
+  render::ContourView view;
+  view.orthographic = true;
+  view.forward = glm::vec3(0.0f, 0.0f, -1.0f);
+  std::vector<glm::vec3> segments;
+  render::appendContours(s.positions, s.normals, s.indices, view, segments);
+  ASSERT_EQ(segments.size() % 2, 0u);
+  ASSERT_GE(segments.size() / 2, 48u);
+  std::vector<bool> sectors(36, false);
+  for (const glm::vec3& p : segments) {
+    EXPECT_NEAR(p.z, centre.z, 0.1f * radius);
+    EXPECT_NEAR(glm::length(glm::vec2(p - centre)), radius, 0.02f * radius);
+    const float angle = std::atan2(p.y - centre.y, p.x - centre.x);
+    const int sector = static_cast<int>((angle + std::numbers::pi_v<float>) /
+                                        (2.0f * std::numbers::pi_v<float>) * 36.0f);
+    sectors[static_cast<std::size_t>(std::clamp(sector, 0, 35))] = true;
+  }
+  for (std::size_t i = 0; i < sectors.size(); ++i) EXPECT_TRUE(sectors[i]) << "sector " << i;
+}
+
+// In perspective, the contour is where the lines of sight graze the sphere: at each contour point
+// the normal is at right angles to the direction to the eye, and the circle is smaller than the
+// equator.
+TEST(Contours, OfASphereInPerspectiveAreWhereTheLinesOfSightGrazeIt) {
+  const glm::vec3 centre(0.0f, 1.2f, 0.0f);
+  const float radius = 0.1f;
+  const Sphere s = sphere(centre, radius, 32, 64);
+  render::ContourView view;
+  view.eye = glm::vec3(0.0f, 1.2f, 0.5f);
+  std::vector<glm::vec3> segments;
+  render::appendContours(s.positions, s.normals, s.indices, view, segments);
+  ASSERT_GE(segments.size() / 2, 64u);
+  for (const glm::vec3& p : segments) {
+    const glm::vec3 n = glm::normalize(p - centre);
+    EXPECT_LT(std::fabs(glm::dot(n, glm::normalize(view.eye - p))), 0.03f);
+    EXPECT_GT(p.z, centre.z + 0.01f);  // nearer the eye than the equator
+  }
+  // Moving the eye moves the contour with it: nothing is found twice or kept from before.
+  const std::size_t first = segments.size();
+  view.eye = glm::vec3(0.5f, 1.2f, 0.0f);
+  render::appendContours(s.positions, s.normals, s.indices, view, segments);
+  ASSERT_GT(segments.size(), first);
+  for (std::size_t i = first; i < segments.size(); ++i) EXPECT_GT(segments[i].x, 0.01f);
+}
+
+// A mesh seen from inside or wholly facing the camera has no contour.
+TEST(Contours, NoneWhereTheSurfaceNeverTurnsAway) {
+  const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<glm::vec3> normals(3, glm::vec3(0, 0, 1));
+  const std::vector<std::uint32_t> indices = {0, 1, 2};
+  render::ContourView view;
+  view.eye = glm::vec3(0.2f, 0.2f, 2.0f);
+  std::vector<glm::vec3> segments;
+  render::appendContours(positions, normals, indices, view, segments);
+  EXPECT_TRUE(segments.empty());
+}
+
+TEST(Contours, BoxEdgesAreTheTwelveAxisAlignedEdges) {
+  const glm::vec3 lo(-1.0f, 0.0f, -2.0f), hi(1.0f, 2.5f, 1.0f);
+  std::vector<glm::vec3> segments;
+  render::appendBoxEdges(lo, hi, segments);
+  ASSERT_EQ(segments.size(), 24u);
+  int perAxis[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < segments.size(); i += 2) {
+    const glm::vec3 d = glm::abs(segments[i + 1] - segments[i]);
+    int axes = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] > 0.0f) {
+        ++axes;
+        ++perAxis[a];
+        EXPECT_FLOAT_EQ(d[a], hi[a] - lo[a]);
+      }
+    }
+    EXPECT_EQ(axes, 1);
+  }
+  for (int a = 0; a < 3; ++a) EXPECT_EQ(perAxis[a], 4);
+}
+
+// The posed avatar's right hand seen from the front: its contour lies on the hand and runs along
+// its outline (there and back along each finger).
+TEST(AvatarContours, RunAlongThePosedRightHandsOutline) {
+  plugin::BodyModel& model = generatedAvatar();
+  render::PosedBody posed;
+  ASSERT_TRUE(posed.pose(model, 0, Posture::neutral()).ok());
+  const std::size_t hand = test::meshIndex(posed.level(), "rightHand");
+  const auto& mesh = posed.meshes()[hand];
+  const glm::vec3 centre = 0.5f * (mesh.minimum + mesh.maximum);
+  render::ContourView view;
+  view.eye = centre + glm::vec3(0.0f, 0.0f, 0.6f);
+  std::vector<glm::vec3> segments;
+  render::appendContours(mesh.positions, mesh.normals, posed.level().meshes[hand].indices, view,
+                         segments);
+  // Every point lies on the hand and the contour is long: at least the hand's outline twice
+  // (there and back along each finger) in length.
+  float length = 0.0f;
+  for (std::size_t i = 0; i < segments.size(); i += 2) {
+    for (int k = 0; k < 2; ++k) {
+      const glm::vec3 p = segments[i + static_cast<std::size_t>(k)];
+      EXPECT_TRUE(glm::all(glm::greaterThanEqual(p, mesh.minimum - 1e-4f)) &&
+                  glm::all(glm::lessThanEqual(p, mesh.maximum + 1e-4f)));
+    }
+    length += glm::length(segments[i + 1] - segments[i]);
+  }
+  const glm::vec3 size = mesh.maximum - mesh.minimum;
+  EXPECT_GT(length, 2.0f * (size.x + size.y));
+}
+
+// The contours are found from the posed normals: they must follow the posed surface (normals
+// from the distance field differ from the triangles' own where primitives blend, so a few do
+// not; a normal skinned the wrong way round would turn whole fingers).
+TEST(PosedNormals, FollowThePosedSurface) {
+  plugin::BodyModel& model = generatedAvatar();
+  Posture posture = Posture::neutral();
+  for (Dof dof : {Dof::rHand_index_mcpFE, Dof::rHand_middle_mcpFE, Dof::rHand_ring_pipFE,
+                  Dof::rHand_wristFE}) {
+    posture[dof] = 60.0f;
+  }
+  for (const Posture& p : {Posture::neutral(), posture}) {
+    render::PosedBody posed;
+    ASSERT_TRUE(posed.pose(model, 0, p).ok());
+    for (std::size_t m = 0; m < posed.meshes().size(); ++m) {
+      const auto& mesh = posed.meshes()[m];
+      const auto deviation =
+          normalDeviation(mesh.positions, mesh.normals, posed.level().meshes[m].indices);
+      std::size_t far = 0;
+      for (float d : deviation) far += d > 45.0f ? 1 : 0;
+      std::vector<float> sorted = deviation;
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      EXPECT_LT(sorted[sorted.size() / 2], 10.0f) << posed.level().meshes[m].name;
+      EXPECT_LT(far, deviation.size() / 20)
+          << posed.level().meshes[m].name << ": " << far << " of " << deviation.size()
+          << " vertices have normals more than 45 degrees off their surface";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace signwright
