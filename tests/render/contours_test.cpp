@@ -57,7 +57,10 @@ Sphere sphere(glm::vec3 c, float r, int rings, int segments) {
       s.positions.push_back(c + r * n);
     }
   }
-  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (segments + 1) + j); };
+  // The seam (j = segments) is the first column again, so that the surface is closed across it.
+  const auto at = [&](int i, int j) {
+    return static_cast<std::uint32_t>(i * (segments + 1) + j % segments);
+  };
   for (int i = 0; i < rings; ++i) {
     for (int j = 0; j < segments; ++j) {
       s.indices.insert(s.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
@@ -115,6 +118,47 @@ TEST(Contours, OfASphereInPerspectiveAreWhereTheLinesOfSightGrazeIt) {
   render::appendContours(s.positions, s.normals, s.indices, view, segments);
   ASSERT_GT(segments.size(), first);
   for (std::size_t i = first; i < segments.size(); ++i) EXPECT_GT(segments[i].x, 0.01f);
+}
+
+// The contour is walked into chains: the segments of a sphere's rim join end to end into one closed
+// loop. Thinned within a tolerance on screen, the loop keeps its shape with far fewer segments.
+TEST(Contours, AreChainedIntoLoopsAndThinnedWithinTheirTolerance) {
+  const glm::vec3 centre(0.0f, 0.0f, -1.0f);
+  const float radius = 0.2f;
+  const Sphere s = sphere(centre, radius, 48, 96);
+  render::ContourView view;
+  view.orthographic = true;
+  view.forward = glm::vec3(0.0f, -1.0f, 0.0f);  // from above: the equator, away from the poles
+  std::vector<glm::vec3> full;
+  render::appendContours(s.positions, s.normals, s.indices, view, full);
+  ASSERT_GE(full.size() / 2, 96u);
+  for (std::size_t i = 2; i < full.size(); i += 2) EXPECT_EQ(full[i], full[i - 1]) << i;
+  EXPECT_EQ(full.back(), full.front());
+  // Seen 100 pixels across the sphere, a quarter-pixel tolerance.
+  // (x, z) on screen, about the centre.
+  view.viewProjection = glm::mat4(0.0f);
+  view.viewProjection[0][0] = 1.0f / (2.0f * radius);
+  view.viewProjection[2][1] = 1.0f / (2.0f * radius);
+  view.viewProjection[3] = glm::vec4(-centre.x / (2.0f * radius), -centre.z / (2.0f * radius), 0, 1);
+  view.viewportPixels = glm::vec2(200.0f);
+  view.tolerancePixels = 0.25f;
+  std::vector<glm::vec3> thin;
+  render::appendContours(s.positions, s.normals, s.indices, view, thin);
+  EXPECT_LT(thin.size(), full.size() / 2);
+  EXPECT_GE(thin.size() / 2, 8u);
+  // Every point of the full contour lies within the tolerance of the thinned one (200 px across
+  // the view's 4 radii: 1 px = radius / 50).
+  const float pixel = radius / 50.0f;
+  for (const glm::vec3& p : full) {
+    float nearest = 1e9f;
+    for (std::size_t i = 0; i < thin.size(); i += 2) {
+      const glm::vec2 a(thin[i].x, thin[i].z), b(thin[i + 1].x, thin[i + 1].z), q(p.x, p.z);
+      const glm::vec2 d = b - a;
+      const float t = std::clamp(glm::dot(q - a, d) / std::max(glm::dot(d, d), 1e-12f), 0.0f, 1.0f);
+      nearest = std::min(nearest, glm::length(q - (a + t * d)));
+    }
+    EXPECT_LT(nearest, 0.26f * pixel);
+  }
 }
 
 // A mesh seen from inside or wholly facing the camera has no contour.

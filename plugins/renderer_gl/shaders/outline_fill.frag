@@ -12,5 +12,7 @@ void main() {
   const vec3 keyDirection = vec3(-0.45, 0.55, 0.70);
   // dot(normalize(n), normalize(key)) > 0.05 without the square roots' cost per fragment.
   float facing = dot(vViewNormal, keyDirection) - 0.05 * length(keyDirection) * length(vViewNormal);
-  outFill = vec4(facing > 0.0 ? vLit : vShade, 1.0);
+  // The border between the tones blended over about a pixel (anti-aliasing).
+  float lit = smoothstep(-1.0, 1.0, facing / max(fwidth(facing), 1e-6));
+  outFill = vec4(mix(vShade, vLit, lit), 1.0);
 }

@@ -16,6 +16,8 @@ uniform float uPull;
 uniform vec2 uHalfViewport;  // half the viewport's size, pixels
 uniform float uHalfWidth;    // half the line width, pixels
 
+out float vAcross;  // pixels from the segment's middle line, signed
+
 void main() {
   vec4 a = uViewProjection * vec4(mix(inFrom, uEye, uPull) + uPullVector, 1.0);
   vec4 b = uViewProjection * vec4(mix(inTo, uEye, uPull) + uPullVector, 1.0);
@@ -38,7 +40,10 @@ void main() {
   float end = float(corner >> 1);
   float side = float(corner & 1) * 2.0 - 1.0;
   vec4 p = mix(a, b, end);
-  vec2 offset = (across * side + direction * (end * 2.0 - 1.0)) * uHalfWidth;
+  // One pixel wider on each side than the line, for its anti-aliased edge.
+  float reach = uHalfWidth + 1.0;
+  vAcross = side * reach;
+  vec2 offset = (across * side + direction * (end * 2.0 - 1.0)) * reach;
   p.xy += offset / uHalfViewport * p.w;
   gl_Position = p;
 }

@@ -1,52 +1,216 @@
 #include "signwright/renderer_gl/contours.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include <glm/geometric.hpp>
 
 namespace signwright::render {
 namespace {
 
-// The point on the edge (a, b) where g, linear along it, is zero (g(a) and g(b) differ in sign).
-glm::vec3 zeroOn(const glm::vec3& a, const glm::vec3& b, float ga, float gb) {
-  const float t = ga / (ga - gb);
-  return a + t * (b - a);
+// Scratch space per thread, so that tracing allocates nothing after the first calls.
+struct Scratch {
+  std::vector<float> g;
+  std::vector<std::uint8_t> visited;
+  std::vector<glm::vec3> forward, backward, chain;
+  std::vector<glm::vec2> screen;
+  std::vector<std::uint8_t> keep;
+  std::vector<std::pair<std::size_t, std::size_t>> stack;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+// Thins `chain` to the points a Douglas-Peucker pass keeps within `tolerance` pixels on screen
+// and appends the segments between them.
+void appendThinned(const std::vector<glm::vec3>& chain, const ContourView& view, Scratch& s,
+                   std::vector<glm::vec3>& segments) {
+  const std::size_t n = chain.size();
+  if (n < 2) return;
+  s.keep.assign(n, 0);
+  s.keep.front() = s.keep.back() = 1;
+  if (view.tolerancePixels > 0.0f && n > 2) {
+    s.screen.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec4 clip = view.viewProjection * glm::vec4(chain[i], 1.0f);
+      if (clip.w <= 1e-6f) {
+        s.keep[i] = 1;  // behind the camera: no place on screen, kept
+        s.screen[i] = glm::vec2(0.0f);
+        continue;
+      }
+      s.screen[i] = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * view.viewportPixels;
+    }
+    const float tolerance2 = view.tolerancePixels * view.tolerancePixels;
+    s.stack.clear();
+    s.stack.emplace_back(0, n - 1);
+    while (!s.stack.empty()) {
+      const auto [first, last] = s.stack.back();
+      s.stack.pop_back();
+      if (last <= first + 1) continue;
+      const glm::vec2 a = s.screen[first], d = s.screen[last] - a;
+      const float length2 = glm::dot(d, d);
+      float worst = -1.0f;
+      std::size_t at = first;
+      for (std::size_t i = first + 1; i < last; ++i) {
+        const glm::vec2 v = s.screen[i] - a;
+        float distance2;
+        if (length2 > 1e-12f) {
+          const float t = std::clamp(glm::dot(v, d) / length2, 0.0f, 1.0f);
+          const glm::vec2 off = v - t * d;
+          distance2 = glm::dot(off, off);
+        } else {
+          distance2 = glm::dot(v, v);
+        }
+        if (s.keep[i] && s.screen[i] == glm::vec2(0.0f)) distance2 = 1e30f;  // behind the camera
+        if (distance2 > worst) {
+          worst = distance2;
+          at = i;
+        }
+      }
+      if (worst > tolerance2) {
+        s.keep[at] = 1;
+        s.stack.emplace_back(first, at);
+        s.stack.emplace_back(at, last);
+      }
+    }
+  } else {
+    std::fill(s.keep.begin(), s.keep.end(), 1);
+  }
+  std::size_t previous = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!s.keep[i]) continue;
+    segments.push_back(chain[previous]);
+    segments.push_back(chain[i]);
+    previous = i;
+  }
 }
 
 }  // namespace
 
+ContourMesh::ContourMesh(std::span<const std::uint32_t> indices)
+    : indices_(indices.begin(), indices.end()) {
+  const std::size_t triangles = indices_.size() / 3;
+  indices_.resize(triangles * 3);
+  neighbours_.assign(triangles * 3, -1);
+  // Each edge as (smaller vertex, larger vertex, triangle * 3 + k), sorted so that the two sides of
+  // an edge are next to each other. An edge with more than two triangles joins none of them.
+  struct Side {
+    std::uint64_t key;
+    std::uint32_t slot;
+  };
+  std::vector<Side> sides;
+  sides.reserve(indices_.size());
+  for (std::size_t t = 0; t < triangles; ++t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t a = indices_[3 * t + k], b = indices_[3 * t + (k + 1) % 3];
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+      sides.push_back({key, static_cast<std::uint32_t>(3 * t + k)});
+    }
+  }
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& x, const Side& y) { return x.key < y.key; });
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i + 1;
+    while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+    if (j - i == 2) {
+      neighbours_[sides[i].slot] = static_cast<std::int32_t>(sides[i + 1].slot / 3);
+      neighbours_[sides[i + 1].slot] = static_cast<std::int32_t>(sides[i].slot / 3);
+    }
+    i = j;
+  }
+}
+
+void ContourMesh::appendContours(std::span<const glm::vec3> positions,
+                                 std::span<const glm::vec3> normals, const ContourView& view,
+                                 std::vector<glm::vec3>& segments) const {
+  Scratch& s = scratch();
+  // g per vertex: positive where the surface faces the eye (g == 0 counts as facing it, so that a
+  // zero corner is not a crossing on both its edges).
+  s.g.resize(positions.size());
+  if (view.orthographic) {
+    for (std::size_t v = 0; v < positions.size(); ++v) s.g[v] = -glm::dot(normals[v], view.forward);
+  } else {
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+      s.g[v] = glm::dot(normals[v], view.eye - positions[v]);
+    }
+  }
+  const std::vector<float>& g = s.g;
+  const std::size_t triangles = triangleCount();
+  auto crosses = [&](std::size_t t, std::size_t k) {
+    const std::uint32_t a = indices_[3 * t + k], b = indices_[3 * t + (k + 1) % 3];
+    return (g[a] >= 0.0f) != (g[b] >= 0.0f);
+  };
+  // The zero of g on edge k of t, computed from the edge's smaller vertex, so that both triangles
+  // of an edge give the same point.
+  auto zeroOn = [&](std::size_t t, std::size_t k) {
+    std::uint32_t a = indices_[3 * t + k], b = indices_[3 * t + (k + 1) % 3];
+    if (b < a) std::swap(a, b);
+    const float u = g[a] / (g[a] - g[b]);
+    return positions[a] + u * (positions[b] - positions[a]);
+  };
+  // The crossing edge of t other than `other` (3: the first).
+  auto otherCrossing = [&](std::size_t t, std::size_t other) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (k != other && crosses(t, k)) return k;
+    }
+    return std::size_t{3};
+  };
+  // The edge of triangle n shared with edge k of t.
+  auto sharedEdge = [&](std::size_t n, std::size_t t, std::size_t k) {
+    const std::uint32_t a = indices_[3 * t + k], b = indices_[3 * t + (k + 1) % 3];
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::uint32_t c = indices_[3 * n + j], d = indices_[3 * n + (j + 1) % 3];
+      if ((c == a && d == b) || (c == b && d == a)) return j;
+    }
+    return std::size_t{3};
+  };
+  // Walks from t out through edge k, appending each next crossing point, until the chain ends at
+  // an open edge, a triangle already walked, or `start` (a closed loop). Returns whether closed.
+  auto walk = [&](std::size_t start, std::size_t t, std::size_t k, std::vector<glm::vec3>& out) {
+    for (;;) {
+      const std::int32_t next = neighbours_[3 * t + k];
+      if (next < 0) return false;
+      const auto n = static_cast<std::size_t>(next);
+      if (n == start) return true;
+      if (s.visited[n]) return false;
+      const std::size_t entry = sharedEdge(n, t, k);
+      const std::size_t exit = entry < 3 ? otherCrossing(n, entry) : 3;
+      if (exit == 3) return false;
+      s.visited[n] = 1;
+      out.push_back(zeroOn(n, exit));
+      t = n;
+      k = exit;
+    }
+  };
+
+  s.visited.assign(triangles, 0);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    if (s.visited[t]) continue;
+    const std::size_t first = otherCrossing(t, 3);
+    if (first == 3) continue;
+    const std::size_t second = otherCrossing(t, first);
+    if (second == 3) continue;
+    s.visited[t] = 1;
+    s.forward.clear();
+    s.backward.clear();
+    s.forward.push_back(zeroOn(t, second));
+    const bool closed = walk(t, t, second, s.forward);
+    if (!closed) walk(t, t, first, s.backward);
+    // The chain: the backward part reversed, the start point, the forward part (a closed loop
+    // ends where it began).
+    s.chain.assign(s.backward.rbegin(), s.backward.rend());
+    s.chain.push_back(zeroOn(t, first));
+    s.chain.insert(s.chain.end(), s.forward.begin(), s.forward.end());
+    if (closed) s.chain.push_back(s.chain.front());
+    appendThinned(s.chain, view, s, segments);
+  }
+}
+
 void appendContours(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
                     std::span<const std::uint32_t> indices, const ContourView& view,
                     std::vector<glm::vec3>& segments) {
-  // g per vertex: positive where the surface faces the eye. A thread-local scratch buffer keeps
-  // this free of allocations after the first call.
-  thread_local std::vector<float> g;
-  g.resize(positions.size());
-  if (view.orthographic) {
-    for (std::size_t v = 0; v < positions.size(); ++v) g[v] = -glm::dot(normals[v], view.forward);
-  } else {
-    for (std::size_t v = 0; v < positions.size(); ++v) {
-      g[v] = glm::dot(normals[v], view.eye - positions[v]);
-    }
-  }
-  // g == 0 counts as facing the eye, so that a zero corner is not a crossing on both its edges.
-  const std::size_t triangles = indices.size() / 3;
-  for (std::size_t t = 0; t < triangles; ++t) {
-    const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
-    const float g0 = g[i0], g1 = g[i1], g2 = g[i2];
-    const bool f0 = g0 >= 0.0f, f1 = g1 >= 0.0f, f2 = g2 >= 0.0f;
-    if (f0 == f1 && f1 == f2) continue;
-    // The corner alone on its side: the contour crosses its two edges.
-    std::uint32_t lone, x, y;
-    float gl, gx, gy;
-    if (f0 != f1 && f0 != f2) {
-      lone = i0, x = i1, y = i2, gl = g0, gx = g1, gy = g2;
-    } else if (f1 != f0 && f1 != f2) {
-      lone = i1, x = i0, y = i2, gl = g1, gx = g0, gy = g2;
-    } else {
-      lone = i2, x = i0, y = i1, gl = g2, gx = g0, gy = g1;
-    }
-    segments.push_back(zeroOn(positions[lone], positions[x], gl, gx));
-    segments.push_back(zeroOn(positions[lone], positions[y], gl, gy));
-  }
+  ContourMesh(indices).appendContours(positions, normals, view, segments);
 }
 
 void appendBoxEdges(glm::vec3 minimum, glm::vec3 maximum, std::vector<glm::vec3>& segments) {

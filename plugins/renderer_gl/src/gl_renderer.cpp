@@ -110,12 +110,21 @@ void* currentContextKey() {
 
 // ---- GPU-side objects ------------------------------------------------------------------------
 
+// The buffers of a whole level of detail: its meshes' vertices one after another in one buffer
+// (rewritten every pose with one upload) and their indices in another, so that a scene is drawn
+// with a few draw calls (llvmpipe spends tens of microseconds on each call and upload), or of the
+// environment box.
 struct MeshBuffers {
   GLuint vao = 0, dynamicBuffer = 0, colourBuffer = 0, indexBuffer = 0;
   GLsizei indexCount = 0;
   std::size_t vertexCount = 0;
   std::uint64_t generation = 0;
-  int material = 0;  // 0 cloth, 1 skin, 2 eye
+  // Where each mesh's indices are, and its material (0 cloth, 1 skin, 2 eye).
+  struct Part {
+    GLsizei firstIndex = 0, indexCount = 0;
+    int material = 0;
+  };
+  std::vector<Part> parts;
 };
 
 struct Framebuffer {
@@ -143,7 +152,7 @@ struct ContextResources {
   GLuint emptyVao = 0;
   GLuint lineVao = 0, lineBuffer = 0;  // the outline's segments, two points each
   MeshBuffers box;
-  std::map<std::pair<std::uint64_t, std::size_t>, MeshBuffers> meshes;  // (posed id, mesh)
+  std::map<std::uint64_t, MeshBuffers> meshes;  // per posed id
   Framebuffer multisampled, outline, readback;
   int maxSamples = 1;
 
@@ -193,22 +202,41 @@ glm::vec4 defaultColour(int material) {
 }
 
 // Vertex arrays: attribute 0 position, 1 normal (interleaved, rewritten every frame), 2 colour.
-void makeMeshBuffers(MeshBuffers& mesh, const plugin::SkinnedMesh& source) {
+void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
+  std::size_t vertices = 0, indices = 0;
+  for (const plugin::SkinnedMesh& source : level.meshes) {
+    vertices += source.positions.size();
+    indices += source.indices.size();
+  }
+  std::vector<glm::vec4> colours;
+  std::vector<std::uint32_t> allIndices;
+  colours.reserve(vertices);
+  allIndices.reserve(indices);
+  for (const plugin::SkinnedMesh& source : level.meshes) {
+    const auto base = static_cast<std::uint32_t>(colours.size());
+    MeshBuffers::Part part;
+    part.firstIndex = static_cast<GLsizei>(allIndices.size());
+    part.indexCount = static_cast<GLsizei>(source.indices.size());
+    part.material = materialOf(source.material);
+    mesh.parts.push_back(part);
+    if (source.colours.empty()) {
+      colours.insert(colours.end(), source.positions.size(), defaultColour(part.material));
+    } else {
+      colours.insert(colours.end(), source.colours.begin(), source.colours.end());
+    }
+    for (std::uint32_t i : source.indices) allIndices.push_back(base + i);
+  }
   glGenVertexArrays(1, &mesh.vao);
   glBindVertexArray(mesh.vao);
   glGenBuffers(1, &mesh.dynamicBuffer);
   glBindBuffer(GL_ARRAY_BUFFER, mesh.dynamicBuffer);
-  glBufferData(GL_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(source.positions.size() * 6 * sizeof(float)), nullptr,
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices * 6 * sizeof(float)), nullptr,
                GL_STREAM_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                         reinterpret_cast<const void*>(3 * sizeof(float)));
-  mesh.material = materialOf(source.material);
-  std::vector<glm::vec4> colours = source.colours;
-  if (colours.empty()) colours.assign(source.positions.size(), defaultColour(mesh.material));
   glGenBuffers(1, &mesh.colourBuffer);
   glBindBuffer(GL_ARRAY_BUFFER, mesh.colourBuffer);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(colours.size() * sizeof(glm::vec4)),
@@ -218,10 +246,10 @@ void makeMeshBuffers(MeshBuffers& mesh, const plugin::SkinnedMesh& source) {
   glGenBuffers(1, &mesh.indexBuffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indexBuffer);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(source.indices.size() * sizeof(std::uint32_t)),
-               source.indices.data(), GL_STATIC_DRAW);
-  mesh.indexCount = static_cast<GLsizei>(source.indices.size());
-  mesh.vertexCount = source.positions.size();
+               static_cast<GLsizeiptr>(allIndices.size() * sizeof(std::uint32_t)),
+               allIndices.data(), GL_STATIC_DRAW);
+  mesh.indexCount = static_cast<GLsizei>(allIndices.size());
+  mesh.vertexCount = vertices;
   glBindVertexArray(0);
 }
 
@@ -370,12 +398,18 @@ float outlineLineWidth(const plugin::RenderTarget& target) {
   return std::clamp(size / 200.0f, 1.0f, 1.5f) * std::max(1.0f, size / 900.0f);
 }
 
+// How far a thinned contour may stray from the mesh's on screen, in target pixels.
+constexpr float kContourTolerancePixels = 0.3f;
+
 // A posed body per (model, level), the most recently used first; a few are kept.
 struct PosedEntry {
   const plugin::BodyModel* model = nullptr;
   std::size_t level = 0;
   std::uint64_t id = 0;
   std::unique_ptr<PosedBody> posed;
+  // The outline's connectivity of each mesh, for the level of detail of `contourGeneration`.
+  std::vector<ContourMesh> contours;
+  std::uint64_t contourGeneration = 0;
 };
 constexpr std::size_t kPosedCacheSize = 4;
 
@@ -396,7 +430,7 @@ struct GlRenderer::Impl {
       }
     }
     if (posed.size() == kPosedCacheSize) posed.pop_back();
-    PosedEntry entry{model, level, nextPosedId++, std::make_unique<PosedBody>()};
+    PosedEntry entry{model, level, nextPosedId++, std::make_unique<PosedBody>(), {}, 0};
     posed.insert(posed.begin(), std::move(entry));
     return posed.front();
   }
@@ -573,12 +607,30 @@ bool outsideView(const glm::mat4& viewProjection, glm::vec3 minimum, glm::vec3 m
 void GlRenderer::Impl::drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry,
                                     const glm::mat4& viewProjection) {
   const auto meshes = entry.posed->meshes();
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    if (outsideView(viewProjection, meshes[m].minimum, meshes[m].maximum)) continue;
-    MeshBuffers& buffers = gl.meshes[{entry.id, m}];
-    if (program["uMaterial"] >= 0) glUniform1i(program["uMaterial"], buffers.material);
-    glBindVertexArray(buffers.vao);
-    glDrawElements(GL_TRIANGLES, buffers.indexCount, GL_UNSIGNED_INT, nullptr);
+  const MeshBuffers& buffers = gl.meshes[entry.id];
+  const bool perMaterial = program["uMaterial"] >= 0;
+  glBindVertexArray(buffers.vao);
+  // Runs of neighbouring meshes in view (of one material, where the program needs it) in one
+  // draw call each.
+  std::size_t m = 0;
+  while (m < meshes.size()) {
+    if (outsideView(viewProjection, meshes[m].minimum, meshes[m].maximum)) {
+      ++m;
+      continue;
+    }
+    const MeshBuffers::Part& first = buffers.parts[m];
+    GLsizei count = first.indexCount;
+    std::size_t next = m + 1;
+    while (next < meshes.size() && (!perMaterial || buffers.parts[next].material == first.material) &&
+           !outsideView(viewProjection, meshes[next].minimum, meshes[next].maximum)) {
+      count += buffers.parts[next].indexCount;
+      ++next;
+    }
+    if (perMaterial) glUniform1i(program["uMaterial"], first.material);
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first.firstIndex) *
+                                                 sizeof(std::uint32_t)));
+    m = next;
   }
 }
 
@@ -609,32 +661,31 @@ Result<PosedEntry*> GlRenderer::Impl::poseAndUpload(ContextResources& gl,
   if (Status posedOk = entry.posed->pose(*scene.bodyModel, level, *scene.posture); !posedOk) {
     return posedOk.error();
   }
-  const auto meshes = entry.posed->meshes();
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    MeshBuffers& buffers = gl.meshes[{entry.id, m}];
-    if (buffers.generation != entry.posed->generation()) {
-      ContextResources::releaseMesh(buffers);
-      makeMeshBuffers(buffers, entry.posed->level().meshes[m]);
-      buffers.generation = entry.posed->generation();
-    }
-    const auto& mesh = meshes[m];
-    interleaved_.resize(mesh.positions.size() * 6);
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      std::memcpy(&interleaved_[v * 6], &mesh.positions[v], sizeof(glm::vec3));
-      std::memcpy(&interleaved_[v * 6 + 3], &mesh.normals[v], sizeof(glm::vec3));
-    }
-    // New storage for the buffer (the old one may still be read by queued draws), then the data.
-    glBindBuffer(GL_ARRAY_BUFFER, buffers.dynamicBuffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved_.size() * sizeof(float)),
-                 interleaved_.data(), GL_STREAM_DRAW);
+  MeshBuffers& buffers = gl.meshes[entry.id];
+  if (buffers.generation != entry.posed->generation()) {
+    ContextResources::releaseMesh(buffers);
+    makeMeshBuffers(buffers, entry.posed->level());
+    buffers.generation = entry.posed->generation();
   }
+  interleaved_.resize(buffers.vertexCount * 6);
+  std::size_t at = 0;
+  for (const PosedBody::Mesh& mesh : entry.posed->meshes()) {
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v, at += 6) {
+      std::memcpy(&interleaved_[at], &mesh.positions[v], sizeof(glm::vec3));
+      std::memcpy(&interleaved_[at + 3], &mesh.normals[v], sizeof(glm::vec3));
+    }
+  }
+  // New storage for the buffer (the old one may still be read by queued draws), then the data.
+  glBindBuffer(GL_ARRAY_BUFFER, buffers.dynamicBuffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved_.size() * sizeof(float)),
+               interleaved_.data(), GL_STREAM_DRAW);
   return &entry;
 }
 
 void GlRenderer::Impl::forgetStale(ContextResources& gl) {
   for (auto it = gl.meshes.begin(); it != gl.meshes.end();) {
     const bool live = std::any_of(posed.begin(), posed.end(),
-                                  [&](const PosedEntry& e) { return e.id == it->first.first; });
+                                  [&](const PosedEntry& e) { return e.id == it->first; });
     if (live) {
       ++it;
     } else {
@@ -723,11 +774,22 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
     glFrontFace(GL_CCW);
     glDisable(GL_BLEND);
     glDepthFunc(GL_LEQUAL);
-    // One clear of the whole depth buffer (llvmpipe clears whole tiles without shading them).
+    // One clear of the whole framebuffer (llvmpipe clears whole tiles without shading them, while
+    // a scissored clear draws a quad): the colour too when every scene of the batch has the same
+    // background, as thumbnails do; else each cell is cleared to its own.
+    bool oneBackground = true;
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      oneBackground = oneBackground && scenes[i].backgroundColour == scenes[begin].backgroundColour;
+    }
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
     const float farthest = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &farthest);
+    if (oneBackground) {
+      const glm::vec3 c = encodeSrgb(glm::vec3(scenes[begin].backgroundColour));
+      const float background[4] = {c.x, c.y, c.z, 1.0f};
+      glClearBufferfv(GL_COLOR, 0, background);
+    }
     glEnable(GL_SCISSOR_TEST);
     segments_.clear();
     segmentRanges_.clear();
@@ -746,8 +808,11 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
       const ViewSetup& setup = setups_.back();
       glViewport(cell.x, cell.y, cell.width, cell.height);
       glScissor(cell.x, cell.y, cell.width, cell.height);
-      const float background[4] = {setup.background.x, setup.background.y, setup.background.z, 1};
-      glClearBufferfv(GL_COLOR, 0, background);
+      if (!oneBackground) {
+        const float background[4] = {setup.background.x, setup.background.y, setup.background.z,
+                                     1.0f};
+        glClearBufferfv(GL_COLOR, 0, background);
+      }
       // Fills pushed back, the more the steeper they are seen (as they are beside a contour), so
       // that the lines on them win the depth test where the surface turns away.
       glEnable(GL_DEPTH_TEST);
@@ -765,12 +830,23 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
       view.eye = scene.camera.position;
       view.forward = glm::normalize(scene.camera.target - scene.camera.position);
       view.orthographic = scene.camera.orthographic;
-      const PosedBody& body = *(*entry)->posed;
+      view.viewProjection = setup.viewProjection;
+      view.viewportPixels = glm::vec2(targets[i].width, targets[i].height);
+      view.tolerancePixels = kContourTolerancePixels;
+      PosedEntry& posedEntry = **entry;
+      const PosedBody& body = *posedEntry.posed;
       const auto meshes = body.meshes();
+      if (posedEntry.contourGeneration != body.generation()) {
+        posedEntry.contours.clear();
+        for (const plugin::SkinnedMesh& mesh : body.level().meshes) {
+          posedEntry.contours.emplace_back(mesh.indices);
+        }
+        posedEntry.contourGeneration = body.generation();
+      }
       for (std::size_t m = 0; m < meshes.size(); ++m) {
         if (outsideView(setup.viewProjection, meshes[m].minimum, meshes[m].maximum)) continue;
-        appendContours(meshes[m].positions, meshes[m].normals, body.level().meshes[m].indices,
-                       view, segments_);
+        posedEntry.contours[m].appendContours(meshes[m].positions, meshes[m].normals, view,
+                                              segments_);
       }
       if (scene.environment.visible) {
         appendBoxEdges(scene.environment.minimum, scene.environment.maximum, segments_);
@@ -788,6 +864,8 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
     glUniform3f(lines["uLineColour"], 0.08f, 0.08f, 0.10f);
     glDisable(GL_CULL_FACE);
     glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_MIN);
     for (std::size_t i = begin; i < end; ++i) {
       const Cell& cell = cells[i - begin];
       const auto [firstSegment, count] = segmentRanges_[i - begin];
@@ -822,6 +900,8 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
       // Two triangles an instance (instanced four-corner strips lose segments on llvmpipe).
       glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(count));
     }
+    glDisable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
     glDepthMask(GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);

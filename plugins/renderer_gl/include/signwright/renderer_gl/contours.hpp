@@ -4,10 +4,14 @@
 // space, which the renderer draws as lines over the flat fills, hidden parts left out by the depth
 // test. Contours follow the interpolated vertex normals, not the triangles' own normals, so that
 // they run as smooth curves even on a coarse level of detail: in each triangle where
-// g = dot(normal, direction to the eye) changes sign between its corners, the segment joins the
+// g = dot(normal, direction to the eye) changes sign between its corners, the contour joins the
 // two points on its edges where g is zero by linear interpolation (Hertzmann and Zorin 2000,
 // "Illustrating smooth surfaces"). A contour in front of another part of the body (a finger over
 // the palm, an arm over the chest) is found the same way as one against the background.
+//
+// The crossing triangles are walked from neighbour to neighbour into chains, and each chain is
+// thinned where it is straight on screen (Douglas-Peucker within a tolerance in pixels): a
+// thumbnail needs a few segments per contour where the mesh gives hundreds.
 //
 // No GL here: the renderer calls it per mesh after posing, tests call it on plain meshes.
 
@@ -15,19 +19,44 @@
 #include <span>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace signwright::render {
 
 // Where the lines are seen from.
 struct ContourView {
-  glm::vec3 eye{0.0f};                     // camera position (perspective)
-  glm::vec3 forward{0.0f, 0.0f, -1.0f};    // unit viewing direction (orthographic)
+  glm::vec3 eye{0.0f};                   // camera position (perspective)
+  glm::vec3 forward{0.0f, 0.0f, -1.0f};  // unit viewing direction (orthographic)
   bool orthographic = false;
+  // Thinning: points of a chain that lie within `tolerancePixels` of the line through their
+  // neighbours on screen are left out. 0 keeps every point (no projection needed).
+  glm::mat4 viewProjection{1.0f};
+  glm::vec2 viewportPixels{1.0f};
+  float tolerancePixels = 0.0f;
 };
 
-// Appends the contour of one triangle mesh as segments (two points each) to `segments`.
-// `positions` and `normals` are per vertex, `indices` three per triangle.
+// A triangle mesh's connectivity (which triangle lies across each edge), made once per mesh and
+// kept while its indices stay the same.
+class ContourMesh {
+ public:
+  ContourMesh() = default;
+  explicit ContourMesh(std::span<const std::uint32_t> indices);
+
+  // Appends the contour as segments (two points each) to `segments`. `positions` and `normals`
+  // are per vertex of the mesh the connectivity was made from.
+  void appendContours(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                      const ContourView& view, std::vector<glm::vec3>& segments) const;
+
+  std::size_t triangleCount() const { return neighbours_.size() / 3; }
+
+ private:
+  std::vector<std::uint32_t> indices_;
+  std::vector<std::int32_t> neighbours_;  // per triangle and edge k (corners k, k+1): -1 open
+};
+
+// One call for a mesh seen once (makes its connectivity each time).
 void appendContours(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
                     std::span<const std::uint32_t> indices, const ContourView& view,
                     std::vector<glm::vec3>& segments);

@@ -26,7 +26,8 @@ namespace signwright::render {
 
 struct GlRendererOptions {
   int samples = 4;       // multisampling of lifelike and wireframe (clamped to GL_MAX_SAMPLES)
-  int outlineScale = 2;  // supersampling factor of the outline style, 1..4
+  int outlineScale = 1;  // supersampling factor of the outline style, 1..4 (its lines and
+                         // tone borders are anti-aliased by themselves)
 };
 
 class GlRenderer final : public plugin::Renderer {
