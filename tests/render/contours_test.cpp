@@ -173,6 +173,41 @@ TEST(Contours, NoneWhereTheSurfaceNeverTurnsAway) {
   EXPECT_TRUE(segments.empty());
 }
 
+// Triangles turned away from the camera are left out before the GPU sees them: of a closed sphere,
+// about half stay, every one that faces the eye among them, none of those clearly turned away.
+TEST(FacingTriangles, AreTheHalfOfAClosedMeshThatFacesTheEye) {
+  const glm::vec3 centre(0.0f, 1.0f, 0.0f);
+  const Sphere s = sphere(centre, 0.1f, 24, 48);
+  render::ContourView view;
+  view.eye = glm::vec3(0.3f, 1.2f, 1.0f);
+  std::vector<std::uint32_t> kept;
+  render::appendFacingTriangles(s.positions, s.indices, view, 7, kept);
+  ASSERT_EQ(kept.size() % 3, 0u);
+  const std::size_t all = s.indices.size() / 3;
+  EXPECT_GT(kept.size() / 3, all * 4 / 10);
+  EXPECT_LT(kept.size() / 3, all * 6 / 10);
+  std::size_t facing = 0;
+  for (std::size_t t = 0; t < all; ++t) {
+    const glm::vec3 a = s.positions[s.indices[3 * t]], b = s.positions[s.indices[3 * t + 1]],
+                    c = s.positions[s.indices[3 * t + 2]];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) < 1e-9f) continue;  // the poles' degenerate triangles
+    const float cosine = glm::dot(glm::normalize(n), glm::normalize(view.eye - a));
+    bool found = false;
+    for (std::size_t k = 0; k + 2 < kept.size() && !found; k += 3) {
+      found = kept[k] == s.indices[3 * t] + 7 && kept[k + 1] == s.indices[3 * t + 1] + 7 &&
+              kept[k + 2] == s.indices[3 * t + 2] + 7;
+    }
+    if (cosine > 0.0f) {
+      ++facing;
+      EXPECT_TRUE(found) << "triangle " << t << " faces the eye but was left out";
+    } else if (cosine < -0.01f) {
+      EXPECT_FALSE(found) << "triangle " << t << " is turned away but was kept";
+    }
+  }
+  EXPECT_GT(facing, 0u);
+}
+
 TEST(Contours, BoxEdgesAreTheTwelveAxisAlignedEdges) {
   const glm::vec3 lo(-1.0f, 0.0f, -2.0f), hi(1.0f, 2.5f, 1.0f);
   std::vector<glm::vec3> segments;

@@ -213,6 +213,25 @@ void appendContours(std::span<const glm::vec3> positions, std::span<const glm::v
   ContourMesh(indices).appendContours(positions, normals, view, segments);
 }
 
+void appendFacingTriangles(std::span<const glm::vec3> positions,
+                           std::span<const std::uint32_t> indices, const ContourView& view,
+                           std::uint32_t base, std::vector<std::uint32_t>& out) {
+  const std::size_t triangles = indices.size() / 3;
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+    const glm::vec3 a = positions[i0];
+    const glm::vec3 n = glm::cross(positions[i1] - a, positions[i2] - a);
+    const glm::vec3 toEye = view.orthographic ? -view.forward : view.eye - a;
+    // Away by more than 0.1 % of |n| |toEye| (a triangle seen within about 0.06 degrees of edge-on
+    // stays, for the GPU to decide).
+    const float facing = glm::dot(n, toEye);
+    if (facing < 0.0f && facing * facing > 1e-6f * glm::dot(n, n) * glm::dot(toEye, toEye)) continue;
+    out.push_back(base + i0);
+    out.push_back(base + i1);
+    out.push_back(base + i2);
+  }
+}
+
 void appendBoxEdges(glm::vec3 minimum, glm::vec3 maximum, std::vector<glm::vec3>& segments) {
   auto corner = [&](int i) {
     return glm::vec3((i & 1) ? maximum.x : minimum.x, (i & 2) ? maximum.y : minimum.y,

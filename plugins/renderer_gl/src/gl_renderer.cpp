@@ -111,15 +111,15 @@ void* currentContextKey() {
 // ---- GPU-side objects ------------------------------------------------------------------------
 
 // The buffers of a whole level of detail: its meshes' vertices one after another in one buffer
-// (rewritten every pose with one upload) and their indices in another, so that a scene is drawn
-// with a few draw calls (llvmpipe spends tens of microseconds on each call and upload), or of the
-// environment box.
+// and the triangles that face the camera in another (both rewritten every pose, with one upload
+// each), so that a scene is drawn with a few draw calls (llvmpipe spends tens of microseconds on
+// each call and upload); or the environment box's.
 struct MeshBuffers {
   GLuint vao = 0, dynamicBuffer = 0, colourBuffer = 0, indexBuffer = 0;
   GLsizei indexCount = 0;
   std::size_t vertexCount = 0;
   std::uint64_t generation = 0;
-  // Where each mesh's indices are, and its material (0 cloth, 1 skin, 2 eye).
+  // Where each mesh's indices are (this pose's), and its material (0 cloth, 1 skin, 2 eye).
   struct Part {
     GLsizei firstIndex = 0, indexCount = 0;
     int material = 0;
@@ -209,14 +209,9 @@ void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
     indices += source.indices.size();
   }
   std::vector<glm::vec4> colours;
-  std::vector<std::uint32_t> allIndices;
   colours.reserve(vertices);
-  allIndices.reserve(indices);
   for (const plugin::SkinnedMesh& source : level.meshes) {
-    const auto base = static_cast<std::uint32_t>(colours.size());
     MeshBuffers::Part part;
-    part.firstIndex = static_cast<GLsizei>(allIndices.size());
-    part.indexCount = static_cast<GLsizei>(source.indices.size());
     part.material = materialOf(source.material);
     mesh.parts.push_back(part);
     if (source.colours.empty()) {
@@ -224,7 +219,6 @@ void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
     } else {
       colours.insert(colours.end(), source.colours.begin(), source.colours.end());
     }
-    for (std::uint32_t i : source.indices) allIndices.push_back(base + i);
   }
   glGenVertexArrays(1, &mesh.vao);
   glBindVertexArray(mesh.vao);
@@ -245,10 +239,8 @@ void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
   glGenBuffers(1, &mesh.indexBuffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indexBuffer);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(allIndices.size() * sizeof(std::uint32_t)),
-               allIndices.data(), GL_STATIC_DRAW);
-  mesh.indexCount = static_cast<GLsizei>(allIndices.size());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices * sizeof(std::uint32_t)),
+               nullptr, GL_STREAM_DRAW);
   mesh.vertexCount = vertices;
   glBindVertexArray(0);
 }
@@ -514,6 +506,7 @@ struct GlRenderer::Impl {
                     const glm::mat4& viewProjection);
 
   std::vector<float> interleaved_;
+  std::vector<std::uint32_t> facing_;  // this pose's triangles that face the camera
   // The outline's batch: segments (two points each), each scene's (first, count) and view.
   std::vector<glm::vec3> segments_;
   std::vector<std::pair<std::size_t, std::size_t>> segmentRanges_;
@@ -668,17 +661,35 @@ Result<PosedEntry*> GlRenderer::Impl::poseAndUpload(ContextResources& gl,
     buffers.generation = entry.posed->generation();
   }
   interleaved_.resize(buffers.vertexCount * 6);
+  facing_.clear();
+  ContourView view;
+  view.eye = scene.camera.position;
+  view.forward = glm::normalize(scene.camera.target - scene.camera.position);
+  view.orthographic = scene.camera.orthographic;
   std::size_t at = 0;
-  for (const PosedBody::Mesh& mesh : entry.posed->meshes()) {
+  const auto meshes = entry.posed->meshes();
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const PosedBody::Mesh& mesh = meshes[m];
+    const auto base = static_cast<std::uint32_t>(at / 6);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v, at += 6) {
       std::memcpy(&interleaved_[at], &mesh.positions[v], sizeof(glm::vec3));
       std::memcpy(&interleaved_[at + 3], &mesh.normals[v], sizeof(glm::vec3));
     }
+    MeshBuffers::Part& part = buffers.parts[m];
+    part.firstIndex = static_cast<GLsizei>(facing_.size());
+    appendFacingTriangles(mesh.positions, entry.posed->level().meshes[m].indices, view, base,
+                          facing_);
+    part.indexCount = static_cast<GLsizei>(facing_.size()) - part.firstIndex;
   }
-  // New storage for the buffer (the old one may still be read by queued draws), then the data.
+  // New storage for the buffers (the old may still be read by queued draws), then the data.
   glBindBuffer(GL_ARRAY_BUFFER, buffers.dynamicBuffer);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved_.size() * sizeof(float)),
                interleaved_.data(), GL_STREAM_DRAW);
+  glBindVertexArray(buffers.vao);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(facing_.size() * sizeof(std::uint32_t)), facing_.data(),
+               GL_STREAM_DRAW);
+  glBindVertexArray(0);
   return &entry;
 }
 

@@ -61,6 +61,15 @@ void appendContours(std::span<const glm::vec3> positions, std::span<const glm::v
                     std::span<const std::uint32_t> indices, const ContourView& view,
                     std::vector<glm::vec3>& segments);
 
+// Appends to `out` the triangles of `indices` (three each, plus `base` added to every index) that
+// are not clearly turned away from the view: a triangle is left out when its own normal points
+// away from the eye by more than a sliver's rounding (the GPU's culling then decides the rest
+// exactly as before). Half a closed mesh is turned away; llvmpipe shades and sets up every
+// triangle it is given on the calling thread before culling it.
+void appendFacingTriangles(std::span<const glm::vec3> positions,
+                           std::span<const std::uint32_t> indices, const ContourView& view,
+                           std::uint32_t base, std::vector<std::uint32_t>& out);
+
 // Appends the twelve edges of an axis-aligned box (the environment box's corners and floor lines).
 void appendBoxEdges(glm::vec3 minimum, glm::vec3 maximum, std::vector<glm::vec3>& segments);
 
