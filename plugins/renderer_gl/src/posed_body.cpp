@@ -82,8 +82,11 @@ Status PosedBody::pose(const plugin::BodyModel& model, std::size_t levelIndex,
                        const Posture& posture) {
   if (model_ != &model || levelIndex_ != levelIndex || !level_ ||
       variant_ != model.selectedVariant() || local_.size() != model.jointCount()) {
+    posed_ = false;
     if (Status fetched = fetch(model, levelIndex); !fetched) return fetched;
   }
+  if (posed_ && last_.sameValues(posture)) return {};
+  posed_ = false;
   if (Status posed = model.pose(posture, local_); !posed) return posed;
   for (std::size_t j = 0; j < local_.size(); ++j) {
     const glm::mat4 m = jointMatrix(local_[j]);
@@ -176,6 +179,8 @@ Status PosedBody::pose(const plugin::BodyModel& model, std::size_t levelIndex,
       maximum_ = glm::max(maximum_, hi);
     }
   }
+  last_ = posture;
+  posed_ = true;
   return {};
 }
 

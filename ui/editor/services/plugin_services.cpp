@@ -83,6 +83,15 @@ Result<plugin::PluginPtr<plugin::Renderer>> PluginServices::createRenderer() {
   return registry_->create<plugin::Renderer>(rendererId_);
 }
 
+Result<std::shared_ptr<plugin::Renderer>> PluginServices::viewRenderer() {
+  if (!viewRenderer_) {
+    auto made = createRenderer();
+    if (!made.ok()) return made.error();
+    viewRenderer_ = std::move(made).value();
+  }
+  return viewRenderer_;
+}
+
 std::shared_ptr<plugin::BodyModel> PluginServices::bodyModel(const std::string& character) {
   if (characters_.empty()) return nullptr;
   std::string chosen = characters_.front().id.toStdString();

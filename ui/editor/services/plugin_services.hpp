@@ -36,6 +36,11 @@ class PluginServices {
   const std::string& rendererId() const { return rendererId_; }
   QString rendererProblem() const;
   Result<plugin::PluginPtr<plugin::Renderer>> createRenderer();
+  // The renderer the avatar views share: they draw in turn on the GUI thread, and a body posed
+  // for one view's frame is not skinned again for the next view of the same posture (the two
+  // hand views draw the same level of detail). It keeps GL objects per context, each view
+  // releasing its own.
+  Result<std::shared_ptr<plugin::Renderer>> viewRenderer();
   std::vector<Choice> styles() const { return styles_; }
 
   // "<body model id>#<variant id>" for every variant of every body model.
@@ -53,6 +58,7 @@ class PluginServices {
   std::vector<Choice> styles_;
   std::vector<Choice> characters_;
   std::map<std::string, std::shared_ptr<plugin::BodyModel>> bodyModels_;
+  std::shared_ptr<plugin::Renderer> viewRenderer_;
 };
 
 }  // namespace signwright::editor

@@ -149,7 +149,7 @@ void AvatarView::initializeGL() {
     problem_ = tr("No plugins are loaded.");
     return;
   }
-  auto renderer = services_->createRenderer();
+  auto renderer = services_->viewRenderer();
   if (!renderer.ok()) {
     problem_ = QString::fromStdString(renderer.error().message);
     return;

@@ -72,7 +72,7 @@ class AvatarView : public QOpenGLWidget {
   EditorDocument& document_;
   GestureModel& gestures_;
   SceneModel& scene_;
-  plugin::PluginPtr<plugin::Renderer> renderer_;
+  std::shared_ptr<plugin::Renderer> renderer_;  // shared by the views (PluginServices)
   std::unique_ptr<MouseKeyboardInput> input_;
   QString problem_;
   QString inputProblem_;

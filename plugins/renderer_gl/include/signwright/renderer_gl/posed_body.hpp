@@ -7,7 +7,8 @@
 // Vertices carried by one joint alone take that joint's matrix directly.
 //
 // The level of detail is fetched from the body model once and kept until the model, its selected
-// variant or the level changes; posing allocates nothing after the first time.
+// variant or the level changes; posing allocates nothing after the first time, and posing again
+// in the posture last posed (another view of the same frame) does nothing.
 
 #include <cstdint>
 #include <memory>
@@ -68,6 +69,8 @@ class PosedBody {
   std::vector<glm::vec3> morphedPositions_;
   std::vector<glm::vec3> morphedNormals_;
   glm::vec3 minimum_{0.0f}, maximum_{0.0f};
+  Posture last_;
+  bool posed_ = false;  // the meshes hold `last_`, posed on the current level
 };
 
 }  // namespace signwright::render
