@@ -85,6 +85,8 @@ Result<Program> link(std::string_view vertexSource, std::string_view fragmentSou
   glBindAttribLocation(program.id, 0, "inPosition");
   glBindAttribLocation(program.id, 1, "inNormal");
   glBindAttribLocation(program.id, 2, "inColour");
+  glBindAttribLocation(program.id, 3, "inLit");
+  glBindAttribLocation(program.id, 4, "inShade");
   glLinkProgram(program.id);
   glDeleteShader(*vertex);
   glDeleteShader(*fragment);
@@ -116,6 +118,7 @@ void* currentContextKey() {
 // each call and upload); or the environment box's.
 struct MeshBuffers {
   GLuint vao = 0, dynamicBuffer = 0, colourBuffer = 0, indexBuffer = 0;
+  GLuint toneBuffer = 0;  // the outline's two tones per vertex (attributes 3 and 4)
   GLsizei indexCount = 0;
   std::size_t vertexCount = 0;
   std::uint64_t generation = 0;
@@ -178,8 +181,8 @@ struct ContextResources {
   }
   static void releaseMesh(MeshBuffers& mesh) {
     if (mesh.vao) glDeleteVertexArrays(1, &mesh.vao);
-    GLuint buffers[3] = {mesh.dynamicBuffer, mesh.colourBuffer, mesh.indexBuffer};
-    glDeleteBuffers(3, buffers);
+    GLuint buffers[4] = {mesh.dynamicBuffer, mesh.colourBuffer, mesh.indexBuffer, mesh.toneBuffer};
+    glDeleteBuffers(4, buffers);
     mesh = MeshBuffers{};
   }
 };
@@ -201,7 +204,32 @@ glm::vec4 defaultColour(int material) {
   }
 }
 
-// Vertex arrays: attribute 0 position, 1 normal (interleaved, rewritten every frame), 2 colour.
+// The outline style's two tones of each vertex colour, lighter than life, lit and in shade, sRGB
+// in bytes: attributes 3 and 4 of the bound vertex array. Made once, where the colours are
+// (encoding them per vertex or fragment every frame cost llvmpipe a fifth of a thumbnail's fill).
+void uploadOutlineTones(GLuint& buffer, std::span<const glm::vec4> colours) {
+  std::vector<std::uint8_t> tones(colours.size() * 8);
+  auto byte = [](float c) { return static_cast<std::uint8_t>(std::lround(encodeSrgb(c) * 255.0f)); };
+  for (std::size_t v = 0; v < colours.size(); ++v) {
+    const glm::vec3 light = glm::mix(glm::vec3(colours[v]), glm::vec3(1.0f), 0.30f);
+    for (int c = 0; c < 3; ++c) {
+      tones[v * 8 + static_cast<std::size_t>(c)] = byte(light[c]);
+      tones[v * 8 + 4 + static_cast<std::size_t>(c)] = byte(light[c] * 0.80f);
+    }
+    tones[v * 8 + 3] = tones[v * 8 + 7] = 255;
+  }
+  if (!buffer) glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(tones.size()), tones.data(),
+               GL_STATIC_DRAW);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, 8, nullptr);
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, 8, reinterpret_cast<const void*>(4));
+}
+
+// Vertex arrays: attribute 0 position, 1 normal (interleaved, rewritten every frame), 2 colour,
+// 3 and 4 the outline's tones.
 void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
   std::size_t vertices = 0, indices = 0;
   for (const plugin::SkinnedMesh& source : level.meshes) {
@@ -237,6 +265,7 @@ void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
                colours.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+  uploadOutlineTones(mesh.toneBuffer, colours);
   glGenBuffers(1, &mesh.indexBuffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indexBuffer);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices * sizeof(std::uint32_t)),
@@ -296,6 +325,7 @@ void makeBox(MeshBuffers& box, const plugin::EnvironmentBox& environment) {
                colours.data(), GL_DYNAMIC_DRAW);
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+  uploadOutlineTones(box.toneBuffer, colours);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, box.indexBuffer);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * 4), indices.data(),
                GL_DYNAMIC_DRAW);
