@@ -35,8 +35,7 @@ void main() {
   vec2 direction = pixels > 1e-6 ? along / pixels : vec2(1.0, 0.0);
   vec2 across = vec2(-direction.y, direction.x);
   // Corners 0, 1 at the start, 2, 3 at the end; even corners on one side, odd on the other.
-  const int corners[6] = int[6](0, 1, 2, 2, 1, 3);
-  int corner = corners[gl_VertexID];
+  int corner = gl_VertexID;  // 0..3, two triangles from the index buffer
   float end = float(corner >> 1);
   float side = float(corner & 1) * 2.0 - 1.0;
   vec4 p = mix(a, b, end);

@@ -154,6 +154,7 @@ struct ContextResources {
   Program lifelike, outlineFill, outlineLines, outlineResolve, wireframe;
   GLuint emptyVao = 0;
   GLuint lineVao = 0, lineBuffer = 0;  // the outline's segments, two points each
+  GLuint lineCorners = 0;              // the six corner indices of a segment's two triangles
   MeshBuffers box;
   std::map<std::uint64_t, MeshBuffers> meshes;  // per posed id
   Framebuffer multisampled, outline, readback;
@@ -171,8 +172,10 @@ struct ContextResources {
       if (*vao) glDeleteVertexArrays(1, vao);
       *vao = 0;
     }
-    if (lineBuffer) glDeleteBuffers(1, &lineBuffer);
-    lineBuffer = 0;
+    for (GLuint* buffer : {&lineBuffer, &lineCorners}) {
+      if (*buffer) glDeleteBuffers(1, buffer);
+      *buffer = 0;
+    }
     destroy(multisampled, false);
     destroy(outline, true);
     destroy(readback, false);
@@ -501,6 +504,11 @@ struct GlRenderer::Impl {
       glEnableVertexAttribArray(attribute);
       glVertexAttribDivisor(attribute, 1);
     }
+    // Indexed, so that the four corners are shaded once each, not six times.
+    const std::uint8_t corners[6] = {0, 1, 2, 2, 1, 3};
+    glGenBuffers(1, &made->lineCorners);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, made->lineCorners);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glGenBuffers(1, &made->sentinel);
@@ -938,8 +946,10 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
                             reinterpret_cast<const void*>(offset));
       glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 2 * sizeof(glm::vec3),
                             reinterpret_cast<const void*>(offset + sizeof(glm::vec3)));
-      // Two triangles an instance (instanced four-corner strips lose segments on llvmpipe).
-      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(count));
+      // Two indexed triangles an instance (instanced four-corner strips lose segments on
+      // llvmpipe).
+      glDrawElementsInstanced(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, nullptr,
+                              static_cast<GLsizei>(count));
     }
     glDisable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
