@@ -5,7 +5,7 @@ SIGNWRIGHT_PACKAGES=(
   libglm-dev nlohmann-json3-dev libboost-dev libsqlite3-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   qt6-base-dev libqt6opengl6-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libgl1-mesa-dri libegl-mesa0
-  libpng-dev
+  libpng-dev libfreetype-dev
   libhidapi-dev libusb-1.0-0-dev
   xvfb xauth qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
   clang-14 libclang-rt-14-dev

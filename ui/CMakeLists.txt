@@ -8,7 +8,8 @@ add_executable(signwright ${cli_sources})
 target_include_directories(signwright PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(signwright PRIVATE Signwright::kernel)
 # Optional module libraries join the executable as they appear.
-foreach(module_target signwright_lexicon signwright_plugin_host signwright_devices)
+foreach(module_target signwright_lexicon signwright_plugin_host signwright_devices
+                      signwright_notation_signwriting_draw)
   if(TARGET ${module_target})
     target_link_libraries(signwright PRIVATE ${module_target})
   endif()

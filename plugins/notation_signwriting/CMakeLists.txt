@@ -13,6 +13,17 @@ signwright_notation_data(signwright_notation_signwriting ${CMAKE_CURRENT_SOURCE_
                          signwright::signwriting::detail iswa2010JsonText)
 signwright_warnings(signwright_notation_signwriting)
 
+# Drawing with the Sutton SignWriting fonts (FreeType outlines and rasterisation, libpng), without
+# Qt: the command line and the editor use it (draw/, include/.../drawing.hpp).
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+file(GLOB signwriting_draw_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/draw/*.cpp)
+add_library(signwright_notation_signwriting_draw STATIC ${signwriting_draw_sources})
+add_library(Signwright::notation_signwriting_draw ALIAS signwright_notation_signwriting_draw)
+target_link_libraries(signwright_notation_signwriting_draw PUBLIC signwright_notation_signwriting
+                      PRIVATE Freetype::Freetype PNG::PNG)
+signwright_warnings(signwright_notation_signwriting_draw)
+
 # The Sutton SignWriting fonts (drawing) and @sutton-signwriting/core (the tests compare this parser
 # with it), both MIT, pinned by npm/package-lock.json and installed with `npm ci` into the build
 # tree. The fonts are then copied into the plugin's data folder (fonts/ beside the plugin library).

@@ -38,3 +38,14 @@ if(TARGET signwright_notation_stokoe_motion AND TARGET signwright_notation_hamno
                            signwright_notation_signwriting_motion)
   target_include_directories(notation_bridge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bridge)
 endif()
+
+# Drawing with the Sutton SignWriting fonts, when the build installed them.
+if(TARGET signwright_notation_signwriting_draw AND SIGNWRIGHT_SUTTON_AVAILABLE)
+  find_package(PNG REQUIRED)
+  file(GLOB drawing_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/signwriting_drawing/*_test.cpp)
+  signwright_add_test(notation_signwriting_drawing_tests SOURCES ${drawing_test_sources}
+                      LIBS Signwright::notation_signwriting_draw PNG::PNG)
+  target_compile_definitions(notation_signwriting_drawing_tests PRIVATE
+    SIGNWRIGHT_SUTTON_FONTS_DIR="${SIGNWRIGHT_SIGNWRITING_DATA_DIR}/fonts")
+  add_dependencies(notation_signwriting_drawing_tests signwright_sutton_fonts)
+endif()

@@ -1,10 +1,15 @@
-// signwright notation parse | validate | convert | transcribe | seed | symbols | search
+// signwright notation parse | validate | convert | transcribe | seed | symbols | search | draw
 //   --system stokoe|hamnosys|signwriting
 // The notation systems are plugins (plugins/notation_*): this command finds the one whose id is
 // the --system, through the plugin host, and works only through the NotationSystem interface.
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -20,6 +25,11 @@
 #define SIGNWRIGHT_NOTATION_SEARCH 1
 #include "signwright/lexicon/lexicon.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
+#endif
+// Drawing SignWriting needs the Sutton fonts' drawing library (plugins/notation_signwriting/draw).
+#if __has_include("signwright/notation/signwriting/drawing.hpp")
+#define SIGNWRIGHT_NOTATION_DRAW 1
+#include "signwright/notation/signwriting/drawing.hpp"
 #endif
 
 namespace signwright::cli {
@@ -363,6 +373,119 @@ int runSearch(CommandContext& ctx) {
 
 #endif  // SIGNWRIGHT_NOTATION_SEARCH
 
+#ifdef SIGNWRIGHT_NOTATION_DRAW
+namespace sw = signwright::signwriting;
+
+// A number option within [low, high]; the error names the option.
+std::optional<double> numberOption(CommandContext& ctx, const Arguments& args, const char* name,
+                                   double low, double high, double fallback, int& exit) {
+  const auto text = args.option(name);
+  if (!text) return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(text->c_str(), &end);
+  if (text->empty() || end == nullptr || *end != '\0' || !(value >= low && value <= high)) {
+    exit = ctx.fail(kExitBadInput, std::string(name) + " " + *text + ": expected a number in [" +
+                                       std::to_string(static_cast<int>(low)) + ", " +
+                                       std::to_string(static_cast<int>(high)) + "]");
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<sw::Rgba> colourOption(CommandContext& ctx, const Arguments& args,
+                                     const char* name, sw::Rgba fallback, int& exit) {
+  const auto text = args.option(name);
+  if (!text) return fallback;
+  if (auto colour = sw::parseColour(*text)) return colour;
+  exit = ctx.fail(kExitBadInput, std::string(name) + " " + *text +
+                                     ": expected #rgb, #rrggbb or a basic CSS colour name");
+  return std::nullopt;
+}
+
+int runDraw(CommandContext& ctx) {
+  return withSystem(
+      ctx, {"--row"},
+      {"--out", "--scale", "--size", "--line", "--fill", "--background", "--padding", "--spacing",
+       "--fonts"},
+      [&](const Arguments& args, NotationSystem& system) -> int {
+        if (system.info().id != "signwriting")
+          return ctx.fail(kExitBadInput, "draw works with --system signwriting only");
+        int exit = kExitOk;
+        auto text = textArgument(ctx, args, exit);
+        if (!text) return exit;
+        const auto out = args.option("--out");
+        if (!out) return ctx.fail(kExitBadInput, "--out FILE.svg|FILE.png is required");
+        std::string extension = std::filesystem::path(*out).extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (extension != ".svg" && extension != ".png")
+          return ctx.fail(kExitBadInput, "--out " + *out +
+                                             ": unknown picture type (the name must end in .svg "
+                                             "or .png)");
+        if (args.option("--scale") && args.option("--size"))
+          return ctx.fail(kExitBadInput, "--scale and --size exclude each other");
+        sw::DrawOptions options;
+        const auto scale = numberOption(ctx, args, "--scale", 0.05, 50, 1.0, exit);
+        const auto size = numberOption(ctx, args, "--size", 1, 20000, 0, exit);
+        const auto padding = numberOption(ctx, args, "--padding", 0, 500, 0, exit);
+        const auto spacing = numberOption(ctx, args, "--spacing", 0, 500, options.spacing, exit);
+        const auto line = colourOption(ctx, args, "--line", options.line, exit);
+        const auto fill = colourOption(ctx, args, "--fill", options.fill, exit);
+        const auto background = colourOption(ctx, args, "--background", sw::Rgba{0, 0, 0, 0}, exit);
+        if (!scale || !size || !padding || !spacing || !line || !fill || !background) return exit;
+        options.line = *line;
+        options.fill = *fill;
+        if (background->a != 0) options.background = *background;
+        options.padding = static_cast<int>(*padding);
+        options.spacing = *spacing;
+        if (args.flag("--row")) options.direction = sw::TextDirection::Row;
+
+        sw::SignText signText;
+        if (auto error = sw::parseText(*text, signText)) {
+          return ctx.fail(kExitBadInput,
+                          positioned(*text, {error->offset, error->length, error->reason}));
+        }
+        if (signText.items.empty()) return ctx.fail(kExitBadInput, "nothing to draw: the text is empty");
+        std::vector<std::filesystem::path> pluginDirectories;
+        for (const auto& directory :
+             plugin::pluginSearchPath(plugin::processSearchPathInputs(ctx.global.pluginDirectories)))
+          pluginDirectories.push_back(directory.path);
+        const auto given = args.option("--fonts");
+        auto folder = sw::findSuttonFonts(
+            given ? std::optional<std::filesystem::path>(*given) : std::nullopt, pluginDirectories);
+        if (!folder) return ctx.fail(kExitFailed, folder.error().message);
+        auto fonts = sw::SuttonFonts::open(*folder);
+        if (!fonts) return ctx.fail(kExitFailed, fonts.error().message);
+        auto drawing = sw::layoutText(signText, *fonts, options);
+        if (!drawing) return ctx.fail(kExitBadInput, drawing.error().message);
+        double pixelsPerUnit = *scale;
+        if (*size > 0) pixelsPerUnit = *size / std::max(drawing->width, drawing->height);
+
+        int width = 0, height = 0;
+        if (extension == ".svg") {
+          const std::string svg = sw::drawingSvg(*drawing, *fonts, pixelsPerUnit);
+          std::ofstream file(*out, std::ios::binary | std::ios::trunc);
+          if (file) file << svg;
+          if (file) file.close();
+          if (!file)
+            return ctx.fail(kExitFailed, *out + ": cannot write (" + std::strerror(errno) + ")");
+          width = static_cast<int>(std::ceil(drawing->width * pixelsPerUnit));
+          height = static_cast<int>(std::ceil(drawing->height * pixelsPerUnit));
+        } else {
+          const sw::RgbaPicture picture = sw::rasterise(*drawing, *fonts, pixelsPerUnit);
+          if (Status written = sw::writePngFile(*out, picture); !written)
+            return ctx.fail(kExitFailed, written.error().message);
+          width = picture.width;
+          height = picture.height;
+        }
+        ctx.out << "wrote " << *out << " (" << width << " x " << height << ", "
+                << drawing->items << (drawing->items == 1 ? " item, " : " items, ")
+                << drawing->symbols.size() << " symbols)\n";
+        return kExitOk;
+      });
+}
+#endif  // SIGNWRIGHT_NOTATION_DRAW
+
 const char* const kSystems =
     "--system is the notation system plugin's id: stokoe, hamnosys or signwriting. Plugins are\n"
     "found on the plugin search path (signwright plugins lists them); --db PATH chooses the\n"
@@ -427,6 +550,32 @@ const CommandRegistration search{
      "Every TERM must appear in the sign: S14c20 (a key), S14c2 (a base and fill), S14c (a base),\n"
      "with u for any fill or rotation (S14cu0). --db PATH chooses the lexicon.\n",
      runSearch}};
+#endif
+
+#ifdef SIGNWRIGHT_NOTATION_DRAW
+const CommandRegistration draw{
+    {"notation draw", "draw SignWriting with the Sutton SignWriting fonts as SVG or PNG",
+     "usage: signwright notation draw --system signwriting TEXT|- --out FILE.svg|FILE.png\n"
+     "         [--scale S | --size PX] [--line C] [--fill C] [--background C]\n"
+     "         [--padding N] [--spacing N] [--row] [--fonts DIR]\n\n"
+     "Draws a sign or a sign text (signs and punctuation, FSW or SWU) with the Sutton SignWriting\n"
+     "fonts: each symbol's fill glyph under its line glyph, at its coordinate. One sign keeps its\n"
+     "box (the SVG's viewBox is the sign's minimum and size); several are drawn in a column\n"
+     "centred on x = 500 (--row: a row on y = 500), --spacing N units apart (default 20).\n"
+     "The type follows the name: .svg (outlines as paths, no font needed) or .png (RGBA).\n"
+     "  --scale S       pixels per FSW unit (default 1; 0.05..50)\n"
+     "  --size PX       scale so that the longer side is PX pixels\n"
+     "  --line C        line colour (default black); --fill C fill colour (default white)\n"
+     "  --background C  background (default transparent)\n"
+     "  --padding N     FSW units around the picture (default 0)\n"
+     "  --fonts DIR     the folder of SuttonSignWritingLine.ttf and SuttonSignWritingFill.ttf\n"
+     "                  (default: sw_notation_signwriting/fonts on the plugin search path)\n"
+     "Colours are #rgb, #rrggbb or basic CSS names. A style string in the text wins over the\n"
+     "options: colorize -C, padding P, background G, line and fill D, zoom Z (not Zx), and the\n"
+     "symbols' colours D01_c_; the symbols' zooms are not drawn.\n"
+     "Exit 2 for invalid text (with its offset), an unknown type or a bad option; 1 when the\n"
+     "fonts are missing or the file cannot be written.\n",
+     runDraw}};
 #endif
 
 }  // namespace
