@@ -24,6 +24,14 @@ foreach(source ${bench_sources})
   endforeach()
 endforeach()
 
+# bench_notation draws with the Sutton fonts when the build installed them.
+if(TARGET bench_notation AND TARGET signwright_notation_signwriting_draw AND SIGNWRIGHT_SUTTON_AVAILABLE)
+  target_link_libraries(bench_notation PRIVATE signwright_notation_signwriting_draw)
+  target_compile_definitions(bench_notation PRIVATE
+    SIGNWRIGHT_SUTTON_FONTS_DIR="${SIGNWRIGHT_SIGNWRITING_DATA_DIR}/fonts")
+  add_dependencies(bench_notation signwright_sutton_fonts)
+endif()
+
 # The editor under its own Xvfb, with the real widgets and plugins (as the GUI tests run it).
 if(TARGET signwright_editor_widgets)
   find_package(Qt6 REQUIRED COMPONENTS Test)

@@ -1,6 +1,8 @@
 // Notation parsing throughput. The figure of issue 10 is BM_ParseFswSign's signs_per_second
 // (budget: >= 1 M FSW signs/s; @sutton-signwriting/core's regular expressions do about 450 k/s
-// on this machine).
+// on this machine). BM_DrawSignPng and BM_DrawSignSvg draw a typical sign (a sort prefix, head,
+// hand, movement and contact, LEARN of the default lexicon's kind) with the Sutton fonts, from
+// the FSW text to the encoded PNG or the SVG text.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -8,6 +10,9 @@
 
 #include "signwright/notation/signwriting/formal_signwriting.hpp"
 #include "signwright/notation/signwriting/iswa2010.hpp"
+#ifdef SIGNWRIGHT_SUTTON_FONTS_DIR
+#include "signwright/notation/signwriting/drawing.hpp"
+#endif
 
 namespace sw = signwright::signwriting;
 
@@ -81,9 +86,62 @@ void BM_ConvertFswToSwu(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(converted), benchmark::Counter::kIsRate);
 }
 
+#ifdef SIGNWRIGHT_SUTTON_FONTS_DIR
+constexpr const char* kTypicalSign =
+    "AS15a20S20500S22a06M552x519S2ff00482x483S15a20502x475S20500494x475S22a06528x479";
+
+// Parse, lay out and write: what `signwright notation draw` does per sign after start-up.
+template <typename Write>
+void drawSign(benchmark::State& state, Write write) {
+  auto fonts = sw::SuttonFonts::open(SIGNWRIGHT_SUTTON_FONTS_DIR);
+  if (!fonts) {
+    state.SkipWithError(fonts.error().message.c_str());
+    return;
+  }
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    sw::SignText text;
+    if (sw::parseText(kTypicalSign, text)) {
+      state.SkipWithError("the sign does not parse");
+      return;
+    }
+    auto drawing = sw::layoutText(text, *fonts);
+    if (!drawing) {
+      state.SkipWithError(drawing.error().message.c_str());
+      return;
+    }
+    bytes = write(*drawing, *fonts);
+  }
+  state.counters["signs_per_second"] = benchmark::Counter(
+      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["output_bytes"] = static_cast<double>(bytes);
+}
+
+void BM_DrawSignPng(benchmark::State& state) {
+  // 2 pixels per FSW unit: 140 x 72 pixels for this sign.
+  drawSign(state, [](const sw::Drawing& drawing, const sw::SuttonFonts& fonts) {
+    auto png = sw::encodePng(sw::rasterise(drawing, fonts, 2.0));
+    benchmark::DoNotOptimize(png);
+    return png ? png->size() : 0;
+  });
+}
+
+void BM_DrawSignSvg(benchmark::State& state) {
+  drawSign(state, [](const sw::Drawing& drawing, const sw::SuttonFonts& fonts) {
+    const std::string svg = sw::drawingSvg(drawing, fonts, 2.0);
+    benchmark::DoNotOptimize(svg.data());
+    return svg.size();
+  });
+}
+#endif
+
 }  // namespace
 
 BENCHMARK(BM_ParseFswSign);
 BENCHMARK(BM_ParseSwuSign);
 BENCHMARK(BM_ConvertFswToSwu);
+#ifdef SIGNWRIGHT_SUTTON_FONTS_DIR
+BENCHMARK(BM_DrawSignPng)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DrawSignSvg)->Unit(benchmark::kMicrosecond);
+#endif
 BENCHMARK_MAIN();

@@ -380,6 +380,83 @@ TEST(SignPanel, ASignSavedWithRelatedWordsIsFoundByKeyword) {
   EXPECT_EQ(sign->partsList()->count(), 3);
 }
 
+// The sign's SignWriting is drawn with the Sutton fonts as it is typed and follows undo; the signs
+// found show their SignWriting as thumbnails; an opened sign brings its SignWriting along and
+// keeps it when saved again.
+TEST(SignPanel, TheSignWritingIsDrawnAsItIsEditedAndFoundSignsShowTheirs) {
+  EditorWindow editor;
+  editor.window().showPanel(editor::Panel::Sign);
+  auto* sign = editor.window().signPanel();
+  auto* picture = sign->signWritingPicture();
+  EXPECT_TRUE(picture->pixmap().isNull());
+  EXPECT_EQ(picture->text(), QStringLiteral("No SignWriting yet."));
+
+  // S10000 is 15 x 30 units: drawn at 2 pixels per unit.
+  typeInto(sign->signWritingEdit(), QStringLiteral("M515x530S10000500x500"));
+  EXPECT_EQ(editor.window().signModel().signWriting(), QStringLiteral("M515x530S10000500x500"));
+  ASSERT_FALSE(picture->pixmap().isNull()) << picture->text().toStdString();
+  EXPECT_EQ(picture->pixmap().size(), QSize(30, 60));
+  const QImage drawn = picture->pixmap().toImage().convertToFormat(QImage::Format_RGBA8888);
+  int black = 0, white = 0;
+  for (int y = 0; y < drawn.height(); ++y) {
+    for (int x = 0; x < drawn.width(); ++x) {
+      const QColor c = drawn.pixelColor(x, y);
+      black += c == QColor(0, 0, 0) ? 1 : 0;
+      white += c == QColor(255, 255, 255) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(black, 50);
+  EXPECT_GT(white, 50);
+
+  // While typing, the picture follows the text before the edit is committed: a wider box...
+  QTest::keyClick(sign->signWritingEdit(), Qt::Key_Home);
+  for (int i = 0; i < 4; ++i) QTest::keyClick(sign->signWritingEdit(), Qt::Key_Delete);
+  QTest::keyClicks(sign->signWritingEdit(), QStringLiteral("M525"));
+  EXPECT_EQ(picture->pixmap().size(), QSize(50, 60)) << sign->signWritingEdit()->text().toStdString();
+  EXPECT_EQ(editor.window().signModel().signWriting(), QStringLiteral("M515x530S10000500x500"));
+  // ... and an unfinished symbol says where the text goes wrong.
+  QTest::keyClick(sign->signWritingEdit(), Qt::Key_End);
+  QTest::keyClicks(sign->signWritingEdit(), QStringLiteral("S10000500x5"));
+  EXPECT_TRUE(picture->pixmap().isNull());
+  EXPECT_TRUE(picture->text().contains(QStringLiteral("offset 27"))) << picture->text().toStdString();
+
+  // Undo forgets the SignWriting; the picture goes with it.
+  sign->glossEdit()->setFocus();
+  editor.undo();
+  EXPECT_TRUE(editor.window().signModel().signWriting().isEmpty());
+  EXPECT_TRUE(sign->signWritingEdit()->text().isEmpty());
+  EXPECT_TRUE(picture->pixmap().isNull());
+  editor.redo();
+  EXPECT_FALSE(picture->pixmap().isNull());
+
+  // Found signs carry their SignWriting as an icon.
+  typeInto(sign->searchEdit(), QStringLiteral("easy"));
+  click(sign->searchButton());
+  ASSERT_GT(sign->resultsList()->count(), 0);
+  QListWidgetItem* easy = sign->resultsList()->item(0);
+  ASSERT_EQ(easy->text(), QStringLiteral("EASY (ase)"));
+  const QString easyWriting = easy->data(Qt::UserRole + 3).toString();
+  EXPECT_TRUE(easyWriting.startsWith(QStringLiteral("AS16f31"))) << easyWriting.toStdString();
+  ASSERT_FALSE(easy->icon().isNull());
+  const QSize iconSize = easy->icon().availableSizes().value(0);
+  EXPECT_LE(iconSize.height(), editor::SignPanel::kThumbnailHeight);
+  EXPECT_GT(iconSize.height(), editor::SignPanel::kThumbnailHeight / 2);
+
+  // Opened, the sign shows its SignWriting; saved again, the lexicon still has it.
+  sign->resultsList()->setCurrentRow(0);
+  QTest::keyClick(sign->resultsList(), Qt::Key_Return);
+  EXPECT_EQ(sign->glossEdit()->text(), QStringLiteral("EASY"));
+  EXPECT_EQ(sign->signWritingEdit()->text(), easyWriting);
+  EXPECT_FALSE(picture->pixmap().isNull());
+  click(sign->saveButton());
+  auto stored = editor.session().lexicon().sign("EASY", "ase");
+  ASSERT_TRUE(stored.ok() && stored.value().has_value());
+  bool kept = false;
+  for (const auto& notation : stored.value()->notations)
+    kept |= notation.system == "signwriting" && notation.code == easyWriting.toStdString();
+  EXPECT_TRUE(kept);
+}
+
 // Features are chosen by name: the combo boxes write the kernel's codes (10 x brow + lid for an
 // eye, 100 x cheeks + 10 x opening + lips for the mouth), one undo step each.
 TEST(FacialSignalPanel, FeaturesAreChosenByNameAndUndone) {

@@ -1,6 +1,7 @@
 // Where each symbol of a sign text goes, and in which colours.
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -9,13 +10,6 @@
 
 namespace signwright::signwriting {
 namespace {
-
-int hexValue(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 struct NamedColour {
   std::string_view name;
@@ -112,11 +106,15 @@ Status checkGlyph(const SuttonFonts& fonts, SymbolKey key, std::size_t item) {
 std::optional<Rgba> parseColour(std::string_view text) {
   if (!text.empty() && text.front() == '#') text.remove_prefix(1);
   const bool hex = (text.size() == 3 || text.size() == 6) &&
-                   std::all_of(text.begin(), text.end(), [](char c) { return hexValue(c) >= 0; });
+                   std::all_of(text.begin(), text.end(),
+                               [](unsigned char c) { return std::isxdigit(c) != 0; });
   if (hex) {
+    // #rgb is #rrggbb with each digit doubled.
+    const std::size_t digits = text.size() / 3;
     auto channel = [&](std::size_t i) {
-      if (text.size() == 3) return static_cast<std::uint8_t>(hexValue(text[i]) * 17);
-      return static_cast<std::uint8_t>(hexValue(text[2 * i]) * 16 + hexValue(text[2 * i + 1]));
+      unsigned value = 0;
+      std::from_chars(text.data() + i * digits, text.data() + (i + 1) * digits, value, 16);
+      return static_cast<std::uint8_t>(digits == 1 ? value * 17 : value);
     };
     return Rgba{channel(0), channel(1), channel(2), 255};
   }

@@ -140,7 +140,8 @@ Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture) {
   png_set_IHDR(png, info, static_cast<png_uint_32>(picture.width),
                static_cast<png_uint_32>(picture.height), 8, PNG_COLOR_TYPE_RGBA,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+  // A faster level than zlib's default 6: sign pictures are mostly flat colour and small.
+  png_set_compression_level(png, 3);
   png_write_info(png, info);
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);

@@ -123,6 +123,30 @@ void SignModel::setKeywords(const QStringList& words) {
        QCoreApplication::translate("SignModel", "Keywords: %1").arg(seen.join(", ")));
 }
 
+QString SignModel::signWriting() const {
+  const auto found = sign().metadata.find("notations");
+  if (found == sign().metadata.end() || !found->is_object()) return {};
+  const auto code = found->find("signwriting");
+  if (code == found->end() || !code->is_string()) return {};
+  return QString::fromStdString(code->get<std::string>());
+}
+
+void SignModel::setSignWriting(const QString& text) {
+  const std::string code = text.trimmed().toStdString();
+  if (code == signWriting().toStdString()) return;
+  SignDocument sign = this->sign();
+  ordered_json& notations = sign.metadata["notations"];
+  if (!notations.is_object()) notations = ordered_json::object();
+  if (code.empty()) {
+    notations.erase("signwriting");
+    if (notations.empty()) sign.metadata.erase("notations");
+  } else {
+    notations["signwriting"] = code;
+  }
+  edit(std::move(sign), QCoreApplication::translate("SignModel", "SignWriting %1")
+                            .arg(QString::fromStdString(code)));
+}
+
 std::vector<RelatedWord> SignModel::relatedWords() const {
   std::vector<RelatedWord> words;
   const auto found = sign().metadata.find("related");
@@ -319,9 +343,16 @@ lexicon::SignEntry SignModel::entry() const {
   for (const RelatedWord& word : relatedWords()) {
     entry.words.push_back({word.word.toStdString(), word.relation, 1.0});
   }
-  // The lexicon keeps the words in its own columns; the document carries the parts.
+  if (const auto notations = stored.metadata.find("notations");
+      notations != stored.metadata.end() && notations->is_object()) {
+    for (auto it = notations->begin(); it != notations->end(); ++it) {
+      if (it.value().is_string()) entry.notations.push_back({it.key(), it.value().get<std::string>()});
+    }
+  }
+  // The lexicon keeps the words and notations in its own columns; the document carries the parts.
   stored.metadata.erase("keywords");
   stored.metadata.erase("related");
+  stored.metadata.erase("notations");
   entry.document = signToJson(stored);
   entry.info.source = "Signwright editor";
   return entry;
@@ -367,6 +398,16 @@ void SignModel::choose(std::int64_t completionId) {
   }
 }
 
+QString SignModel::lexiconSignWriting(std::int64_t signId) const {
+  if (session_ == nullptr) return {};
+  auto found = session_->lexicon().sign(signId);
+  if (!found.ok() || !found.value()) return {};
+  for (const lexicon::Notation& notation : found.value()->notations) {
+    if (notation.system == "signwriting") return QString::fromStdString(notation.code);
+  }
+  return {};
+}
+
 Status SignModel::openSign(std::int64_t signId) {
   if (session_ == nullptr) return Error{"no lexicon is open"};
   auto found = session_->lexicon().sign(signId);
@@ -390,6 +431,11 @@ Status SignModel::openSign(std::int64_t signId) {
   }
   if (!keywords.empty()) sign.metadata["keywords"] = keywords;
   if (!related.empty()) sign.metadata["related"] = related;
+  if (!stored.notations.empty()) {
+    ordered_json notations = ordered_json::object();
+    for (const lexicon::Notation& notation : stored.notations) notations[notation.system] = notation.code;
+    sign.metadata["notations"] = notations;
+  }
   edit(std::move(sign), QCoreApplication::translate("SignModel", "Open the sign %1")
                             .arg(QString::fromStdString(stored.gloss)));
   return {};

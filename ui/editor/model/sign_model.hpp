@@ -47,6 +47,11 @@ class SignModel : public QObject {
   void setKeywords(const QStringList& words);
   std::vector<RelatedWord> relatedWords() const;
   void setRelatedWords(const std::vector<RelatedWord>& words);
+  // The sign written in SignWriting (FSW or SWU), "" when it has none. It rides along in the
+  // metadata's "notations" ({"signwriting": "M518x529..."}), which the lexicon stores as the
+  // sign's notations. Undoable.
+  QString signWriting() const;
+  void setSignWriting(const QString& text);
 
   // ---- Composition -------------------------------------------------------------------------
   // A hold of the current posture for `seconds`.
@@ -75,6 +80,8 @@ class SignModel : public QObject {
   Status saveToLexicon();
   std::vector<lexicon::SearchHit> search(const QString& query, std::size_t limit = 30) const;
   std::vector<lexicon::Completion> complete(const QString& prefix, std::size_t limit = 10) const;
+  // The SignWriting of a lexicon sign, "" when it has none (or the sign is not there).
+  QString lexiconSignWriting(std::int64_t signId) const;
   void choose(std::int64_t completionId);
   // Opens a lexicon sign in the composer. Undoable.
   Status openSign(std::int64_t signId);

@@ -630,6 +630,21 @@ Bereich: %4 bis %5</translation>
         <source>Open the sign %1</source>
         <translation>Gebärde %1 öffnen</translation>
     </message>
+    <message>
+        <source>SignWriting %1</source>
+        <translation>SignWriting %1</translation>
+    </message>
+</context>
+<context>
+    <name>SignWritingPictures</name>
+    <message>
+        <source>offset %1: %2</source>
+        <translation>Position %1: %2</translation>
+    </message>
+    <message>
+        <source>no SignWriting</source>
+        <translation>keine SignWriting-Schrift</translation>
+    </message>
 </context>
 <context>
     <name>signwright::editor::AvatarView</name>
@@ -2183,6 +2198,26 @@ rechte Hand: %2; linke Hand: %3</translation>
     <message>
         <source>No sign matches &quot;%1&quot;.</source>
         <translation>Keine Gebärde passt zu „%1“.</translation>
+    </message>
+    <message>
+        <source>Sign&amp;Writing:</source>
+        <translation>Sign&amp;Writing:</translation>
+    </message>
+    <message>
+        <source>Formal SignWriting, e.g. M518x529S14c20481x471S27106503x489</source>
+        <translation>Formal SignWriting, z. B. M518x529S14c20481x471S27106503x489</translation>
+    </message>
+    <message>
+        <source>The sign in SignWriting (FSW or SWU), drawn below with the Sutton SignWriting fonts.</source>
+        <translation>Die Gebärde in SignWriting (FSW oder SWU), darunter mit den Sutton-SignWriting-Schriften gezeichnet.</translation>
+    </message>
+    <message>
+        <source>No SignWriting yet.</source>
+        <translation>Noch kein SignWriting.</translation>
+    </message>
+    <message>
+        <source>Cannot draw the SignWriting: %1</source>
+        <translation>Das SignWriting lässt sich nicht zeichnen: %1</translation>
     </message>
 </context>
 </TS>

@@ -29,7 +29,10 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+#include <filesystem>
+
 #include "autosave.hpp"
+#include "signwriting_pictures.hpp"
 #include "avatar_view.hpp"
 #include "body_posture_model.hpp"
 #include "body_posture_panel.hpp"
@@ -143,7 +146,17 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
   bodyPanel_ = new BodyPosturePanel(*bodyModel_, tabs_);
   facialPanel_ = new FacialSignalPanel(*facialModel_, session_, tabs_);
   gesturePanel_ = new GesturePanel(*gestureModel_, session_, tabs_);
-  signPanel_ = new SignPanel(*signModel_, session_, tabs_);
+  {
+    // SignWriting pictures find the Sutton fonts in the SignWriting plugin's folder on the
+    // plugin search path.
+    std::vector<std::filesystem::path> directories;
+    const auto searchPath = services_ != nullptr
+                                ? services_->registry().searchPath()
+                                : plugin::pluginSearchPath(plugin::processSearchPathInputs({}));
+    for (const plugin::SearchDirectory& directory : searchPath) directories.push_back(directory.path);
+    signWritingPictures_ = std::make_unique<SignWritingPictures>(std::move(directories));
+  }
+  signPanel_ = new SignPanel(*signModel_, session_, signWritingPictures_.get(), tabs_);
   locationPanel_ = new LocationSearchPanel(*locationModel_, tabs_);
   scenePanel_ = new ScenePanel(*sceneModel_, tabs_);
   for (QWidget* panel :

@@ -46,6 +46,7 @@ class PluginServices;
 class SceneModel;
 class ScenePanel;
 class SignModel;
+class SignWritingPictures;
 class SignPanel;
 
 // The panels, in tab order; `name` is what --panel takes.
@@ -136,6 +137,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<FacialSignalModel> facialModel_;
   std::unique_ptr<GestureModel> gestureModel_;
   std::unique_ptr<SignModel> signModel_;
+  std::unique_ptr<SignWritingPictures> signWritingPictures_;
   std::unique_ptr<LocationSearchModel> locationModel_;
   std::unique_ptr<SceneModel> sceneModel_;
   std::array<std::unique_ptr<HandShapeCatalog>, 2> catalogs_;

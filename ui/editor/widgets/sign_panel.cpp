@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QPixmap>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QStringListModel>
@@ -18,10 +19,16 @@
 
 #include "lexicon_session.hpp"
 #include "sign_model.hpp"
+#include "signwriting_pictures.hpp"
 
 namespace signwright::editor {
 
 namespace {
+
+// The sign's SignWriting is drawn at 2 pixels per FSW unit (a typical sign is then about 140 px
+// high), at most this high.
+constexpr double kPictureScale = 2.0;
+constexpr int kPictureMaxHeight = 220;
 
 constexpr lexicon::WordRelation kRelations[] = {
     lexicon::WordRelation::Related, lexicon::WordRelation::Synonym, lexicon::WordRelation::Antonym,
@@ -29,8 +36,9 @@ constexpr lexicon::WordRelation kRelations[] = {
 
 }  // namespace
 
-SignPanel::SignPanel(SignModel& model, LexiconSession* session, QWidget* parent)
-    : QWidget(parent), model_(model), session_(session) {
+SignPanel::SignPanel(SignModel& model, LexiconSession* session, SignWritingPictures* pictures,
+                     QWidget* parent)
+    : QWidget(parent), model_(model), session_(session), pictures_(pictures) {
   auto* layout = new QHBoxLayout(this);
 
   // What the sign is called and how it is found.
@@ -69,6 +77,16 @@ SignPanel::SignPanel(SignModel& model, LexiconSession* session, QWidget* parent)
   wordsLayout->addWidget(addRelated_, 3, 3);
   wordsLayout->addWidget(related_, 4, 1, 1, 2);
   wordsLayout->addWidget(removeRelated_, 4, 3, Qt::AlignTop);
+  signWritingLabel_ = new QLabel(wordsBox_);
+  signWriting_ = new QLineEdit(wordsBox_);
+  signWritingLabel_->setBuddy(signWriting_);
+  signWritingPicture_ = new QLabel(wordsBox_);
+  signWritingPicture_->setAlignment(Qt::AlignCenter);
+  signWritingPicture_->setMinimumHeight(kPictureMaxHeight / 2);
+  signWritingPicture_->setWordWrap(true);
+  wordsLayout->addWidget(signWritingLabel_, 5, 0);
+  wordsLayout->addWidget(signWriting_, 5, 1, 1, 3);
+  wordsLayout->addWidget(signWritingPicture_, 6, 0, 1, 4);
   layout->addWidget(wordsBox_, 3);
   connect(gloss_, &QLineEdit::editingFinished, this, [this] { model_.setGloss(gloss_->text()); });
   connect(language_, &QComboBox::activated, this, [this] {
@@ -77,6 +95,10 @@ SignPanel::SignPanel(SignModel& model, LexiconSession* session, QWidget* parent)
   });
   connect(keywords_, &QLineEdit::editingFinished, this,
           [this] { model_.setKeywords(keywords_->text().split(QLatin1Char(','))); });
+  // The picture follows the text as it is typed; the sign takes it when the editing is done.
+  connect(signWriting_, &QLineEdit::textEdited, this, &SignPanel::showSignWriting);
+  connect(signWriting_, &QLineEdit::editingFinished, this,
+          [this] { model_.setSignWriting(signWriting_->text()); });
   auto addRelated = [this] {
     const QString word = relatedWord_->text().trimmed();
     if (word.isEmpty()) return;
@@ -171,6 +193,7 @@ SignPanel::SignPanel(SignModel& model, LexiconSession* session, QWidget* parent)
   search_->setClearButtonEnabled(true);
   searchButton_ = new QPushButton(findBox_);
   results_ = new QListWidget(findBox_);
+  results_->setIconSize(QSize(kThumbnailHeight * 2, kThumbnailHeight));
   open_ = new QPushButton(findBox_);
   addAsPart_ = new QPushButton(findBox_);
   find->addWidget(save_, 0, 0);
@@ -272,6 +295,10 @@ void SignPanel::retranslate() {
         i, wordRelationLabel(static_cast<lexicon::WordRelation>(relation_->itemData(i).toInt())));
   }
   relation_->setToolTip(tr("How the word relates to the sign."));
+  signWritingLabel_->setText(tr("Sign&Writing:"));
+  signWriting_->setPlaceholderText(tr("Formal SignWriting, e.g. M518x529S14c20481x471S27106503x489"));
+  signWriting_->setToolTip(
+      tr("The sign in SignWriting (FSW or SWU), drawn below with the Sutton SignWriting fonts."));
   addRelated_->setText(tr("&Add"));
   removeRelated_->setText(tr("Remove"));
   partsBox_->setTitle(tr("Parts (Movement-Hold)"));
@@ -322,6 +349,8 @@ void SignPanel::refresh() {
     }
   }
   if (!keywords_->hasFocus()) keywords_->setText(model_.keywords().join(QStringLiteral(", ")));
+  if (!signWriting_->hasFocus()) signWriting_->setText(model_.signWriting());
+  showSignWriting(signWriting_->hasFocus() ? signWriting_->text() : model_.signWriting());
   related_->clear();
   for (const RelatedWord& word : model_.relatedWords()) {
     related_->addItem(tr("%1 (%2)").arg(word.word, wordRelationLabel(word.relation)));
@@ -347,6 +376,31 @@ void SignPanel::refresh() {
                                                          : QStringLiteral("color: #a33;"));
   }
   play_->setEnabled(timeline.ok());
+}
+
+void SignPanel::showSignWriting(const QString& text) {
+  signWritingPicture_->setToolTip(text);
+  if (text.trimmed().isEmpty()) {
+    signWritingPicture_->setPixmap(QPixmap());
+    signWritingPicture_->setText(tr("No SignWriting yet."));
+    signWritingPicture_->setStyleSheet(QString());
+    return;
+  }
+  if (pictures_ == nullptr) {
+    signWritingPicture_->setPixmap(QPixmap());
+    signWritingPicture_->setText(text);
+    return;
+  }
+  const auto picture = pictures_->picture(text, kPictureScale, kPictureMaxHeight);
+  if (picture.ok()) {
+    signWritingPicture_->setStyleSheet(QString());
+    signWritingPicture_->setPixmap(QPixmap::fromImage(picture.value()));
+  } else {
+    signWritingPicture_->setPixmap(QPixmap());
+    signWritingPicture_->setText(
+        tr("Cannot draw the SignWriting: %1").arg(QString::fromStdString(picture.error().message)));
+    signWritingPicture_->setStyleSheet(QStringLiteral("color: #a33;"));
+  }
 }
 
 void SignPanel::refreshLexicon() {
@@ -382,6 +436,14 @@ void SignPanel::runSearch() {
     item->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(hit.signId));
     item->setData(Qt::UserRole + 1, QString::fromStdString(hit.gloss));
     item->setData(Qt::UserRole + 2, QString::fromStdString(hit.language));
+    const QString signWriting = model_.lexiconSignWriting(hit.signId);
+    item->setData(Qt::UserRole + 3, signWriting);
+    if (pictures_ != nullptr && !signWriting.isEmpty()) {
+      if (auto thumbnail = pictures_->picture(signWriting, 1.0, kThumbnailHeight); thumbnail.ok()) {
+        item->setIcon(QPixmap::fromImage(thumbnail.value()));
+      }
+      item->setToolTip(signWriting);
+    }
   }
   if (hits.empty() && !search_->text().trimmed().isEmpty()) {
     emit message(tr("No sign matches \"%1\".").arg(search_->text().trimmed()));

@@ -2,7 +2,8 @@
 // The sign panel (a view of SignModel): gloss, sign language, keywords and related words; the
 // parts of the sign with its Movement-Hold segments (holds and movements of the current posture,
 // the current gesture, lexicon gestures and signs); playing it; saving it to the lexicon; finding
-// signs by keyword (with autocomplete) and opening them.
+// signs by keyword (with autocomplete) and opening them. The sign's SignWriting is drawn as it is
+// edited, and the signs found show theirs as thumbnails (SignWritingPictures).
 
 #include <QWidget>
 
@@ -22,12 +23,15 @@ namespace signwright::editor {
 
 class LexiconSession;
 class SignModel;
+class SignWritingPictures;
 
 class SignPanel : public QWidget {
   Q_OBJECT
 
  public:
-  SignPanel(SignModel& model, LexiconSession* session, QWidget* parent = nullptr);
+  // `pictures` may be null: the SignWriting is then shown as text only.
+  SignPanel(SignModel& model, LexiconSession* session, SignWritingPictures* pictures = nullptr,
+            QWidget* parent = nullptr);
 
   QLineEdit* glossEdit() const { return gloss_; }
   QComboBox* languageBox() const { return language_; }
@@ -45,6 +49,12 @@ class SignPanel : public QWidget {
   QPushButton* searchButton() const { return searchButton_; }
   QListWidget* resultsList() const { return results_; }
   QLabel* segmentsLabel() const { return segments_; }
+  QLineEdit* signWritingEdit() const { return signWriting_; }
+  // The drawn SignWriting (a pixmap), or why it cannot be drawn (text).
+  QLabel* signWritingPicture() const { return signWritingPicture_; }
+
+  // Height in pixels of the search results' SignWriting thumbnails.
+  static constexpr int kThumbnailHeight = 48;
 
  signals:
   void message(const QString& text);
@@ -58,9 +68,11 @@ class SignPanel : public QWidget {
   void refreshLexicon();
   void runSearch();
   void report(const Status& status, const QString& done);
+  void showSignWriting(const QString& text);
 
   SignModel& model_;
   LexiconSession* session_;
+  SignWritingPictures* pictures_;
   QGroupBox* wordsBox_ = nullptr;
   QGroupBox* partsBox_ = nullptr;
   QGroupBox* findBox_ = nullptr;
@@ -76,6 +88,9 @@ class SignPanel : public QWidget {
   QComboBox* relation_ = nullptr;
   QPushButton* addRelated_ = nullptr;
   QPushButton* removeRelated_ = nullptr;
+  QLabel* signWritingLabel_ = nullptr;
+  QLineEdit* signWriting_ = nullptr;
+  QLabel* signWritingPicture_ = nullptr;
   QListWidget* parts_ = nullptr;
   QDoubleSpinBox* duration_ = nullptr;
   QLabel* durationLabel_ = nullptr;
