@@ -112,8 +112,8 @@ void drawSign(benchmark::State& state, Write write) {
     }
     bytes = write(*drawing, *fonts);
   }
-  state.counters["signs_per_second"] = benchmark::Counter(
-      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["signs_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["output_bytes"] = static_cast<double>(bytes);
 }
 

@@ -2,11 +2,11 @@
 // installed; exit codes, messages and the files it writes.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <unistd.h>
 
 #include "run_command.hpp"
 
@@ -40,7 +40,8 @@ TEST(NotationDraw, WritesAPngOfTheSignsSizeTimesTheScale) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   // IHDR: width and height, big-endian, at bytes 16..23.
   auto word = [&](std::size_t at) {
-    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
            (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
   };
   EXPECT_EQ(word(16), 98);
@@ -67,7 +68,8 @@ TEST(NotationDraw, InvalidTextIsExit2WithItsOffset) {
   const auto result = runSignwright({"notation", "draw", "--system", "signwriting",
                                      "M525x535S2e748483x51", "--out", scratch("bad.png").string()});
   EXPECT_EQ(result.exitCode, 2);
-  EXPECT_NE(result.err.find("signwright: notation draw: offset 14:"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("signwright: notation draw: offset 14:"), std::string::npos)
+      << result.err;
   EXPECT_FALSE(fs::exists(scratch("bad.png")));
 }
 

@@ -412,13 +412,15 @@ TEST(SignPanel, TheSignWritingIsDrawnAsItIsEditedAndFoundSignsShowTheirs) {
   QTest::keyClick(sign->signWritingEdit(), Qt::Key_Home);
   for (int i = 0; i < 4; ++i) QTest::keyClick(sign->signWritingEdit(), Qt::Key_Delete);
   QTest::keyClicks(sign->signWritingEdit(), QStringLiteral("M525"));
-  EXPECT_EQ(picture->pixmap().size(), QSize(50, 60)) << sign->signWritingEdit()->text().toStdString();
+  EXPECT_EQ(picture->pixmap().size(), QSize(50, 60))
+      << sign->signWritingEdit()->text().toStdString();
   EXPECT_EQ(editor.window().signModel().signWriting(), QStringLiteral("M515x530S10000500x500"));
   // ... and an unfinished symbol says where the text goes wrong.
   QTest::keyClick(sign->signWritingEdit(), Qt::Key_End);
   QTest::keyClicks(sign->signWritingEdit(), QStringLiteral("S10000500x5"));
   EXPECT_TRUE(picture->pixmap().isNull());
-  EXPECT_TRUE(picture->text().contains(QStringLiteral("offset 27"))) << picture->text().toStdString();
+  EXPECT_TRUE(picture->text().contains(QStringLiteral("offset 27")))
+      << picture->text().toStdString();
 
   // Undo forgets the SignWriting; the picture goes with it.
   sign->glossEdit()->setFocus();

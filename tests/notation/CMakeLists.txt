@@ -43,9 +43,21 @@ endif()
 if(TARGET signwright_notation_signwriting_draw AND SIGNWRIGHT_SUTTON_AVAILABLE)
   find_package(PNG REQUIRED)
   file(GLOB drawing_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/signwriting_drawing/*_test.cpp)
+  list(FILTER drawing_test_sources EXCLUDE REGEX "reference_drawing_test.cpp$")
   signwright_add_test(notation_signwriting_drawing_tests SOURCES ${drawing_test_sources}
                       LIBS Signwright::notation_signwriting_draw PNG::PNG)
   target_compile_definitions(notation_signwriting_drawing_tests PRIVATE
     SIGNWRIGHT_SUTTON_FONTS_DIR="${SIGNWRIGHT_SIGNWRITING_DATA_DIR}/fonts")
   add_dependencies(notation_signwriting_drawing_tests signwright_sutton_fonts)
+  # The layout against @sutton-signwriting/font-ttf's own, when node runs it.
+  if(SIGNWRIGHT_NODE_EXECUTABLE)
+    signwright_add_test(notation_signwriting_drawing_reference_tests
+                        SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/signwriting_drawing/reference_drawing_test.cpp
+                        LIBS Signwright::notation_signwriting_draw LABELS integration)
+    target_compile_definitions(notation_signwriting_drawing_reference_tests PRIVATE
+      SIGNWRIGHT_NODE="${SIGNWRIGHT_NODE_EXECUTABLE}"
+      SIGNWRIGHT_SUTTON_NPM_DIR="${SIGNWRIGHT_SUTTON_NPM_DIR}"
+      SIGNWRIGHT_SUTTON_FONTS_DIR="${SIGNWRIGHT_SIGNWRITING_DATA_DIR}/fonts")
+    add_dependencies(notation_signwriting_drawing_reference_tests signwright_sutton_fonts)
+  endif()
 endif()

@@ -392,8 +392,8 @@ std::optional<double> numberOption(CommandContext& ctx, const Arguments& args, c
   return value;
 }
 
-std::optional<sw::Rgba> colourOption(CommandContext& ctx, const Arguments& args,
-                                     const char* name, sw::Rgba fallback, int& exit) {
+std::optional<sw::Rgba> colourOption(CommandContext& ctx, const Arguments& args, const char* name,
+                                     sw::Rgba fallback, int& exit) {
   const auto text = args.option(name);
   if (!text) return fallback;
   if (auto colour = sw::parseColour(*text)) return colour;
@@ -445,10 +445,11 @@ int runDraw(CommandContext& ctx) {
           return ctx.fail(kExitBadInput,
                           positioned(*text, {error->offset, error->length, error->reason}));
         }
-        if (signText.items.empty()) return ctx.fail(kExitBadInput, "nothing to draw: the text is empty");
+        if (signText.items.empty())
+          return ctx.fail(kExitBadInput, "nothing to draw: the text is empty");
         std::vector<std::filesystem::path> pluginDirectories;
-        for (const auto& directory :
-             plugin::pluginSearchPath(plugin::processSearchPathInputs(ctx.global.pluginDirectories)))
+        for (const auto& directory : plugin::pluginSearchPath(
+                 plugin::processSearchPathInputs(ctx.global.pluginDirectories)))
           pluginDirectories.push_back(directory.path);
         const auto given = args.option("--fonts");
         auto folder = sw::findSuttonFonts(
@@ -478,9 +479,9 @@ int runDraw(CommandContext& ctx) {
           width = picture.width;
           height = picture.height;
         }
-        ctx.out << "wrote " << *out << " (" << width << " x " << height << ", "
-                << drawing->items << (drawing->items == 1 ? " item, " : " items, ")
-                << drawing->symbols.size() << " symbols)\n";
+        ctx.out << "wrote " << *out << " (" << width << " x " << height << ", " << drawing->items
+                << (drawing->items == 1 ? " item, " : " items, ") << drawing->symbols.size()
+                << " symbols)\n";
         return kExitOk;
       });
 }

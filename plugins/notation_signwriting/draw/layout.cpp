@@ -18,16 +18,16 @@ struct NamedColour {
 
 // The 16 basic colour keywords of CSS (CSS Color Module Level 3, 4.1) and orange (CSS 2.1).
 constexpr NamedColour kNamedColours[] = {
-    {"black", {0, 0, 0, 255}},        {"silver", {192, 192, 192, 255}},
-    {"gray", {128, 128, 128, 255}},   {"grey", {128, 128, 128, 255}},
-    {"white", {255, 255, 255, 255}},  {"maroon", {128, 0, 0, 255}},
-    {"red", {255, 0, 0, 255}},        {"purple", {128, 0, 128, 255}},
-    {"fuchsia", {255, 0, 255, 255}},  {"magenta", {255, 0, 255, 255}},
-    {"green", {0, 128, 0, 255}},      {"lime", {0, 255, 0, 255}},
-    {"olive", {128, 128, 0, 255}},    {"yellow", {255, 255, 0, 255}},
-    {"navy", {0, 0, 128, 255}},       {"blue", {0, 0, 255, 255}},
-    {"teal", {0, 128, 128, 255}},     {"aqua", {0, 255, 255, 255}},
-    {"cyan", {0, 255, 255, 255}},     {"orange", {255, 165, 0, 255}},
+    {"black", {0, 0, 0, 255}},       {"silver", {192, 192, 192, 255}},
+    {"gray", {128, 128, 128, 255}},  {"grey", {128, 128, 128, 255}},
+    {"white", {255, 255, 255, 255}}, {"maroon", {128, 0, 0, 255}},
+    {"red", {255, 0, 0, 255}},       {"purple", {128, 0, 128, 255}},
+    {"fuchsia", {255, 0, 255, 255}}, {"magenta", {255, 0, 255, 255}},
+    {"green", {0, 128, 0, 255}},     {"lime", {0, 255, 0, 255}},
+    {"olive", {128, 128, 0, 255}},   {"yellow", {255, 255, 0, 255}},
+    {"navy", {0, 0, 128, 255}},      {"blue", {0, 0, 255, 255}},
+    {"teal", {0, 128, 128, 255}},    {"aqua", {0, 255, 255, 255}},
+    {"cyan", {0, 255, 255, 255}},    {"orange", {255, 165, 0, 255}},
     {"transparent", {0, 0, 0, 0}},
 };
 
@@ -105,9 +105,9 @@ Status checkGlyph(const SuttonFonts& fonts, SymbolKey key, std::size_t item) {
 
 std::optional<Rgba> parseColour(std::string_view text) {
   if (!text.empty() && text.front() == '#') text.remove_prefix(1);
-  const bool hex = (text.size() == 3 || text.size() == 6) &&
-                   std::all_of(text.begin(), text.end(),
-                               [](unsigned char c) { return std::isxdigit(c) != 0; });
+  const bool hex =
+      (text.size() == 3 || text.size() == 6) &&
+      std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isxdigit(c) != 0; });
   if (hex) {
     // #rgb is #rrggbb with each digit doubled.
     const std::size_t digits = text.size() / 3;
@@ -140,13 +140,20 @@ std::string colourText(Rgba colour) {
 
 Rgba categoryColour(SymbolCategory category) {
   switch (category) {
-    case SymbolCategory::Hand: return {0x00, 0x00, 0xCC, 255};
-    case SymbolCategory::Movement: return {0xCC, 0x00, 0x00, 255};
-    case SymbolCategory::Dynamics: return {0xFF, 0x00, 0x99, 255};
-    case SymbolCategory::Head: return {0x00, 0x66, 0x00, 255};
-    case SymbolCategory::Body: return {0x00, 0x00, 0x00, 255};
-    case SymbolCategory::Location: return {0x88, 0x44, 0x11, 255};
-    case SymbolCategory::Punctuation: return {0xFF, 0x99, 0x00, 255};
+    case SymbolCategory::Hand:
+      return {0x00, 0x00, 0xCC, 255};
+    case SymbolCategory::Movement:
+      return {0xCC, 0x00, 0x00, 255};
+    case SymbolCategory::Dynamics:
+      return {0xFF, 0x00, 0x99, 255};
+    case SymbolCategory::Head:
+      return {0x00, 0x66, 0x00, 255};
+    case SymbolCategory::Body:
+      return {0x00, 0x00, 0x00, 255};
+    case SymbolCategory::Location:
+      return {0x88, 0x44, 0x11, 255};
+    case SymbolCategory::Punctuation:
+      return {0xFF, 0x99, 0x00, 255};
   }
   return {0, 0, 0, 255};
 }
@@ -217,7 +224,9 @@ Result<Drawing> layoutText(const SignText& text, const SuttonFonts& fonts,
     bottom = box.y1 + (box.y2 - box.y1) * box.zoom + pad;
   } else {
     const bool column = options.direction == TextDirection::Column;
-    double cursor = pad, lowCross = 0, highCross = 0;
+    // The extent across the direction of writing, relative to the centre line.
+    double cursor = pad, lowCross = std::numeric_limits<double>::max(),
+           highCross = std::numeric_limits<double>::lowest();
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       const ItemBox& box = boxes[i];
       if (i > 0) cursor += options.spacing;

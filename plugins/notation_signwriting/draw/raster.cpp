@@ -20,8 +20,7 @@ void blend(std::uint8_t* pixel, Rgba colour, unsigned coverage) {
   const double alpha = source + destination * (1.0 - source);
   const std::uint8_t channels[3] = {colour.r, colour.g, colour.b};
   for (int c = 0; c < 3; ++c) {
-    const double value =
-        (channels[c] * source + pixel[c] * destination * (1.0 - source)) / alpha;
+    const double value = (channels[c] * source + pixel[c] * destination * (1.0 - source)) / alpha;
     pixel[c] = static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0, 255.0)));
   }
   pixel[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0));
@@ -138,8 +137,8 @@ Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture) {
   }
   png_set_write_fn(png, &out, writeToVector, flushNothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(picture.width),
-               static_cast<png_uint_32>(picture.height), 8, PNG_COLOR_TYPE_RGBA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               static_cast<png_uint_32>(picture.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // A faster level than zlib's default 6: sign pictures are mostly flat colour and small.
   png_set_compression_level(png, 3);
   png_write_info(png, info);

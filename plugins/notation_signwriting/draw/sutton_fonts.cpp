@@ -76,8 +76,9 @@ int cubicTo(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void*
 Result<FT_Face> openFace(FT_Library library, const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
-    return Error{file.string() + ": no such font file (the Sutton SignWriting fonts, npm "
-                                 "@sutton-signwriting/font-ttf, are installed by the build)"};
+    return Error{file.string() +
+                 ": no such font file (the Sutton SignWriting fonts, npm "
+                 "@sutton-signwriting/font-ttf, are installed by the build)"};
   }
   FT_Face face = nullptr;
   if (FT_New_Face(library, file.c_str(), 0, &face) != 0 || face == nullptr) {
@@ -109,8 +110,8 @@ double SuttonFonts::Faces::unitsPerFontUnit(GlyphLayer layer) const {
 }
 
 const std::string& SuttonFonts::Faces::pathData(SymbolKey key, GlyphLayer layer) {
-  const std::uint32_t slot = static_cast<std::uint32_t>(key.id()) * 2u +
-                             (layer == GlyphLayer::Line ? 1u : 0u);
+  const std::uint32_t slot =
+      static_cast<std::uint32_t>(key.id()) * 2u + (layer == GlyphLayer::Line ? 1u : 0u);
   if (auto found = paths.find(slot); found != paths.end()) return found->second;
   std::string& data = paths[slot];
   const FT_UInt index = glyphIndex(key, layer);

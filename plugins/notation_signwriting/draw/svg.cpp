@@ -47,7 +47,9 @@ void appendRect(std::string& out, double x, double y, double w, double h, Rgba c
 
 std::string drawingSvg(const Drawing& drawing, const SuttonFonts& fonts, double scale) {
   SuttonFonts::Faces& faces = fonts.faces();
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+      "version=\"1.1\" width=\"";
   appendNumber(out, std::ceil(drawing.width * scale));
   out += "\" height=\"";
   appendNumber(out, std::ceil(drawing.height * scale));

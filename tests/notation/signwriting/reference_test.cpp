@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../shell_command.hpp"
+
 #include "signwright/notation/signwriting/formal_signwriting.hpp"
 #include "signwright/notation/signwriting/iswa2010.hpp"
 
@@ -25,21 +27,6 @@ std::string readFile(const fs::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// Runs a shell command, answers its standard output.
-std::string run(const std::string& command, int& status) {
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) {
-    status = -1;
-    return out;
-  }
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  status = ::pclose(pipe);
-  return out;
 }
 
 std::vector<std::string> corpus() {
@@ -88,12 +75,12 @@ TEST(ReferenceImplementation, AgreesOnEverySignOfTheCorpus) {
     for (const auto& s : signs) input << s << '\n';
   }
   int status = 0;
-  const std::string output =
-      run("NODE_PATH='" SIGNWRIGHT_SUTTON_NPM_DIR "/node_modules' '" SIGNWRIGHT_NODE "' '" +
-              std::string(SIGNWRIGHT_SOURCE_DIR) +
-              "/tests/notation/signwriting/reference_core.mjs' < '" + (dir / "signs.txt").string() +
-              "'",
-          status);
+  const std::string output = signwright::test::runShellCommand(
+      "NODE_PATH='" SIGNWRIGHT_SUTTON_NPM_DIR "/node_modules' '" SIGNWRIGHT_NODE "' '" +
+          std::string(SIGNWRIGHT_SOURCE_DIR) +
+          "/tests/notation/signwriting/reference_core.mjs' < '" + (dir / "signs.txt").string() +
+          "'",
+      status);
   ASSERT_EQ(status, 0) << output;
   std::istringstream lines(output);
   std::string line;
@@ -130,11 +117,11 @@ TEST(ReferenceImplementation, AgreesOnEverySignOfTheCorpus) {
 
 TEST(ReferenceImplementation, FontHasExactlyTheKeysOfTheTable) {
   int status = 0;
-  const std::string derived =
-      run("'" SIGNWRIGHT_NODE "' '" + std::string(SIGNWRIGHT_SOURCE_DIR) +
-              "/plugins/notation_signwriting/tools/derive_iswa2010.mjs' '" SIGNWRIGHT_SUTTON_NPM_DIR
-              "/node_modules/@sutton-signwriting/font-ttf/font/SuttonSignWritingLine.ttf'",
-          status);
+  const std::string derived = signwright::test::runShellCommand(
+      "'" SIGNWRIGHT_NODE "' '" + std::string(SIGNWRIGHT_SOURCE_DIR) +
+          "/plugins/notation_signwriting/tools/derive_iswa2010.mjs' '" SIGNWRIGHT_SUTTON_NPM_DIR
+          "/node_modules/@sutton-signwriting/font-ttf/font/SuttonSignWritingLine.ttf'",
+      status);
   ASSERT_EQ(status, 0);
   EXPECT_EQ(derived, readFile(fs::path(SIGNWRIGHT_SOURCE_DIR) /
                               "plugins/notation_signwriting/data/iswa2010.json"));

@@ -65,7 +65,8 @@ sw::RgbaPicture readPng(const fs::path& path) {
 sw::RgbaPicture drawnPng(const std::string& text, double scale,
                          const sw::DrawOptions& options = {}) {
   const sw::Drawing drawing = layout(text, options);
-  const fs::path path = fs::temp_directory_path() / ("sw_drawing_test_" + std::to_string(::getpid()) + ".png");
+  const fs::path path =
+      fs::temp_directory_path() / ("sw_drawing_test_" + std::to_string(::getpid()) + ".png");
   const auto written = sw::writePngFile(path, sw::rasterise(drawing, fonts(), scale));
   EXPECT_TRUE(written.ok()) << (written.ok() ? "" : written.error().message);
   sw::RgbaPicture picture = readPng(path);
@@ -114,7 +115,8 @@ std::string xmlProblem(const std::string& text) {
     if (tag.empty()) return "empty tag";
     if (tag[0] == '?' || tag[0] == '!') continue;
     if (tag[0] == '/') {
-      if (open.empty() || open.back() != tag.substr(1)) return "unbalanced </" + tag.substr(1) + ">";
+      if (open.empty() || open.back() != tag.substr(1))
+        return "unbalanced </" + tag.substr(1) + ">";
       open.pop_back();
       continue;
     }
@@ -184,9 +186,10 @@ TEST(SuttonFonts, AMissingFontNamesTheFileLookedFor) {
 
   auto found = sw::findSuttonFonts(std::nullopt, {empty});
   ASSERT_FALSE(found.ok());
-  EXPECT_NE(found.error().message.find(
-                (empty / "sw_notation_signwriting" / "fonts" / "SuttonSignWritingLine.ttf").string()),
-            std::string::npos)
+  EXPECT_NE(
+      found.error().message.find(
+          (empty / "sw_notation_signwriting" / "fonts" / "SuttonSignWritingLine.ttf").string()),
+      std::string::npos)
       << found.error().message;
   EXPECT_TRUE(sw::findSuttonFonts(fs::path(SIGNWRIGHT_SUTTON_FONTS_DIR), {}).ok());
 }
@@ -235,7 +238,8 @@ TEST(Layout, PaddingAndZoomOfTheStyleGrowTheBox) {
 TEST(Layout, SignTextStacksSignsInAColumnOnTheirCentreLine) {
   sw::DrawOptions options;
   options.spacing = 20;
-  const sw::Drawing drawing = layout("M514x514S14c20490x490 S38800464x496 M518x529S14c20482x471", options);
+  const sw::Drawing drawing =
+      layout("M514x514S14c20490x490 S38800464x496 M518x529S14c20482x471", options);
   ASSERT_EQ(drawing.items, 3u);
   ASSERT_EQ(drawing.symbols.size(), 3u);
   // x = 500 of every item is on one vertical line.
@@ -248,6 +252,11 @@ TEST(Layout, SignTextStacksSignsInAColumnOnTheirCentreLine) {
   EXPECT_DOUBLE_EQ(drawing.symbols[2].y, 24 + 20 + 8 + 20);
   EXPECT_DOUBLE_EQ(drawing.height, 24 + 20 + 8 + 20 + 58);
   EXPECT_DOUBLE_EQ(drawing.width, 72);  // the punctuation is the widest
+
+  // Signs written right of the centre line: the picture is as wide as they are.
+  const sw::Drawing right = layout("M530x520S10000515x490 M530x520S10000515x490", options);
+  EXPECT_DOUBLE_EQ(right.width, 15);
+  EXPECT_DOUBLE_EQ(right.symbols[0].x, 0);
 
   options.direction = sw::TextDirection::Row;
   const sw::Drawing row = layout("M514x514S14c20490x490 M518x529S14c20482x471", options);

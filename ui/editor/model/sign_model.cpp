@@ -143,8 +143,9 @@ void SignModel::setSignWriting(const QString& text) {
   } else {
     notations["signwriting"] = code;
   }
-  edit(std::move(sign), QCoreApplication::translate("SignModel", "SignWriting %1")
-                            .arg(QString::fromStdString(code)));
+  edit(
+      std::move(sign),
+      QCoreApplication::translate("SignModel", "SignWriting %1").arg(QString::fromStdString(code)));
 }
 
 std::vector<RelatedWord> SignModel::relatedWords() const {
@@ -346,7 +347,8 @@ lexicon::SignEntry SignModel::entry() const {
   if (const auto notations = stored.metadata.find("notations");
       notations != stored.metadata.end() && notations->is_object()) {
     for (auto it = notations->begin(); it != notations->end(); ++it) {
-      if (it.value().is_string()) entry.notations.push_back({it.key(), it.value().get<std::string>()});
+      if (it.value().is_string())
+        entry.notations.push_back({it.key(), it.value().get<std::string>()});
     }
   }
   // The lexicon keeps the words and notations in its own columns; the document carries the parts.
@@ -433,7 +435,8 @@ Status SignModel::openSign(std::int64_t signId) {
   if (!related.empty()) sign.metadata["related"] = related;
   if (!stored.notations.empty()) {
     ordered_json notations = ordered_json::object();
-    for (const lexicon::Notation& notation : stored.notations) notations[notation.system] = notation.code;
+    for (const lexicon::Notation& notation : stored.notations)
+      notations[notation.system] = notation.code;
     sign.metadata["notations"] = notations;
   }
   edit(std::move(sign), QCoreApplication::translate("SignModel", "Open the sign %1")

@@ -16,8 +16,8 @@ SignWritingPictures::SignWritingPictures(std::vector<std::filesystem::path> plug
 SignWritingPictures::~SignWritingPictures() = default;
 
 Result<QImage> SignWritingPictures::picture(const QString& text, double scale, int maxHeight) {
-  const QString key =
-      QString::number(scale) + QLatin1Char(' ') + QString::number(maxHeight) + QLatin1Char(' ') + text;
+  const QString key = QString::number(scale) + QLatin1Char(' ') + QString::number(maxHeight) +
+                      QLatin1Char(' ') + text;
   if (const QImage* cached = cache_.object(key)) return *cached;
   if (!triedFonts_) {
     triedFonts_ = true;

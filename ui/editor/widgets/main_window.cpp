@@ -32,7 +32,6 @@
 #include <filesystem>
 
 #include "autosave.hpp"
-#include "signwriting_pictures.hpp"
 #include "avatar_view.hpp"
 #include "body_posture_model.hpp"
 #include "body_posture_panel.hpp"
@@ -55,6 +54,7 @@
 #include "scene_panel.hpp"
 #include "sign_model.hpp"
 #include "sign_panel.hpp"
+#include "signwriting_pictures.hpp"
 
 namespace signwright::editor {
 
@@ -153,7 +153,8 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
     const auto searchPath = services_ != nullptr
                                 ? services_->registry().searchPath()
                                 : plugin::pluginSearchPath(plugin::processSearchPathInputs({}));
-    for (const plugin::SearchDirectory& directory : searchPath) directories.push_back(directory.path);
+    for (const plugin::SearchDirectory& directory : searchPath)
+      directories.push_back(directory.path);
     signWritingPictures_ = std::make_unique<SignWritingPictures>(std::move(directories));
   }
   signPanel_ = new SignPanel(*signModel_, session_, signWritingPictures_.get(), tabs_);

@@ -296,7 +296,8 @@ void SignPanel::retranslate() {
   }
   relation_->setToolTip(tr("How the word relates to the sign."));
   signWritingLabel_->setText(tr("Sign&Writing:"));
-  signWriting_->setPlaceholderText(tr("Formal SignWriting, e.g. M518x529S14c20481x471S27106503x489"));
+  signWriting_->setPlaceholderText(
+      tr("Formal SignWriting, e.g. M518x529S14c20481x471S27106503x489"));
   signWriting_->setToolTip(
       tr("The sign in SignWriting (FSW or SWU), drawn below with the Sutton SignWriting fonts."));
   addRelated_->setText(tr("&Add"));

@@ -89,11 +89,11 @@ enum class TextDirection : std::uint8_t {
 };
 
 struct DrawOptions {
-  Rgba line{0, 0, 0, 255};        // a sign's style (D_line,fill_, -C, D01_..) wins
-  Rgba fill{255, 255, 255, 255};  // white inside black lines
+  Rgba line{0, 0, 0, 255};         // a sign's style (D_line,fill_, -C, D01_..) wins
+  Rgba fill{255, 255, 255, 255};   // white inside black lines
   std::optional<Rgba> background;  // none: transparent; a sign's G_c_ fills its own box
-  int padding = 0;                // FSW units around the drawing (a sign's P.. adds its own)
-  double spacing = 20.0;          // FSW units between the items of a sign text
+  int padding = 0;                 // FSW units around the drawing (a sign's P.. adds its own)
+  double spacing = 20.0;           // FSW units between the items of a sign text
   TextDirection direction = TextDirection::Column;
 };
 
@@ -114,8 +114,8 @@ struct Drawing {
   // The picture's extent in layout units: FSW coordinates for a single sign (its box, so that
   // viewBox is the sign's minimum and size), otherwise from (0, 0).
   double left = 0.0, top = 0.0, width = 0.0, height = 0.0;
-  std::optional<Rgba> background;      // the whole picture
-  std::vector<BackgroundBox> boxes;    // backgrounds of single signs (style G_c_)
+  std::optional<Rgba> background;     // the whole picture
+  std::vector<BackgroundBox> boxes;   // backgrounds of single signs (style G_c_)
   std::vector<PlacedSymbol> symbols;  // in drawing order
   std::size_t items = 0;
 };
