@@ -8,8 +8,7 @@ add_executable(signwright ${cli_sources})
 target_include_directories(signwright PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(signwright PRIVATE Signwright::kernel)
 # Optional module libraries join the executable as they appear.
-foreach(module_target signwright_lexicon signwright_plugin_host signwright_devices
-                      signwright_notation_signwriting_draw)
+foreach(module_target signwright_lexicon signwright_plugin_host signwright_devices)
   if(TARGET ${module_target})
     target_link_libraries(signwright PRIVATE ${module_target})
   endif()
@@ -31,6 +30,9 @@ if(SIGNWRIGHT_BUILD_EDITOR)
     SIGNWRIGHT_EDITOR_RELATIVE_DIR="${relative_editor_dir}"
     SIGNWRIGHT_EDITOR_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${SIGNWRIGHT_INSTALL_EDITOR_SUBDIR}")
 endif()
+
+# Drawing SignWriting (`signwright notation draw`) and the PNG writer of every command's images.
+target_link_libraries(signwright PRIVATE signwright_notation_signwriting_draw)
 
 # `signwright render`: camera presets and the headless OpenGL context (plugins/renderer_gl) and
 # libpng for the images; the avatar and the renderer themselves are plugins, built with it.

@@ -1,12 +1,9 @@
 #include "rgba_image.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <csetjmp>
-#include <cstdio>
 #include <cstring>
 
-#include <png.h>
+#include "signwright/notation/signwriting/drawing.hpp"
 
 namespace signwright::cli {
 
@@ -52,40 +49,7 @@ void RgbaImage::fillRect(int x, int y, int w, int h, std::array<std::uint8_t, 4>
 }
 
 Status writePng(const std::filesystem::path& path, const RgbaImage& image) {
-  FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) {
-    return Error{path.string() + ": cannot write (" + std::strerror(errno) + ")"};
-  }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    std::fclose(file);
-    return Error{path.string() + ": cannot start the PNG encoder"};
-  }
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y) {
-    rows[static_cast<std::size_t>(y)] =
-        const_cast<png_bytep>(image.rgba.data() + static_cast<std::size_t>(y) *
-                                                      static_cast<std::size_t>(image.width) * 4);
-  }
-  // libpng reports errors by longjmp; nothing here needs unwinding past this point.
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(file);
-    return Error{path.string() + ": writing the PNG failed"};
-  }
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fclose(file) != 0) return Error{path.string() + ": cannot finish writing"};
-  return {};
+  return signwriting::writePngFile(path, image.width, image.height, image.rgba.data());
 }
 
 }  // namespace signwright::cli

@@ -1,7 +1,8 @@
 #pragma once
 // Images on the command line: an 8-bit RGBA picture (rows from the top), composed into sheets and
-// written as PNG (libpng). The command line deliberately does not load Qt (the editor is a module
-// of its own), so images and labels are drawn here.
+// written as PNG (libpng, through the PNG writer of the SignWriting drawing library). The command
+// line deliberately does not load Qt (the editor is a module of its own), so images and labels are
+// drawn here.
 
 #include <array>
 #include <cstdint>

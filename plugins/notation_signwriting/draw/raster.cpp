@@ -117,7 +117,7 @@ RgbaPicture rasterise(const Drawing& drawing, const SuttonFonts& fonts, double s
   return picture;
 }
 
-Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture) {
+Result<std::vector<std::uint8_t>> encodePng(int width, int height, const std::uint8_t* rgba) {
   std::vector<std::uint8_t> out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -125,10 +125,10 @@ Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture) {
     png_destroy_write_struct(&png, nullptr);
     return Error{"cannot start the PNG encoder"};
   }
-  std::vector<png_bytep> rows(static_cast<std::size_t>(picture.height));
-  for (int y = 0; y < picture.height; ++y) {
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(
-        picture.rgba.data() + static_cast<std::size_t>(y) * picture.width * 4);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(rgba + static_cast<std::size_t>(y) * width * 4);
   }
   // libpng reports errors by longjmp; nothing between here and the end needs unwinding.
   if (setjmp(png_jmpbuf(png))) {
@@ -136,9 +136,9 @@ Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture) {
     return Error{"encoding the PNG failed"};
   }
   png_set_write_fn(png, &out, writeToVector, flushNothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(picture.width),
-               static_cast<png_uint_32>(picture.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   // A faster level than zlib's default 6: sign pictures are mostly flat colour and small.
   png_set_compression_level(png, 3);
   png_write_info(png, info);
@@ -148,8 +148,9 @@ Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture) {
   return out;
 }
 
-Status writePngFile(const std::filesystem::path& path, const RgbaPicture& picture) {
-  auto bytes = encodePng(picture);
+Status writePngFile(const std::filesystem::path& path, int width, int height,
+                    const std::uint8_t* rgba) {
+  auto bytes = encodePng(width, height, rgba);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
   if (!file) return Error{path.string() + ": cannot write (" + std::strerror(errno) + ")"};

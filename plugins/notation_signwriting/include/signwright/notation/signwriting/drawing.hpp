@@ -139,8 +139,16 @@ struct RgbaPicture {
 // The drawing in pixels: ceil(width * scale) x ceil(height * scale).
 RgbaPicture rasterise(const Drawing& drawing, const SuttonFonts& fonts, double scale = 1.0);
 
-// PNG (libpng) of a picture, in memory or to a file; the error names the file.
-Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture);
-Status writePngFile(const std::filesystem::path& path, const RgbaPicture& picture);
+// PNG (libpng) of 8-bit RGBA pixels (width * height * 4, rows from the top), in memory or to a
+// file; the error names the file. The command line's other images are written with it too.
+Result<std::vector<std::uint8_t>> encodePng(int width, int height, const std::uint8_t* rgba);
+Status writePngFile(const std::filesystem::path& path, int width, int height,
+                    const std::uint8_t* rgba);
+inline Result<std::vector<std::uint8_t>> encodePng(const RgbaPicture& picture) {
+  return encodePng(picture.width, picture.height, picture.rgba.data());
+}
+inline Status writePngFile(const std::filesystem::path& path, const RgbaPicture& picture) {
+  return writePngFile(path, picture.width, picture.height, picture.rgba.data());
+}
 
 }  // namespace signwright::signwriting
