@@ -31,6 +31,9 @@ if(SIGNWRIGHT_BUILD_EDITOR)
     SIGNWRIGHT_EDITOR_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${SIGNWRIGHT_INSTALL_EDITOR_SUBDIR}")
 endif()
 
+# Drawing SignWriting (`signwright notation draw`) and the PNG writer of every command's images.
+target_link_libraries(signwright PRIVATE signwright_notation_signwriting_draw)
+
 # `signwright render`: camera presets and the headless OpenGL context (plugins/renderer_gl) and
 # libpng for the images; the avatar and the renderer themselves are plugins, built with it.
 find_package(PNG REQUIRED)
