@@ -1,0 +1,114 @@
+// `signwright notation validate|parse|convert|seed|transcribe` as a process, with the real
+// notation plugins and the default lexicon: exit codes, messages with positions, and the documents
+// and texts it prints.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace signwright::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFsw = "M525x535S2e748483x510S10011501x466";
+
+// A lexicon of its own (the default one, made with `lexicon init`), so no user's is touched.
+const std::string& lexicon() {
+  static const std::string path = [] {
+    const fs::path folder =
+        fs::temp_directory_path() / ("sw_notation_cli_" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    const std::string file = (folder / "lexicon.sqlite").string();
+    const auto made = runSignwright({"lexicon", "init", "--db", file});
+    EXPECT_EQ(made.exitCode, 0) << made.err;
+    return file;
+  }();
+  return path;
+}
+
+TEST(NotationValidate, ExitsZeroForValidTextAndTwoWithThePositionForInvalid) {
+  auto valid = runSignwright({"notation", "validate", "--system", "signwriting", kFsw});
+  EXPECT_EQ(valid.exitCode, 0) << valid.err;
+  EXPECT_NE(valid.out.find("valid"), std::string::npos) << valid.out;
+
+  // The last coordinate lacks a digit: the message names offset 14, and a caret points there.
+  auto invalid =
+      runSignwright({"notation", "validate", "--system", "signwriting", "M525x535S2e748483x51"});
+  EXPECT_EQ(invalid.exitCode, 2);
+  EXPECT_NE(invalid.err.find("offset 14"), std::string::npos) << invalid.err;
+  EXPECT_NE(invalid.err.find("\n                ^"), std::string::npos) << invalid.err;
+
+  auto hamnosys = runSignwright({"notation", "validate", "--system", "hamnosys", "xyz"});
+  EXPECT_EQ(hamnosys.exitCode, 2);
+  EXPECT_NE(hamnosys.err.find("offset 0"), std::string::npos) << hamnosys.err;
+  EXPECT_NE(hamnosys.err.find("not a HamNoSys 4 symbol"), std::string::npos) << hamnosys.err;
+
+  auto stokoe = runSignwright({"notation", "validate", "--system", "stokoe", "[/G</x,<,x"});
+  EXPECT_EQ(stokoe.exitCode, 0) << stokoe.err;
+
+  auto unknown = runSignwright({"notation", "validate", "--system", "klingon", "x"});
+  EXPECT_NE(unknown.exitCode, 0);
+  EXPECT_NE(unknown.err.find("klingon"), std::string::npos) << unknown.err;
+}
+
+TEST(NotationConvert, TurnsFswIntoSwuAndBackUnchanged) {
+  auto swu = runSignwright({"notation", "convert", "--system", "signwriting", "--to", "swu", kFsw});
+  ASSERT_EQ(swu.exitCode, 0) << swu.err;
+  std::string text = swu.out;
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.find('M'), std::string::npos) << "SWU is written in its own characters";
+  EXPECT_GE(static_cast<unsigned char>(text[0]), 0xf0u) << "plane 1 and 4 code points in UTF-8";
+  auto fsw = runSignwright({"notation", "convert", "--system", "signwriting", "--to", "fsw", text});
+  ASSERT_EQ(fsw.exitCode, 0) << fsw.err;
+  EXPECT_EQ(fsw.out, std::string(kFsw) + "\n");
+}
+
+TEST(NotationParse, PrintsTheStructureAsJson) {
+  auto parsed =
+      runSignwright({"notation", "parse", "--system", "signwriting", "--json", kFsw});
+  ASSERT_EQ(parsed.exitCode, 0) << parsed.err;
+  const auto document = nlohmann::json::parse(parsed.out, nullptr, false);
+  ASSERT_FALSE(document.is_discarded()) << parsed.out;
+  EXPECT_EQ(document.value("format", ""), "signwright.notation.signwriting/1") << parsed.out;
+  // Both symbols of the sign appear with their keys.
+  EXPECT_NE(parsed.out.find("S2e748"), std::string::npos);
+  EXPECT_NE(parsed.out.find("S10011"), std::string::npos);
+
+  auto bad = runSignwright({"notation", "parse", "--system", "stokoe", "--json", "B5v"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("offset 1"), std::string::npos) << bad.err;
+}
+
+// From notation to a sign and back: the seeded sign, transcribed in the same system, is valid
+// notation again.
+TEST(NotationSeedAndTranscribe, ASeededSignTranscribesToValidNotation) {
+  for (const auto& [system, text] :
+       {std::pair{"stokoe", "[/G</x,<,x"}, std::pair{"signwriting", kFsw}}) {
+    auto seeded = runSignwright({"notation", "seed", "--system", system, "--db", lexicon(), text});
+    ASSERT_EQ(seeded.exitCode, 0) << system << ": " << seeded.err;
+    const auto sign = nlohmann::json::parse(seeded.out, nullptr, false);
+    ASSERT_FALSE(sign.is_discarded()) << seeded.out;
+    EXPECT_EQ(sign.value("format", ""), "signwright.sign/1");
+    ASSERT_TRUE(sign.contains("parts"));
+    EXPECT_FALSE(sign["parts"].empty());
+
+    auto written = runSignwright(
+        {"notation", "transcribe", "--system", system, "--db", lexicon(), "-"}, seeded.out);
+    ASSERT_EQ(written.exitCode, 0) << system << ": " << written.err;
+    std::string again = written.out;
+    while (!again.empty() && (again.back() == '\n' || again.back() == '\r')) again.pop_back();
+    ASSERT_FALSE(again.empty()) << system;
+    auto checked = runSignwright({"notation", "validate", "--system", system, again});
+    EXPECT_EQ(checked.exitCode, 0) << system << ": '" << again << "': " << checked.err;
+  }
+}
+
+}  // namespace
+}  // namespace signwright::test
