@@ -70,15 +70,20 @@ Sphere sphere(glm::vec3 c, float r, int rings, int segments) {
   return s;
 }
 
+render::ContourView orthographicAlong(glm::vec3 forward) {
+  render::ContourView view;
+  view.orthographic = true;
+  view.forward = forward;
+  return view;
+}
+
 // Seen along -z, a sphere's contour is its equator in the plane z = c.z: a closed circle of
 // radius r, with segments all the way round.
 TEST(Contours, OfASphereSeenOrthographicallyAreItsRimCircle) {
   const glm::vec3 centre(0.1f, 0.2f, -0.3f);
   const float radius = 0.05f;
   const Sphere s = sphere(centre, radius, 24, 48);
-  render::ContourView view;
-  view.orthographic = true;
-  view.forward = glm::vec3(0.0f, 0.0f, -1.0f);
+  render::ContourView view = orthographicAlong(glm::vec3(0.0f, 0.0f, -1.0f));
   std::vector<glm::vec3> segments;
   render::appendContours(s.positions, s.normals, s.indices, view, segments);
   ASSERT_EQ(segments.size() % 2, 0u);
@@ -126,9 +131,8 @@ TEST(Contours, AreChainedIntoLoopsAndThinnedWithinTheirTolerance) {
   const glm::vec3 centre(0.0f, 0.0f, -1.0f);
   const float radius = 0.2f;
   const Sphere s = sphere(centre, radius, 48, 96);
-  render::ContourView view;
-  view.orthographic = true;
-  view.forward = glm::vec3(0.0f, -1.0f, 0.0f);  // from above: the equator, away from the poles
+  // From above: the equator, away from the poles.
+  render::ContourView view = orthographicAlong(glm::vec3(0.0f, -1.0f, 0.0f));
   std::vector<glm::vec3> full;
   render::appendContours(s.positions, s.normals, s.indices, view, full);
   ASSERT_GE(full.size() / 2, 96u);
