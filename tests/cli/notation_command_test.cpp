@@ -71,8 +71,7 @@ TEST(NotationConvert, TurnsFswIntoSwuAndBackUnchanged) {
 }
 
 TEST(NotationParse, PrintsTheStructureAsJson) {
-  auto parsed =
-      runSignwright({"notation", "parse", "--system", "signwriting", "--json", kFsw});
+  auto parsed = runSignwright({"notation", "parse", "--system", "signwriting", "--json", kFsw});
   ASSERT_EQ(parsed.exitCode, 0) << parsed.err;
   const auto document = nlohmann::json::parse(parsed.out, nullptr, false);
   ASSERT_FALSE(document.is_discarded()) << parsed.out;

@@ -47,7 +47,8 @@ struct Sphere {
 Sphere sphere(glm::vec3 c, float r, int rings, int segments) {
   Sphere s;
   for (int i = 0; i <= rings; ++i) {
-    const float theta = std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(rings);
+    const float theta =
+        std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(rings);
     for (int j = 0; j <= segments; ++j) {
       const float phi =
           2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / static_cast<float>(segments);
@@ -94,7 +95,7 @@ TEST(Contours, OfASphereSeenOrthographicallyAreItsRimCircle) {
     EXPECT_NEAR(glm::length(glm::vec2(p - centre)), radius, 0.02f * radius);
     const float angle = std::atan2(p.y - centre.y, p.x - centre.x);
     const int sector = static_cast<int>((angle + std::numbers::pi_v<float>) /
-                                        (2.0f * std::numbers::pi_v<float>) * 36.0f);
+                                        (2.0f * std::numbers::pi_v<float>)*36.0f);
     sectors[static_cast<std::size_t>(std::clamp(sector, 0, 35))] = true;
   }
   for (std::size_t i = 0; i < sectors.size(); ++i) EXPECT_TRUE(sectors[i]) << "sector " << i;
@@ -143,7 +144,8 @@ TEST(Contours, AreChainedIntoLoopsAndThinnedWithinTheirTolerance) {
   view.viewProjection = glm::mat4(0.0f);
   view.viewProjection[0][0] = 1.0f / (2.0f * radius);
   view.viewProjection[2][1] = 1.0f / (2.0f * radius);
-  view.viewProjection[3] = glm::vec4(-centre.x / (2.0f * radius), -centre.z / (2.0f * radius), 0, 1);
+  view.viewProjection[3] =
+      glm::vec4(-centre.x / (2.0f * radius), -centre.z / (2.0f * radius), 0, 1);
   view.viewportPixels = glm::vec2(200.0f);
   view.tolerancePixels = 0.25f;
   std::vector<glm::vec3> thin;

@@ -302,8 +302,8 @@ TEST_F(RendererTest, OutlineLinesRunAlongTheWholeSilhouette) {
       }
     }
     ASSERT_GT(edges, 200) << render::cameraPresetName(camera);
-    EXPECT_GT(lined, edges * 9 / 10) << render::cameraPresetName(camera) << ": " << lined
-                                     << " of " << edges << " silhouette pixels lined";
+    EXPECT_GT(lined, edges * 9 / 10) << render::cameraPresetName(camera) << ": " << lined << " of "
+                                     << edges << " silhouette pixels lined";
   }
 }
 

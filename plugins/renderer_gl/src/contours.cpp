@@ -15,6 +15,7 @@ struct Scratch {
   std::vector<glm::vec3> forward, backward, chain;
   std::vector<glm::vec2> screen;
   std::vector<std::uint8_t> keep;
+  std::vector<std::uint8_t> behind;  // no place on screen (behind the camera): always kept
   std::vector<std::pair<std::size_t, std::size_t>> stack;
 };
 Scratch& scratch() {
@@ -32,10 +33,12 @@ void appendThinned(const std::vector<glm::vec3>& chain, const ContourView& view,
   s.keep.front() = s.keep.back() = 1;
   if (view.tolerancePixels > 0.0f && n > 2) {
     s.screen.resize(n);
+    s.behind.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       const glm::vec4 clip = view.viewProjection * glm::vec4(chain[i], 1.0f);
       if (clip.w <= 1e-6f) {
-        s.keep[i] = 1;  // behind the camera: no place on screen, kept
+        s.keep[i] = 1;
+        s.behind[i] = 1;
         s.screen[i] = glm::vec2(0.0f);
         continue;
       }
@@ -62,7 +65,7 @@ void appendThinned(const std::vector<glm::vec3>& chain, const ContourView& view,
         } else {
           distance2 = glm::dot(v, v);
         }
-        if (s.keep[i] && s.screen[i] == glm::vec2(0.0f)) distance2 = 1e30f;  // behind the camera
+        if (s.behind[i]) distance2 = 1e30f;
         if (distance2 > worst) {
           worst = distance2;
           at = i;
@@ -108,8 +111,7 @@ ContourMesh::ContourMesh(std::span<const std::uint32_t> indices)
       sides.push_back({key, static_cast<std::uint32_t>(3 * t + k)});
     }
   }
-  std::sort(sides.begin(), sides.end(),
-            [](const Side& x, const Side& y) { return x.key < y.key; });
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
   for (std::size_t i = 0; i < sides.size();) {
     std::size_t j = i + 1;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;
@@ -225,7 +227,8 @@ void appendFacingTriangles(std::span<const glm::vec3> positions,
     // Away by more than 0.1 % of |n| |toEye| (a triangle seen within about 0.06 degrees of edge-on
     // stays, for the GPU to decide).
     const float facing = glm::dot(n, toEye);
-    if (facing < 0.0f && facing * facing > 1e-6f * glm::dot(n, n) * glm::dot(toEye, toEye)) continue;
+    if (facing < 0.0f && facing * facing > 1e-6f * glm::dot(n, n) * glm::dot(toEye, toEye))
+      continue;
     out.push_back(base + i0);
     out.push_back(base + i1);
     out.push_back(base + i2);

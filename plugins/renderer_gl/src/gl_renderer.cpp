@@ -118,8 +118,8 @@ void* currentContextKey() {
 // each call and upload); or the environment box's.
 struct MeshBuffers {
   GLuint vao = 0, dynamicBuffer = 0, colourBuffer = 0, indexBuffer = 0;
-  GLuint toneBuffer = 0;  // the outline's two tones per vertex (attributes 3 and 4)
-  GLsizei indexCount = 0;
+  GLuint toneBuffer = 0;   // the outline's two tones per vertex (attributes 3 and 4)
+  GLsizei indexCount = 0;  // the environment box's (a level draws its parts)
   std::size_t vertexCount = 0;
   std::uint64_t generation = 0;
   // Where each mesh's indices are (this pose's), and its material (0 cloth, 1 skin, 2 eye).
@@ -212,7 +212,9 @@ glm::vec4 defaultColour(int material) {
 // (encoding them per vertex or fragment every frame cost llvmpipe a fifth of a thumbnail's fill).
 void uploadOutlineTones(GLuint& buffer, std::span<const glm::vec4> colours) {
   std::vector<std::uint8_t> tones(colours.size() * 8);
-  auto byte = [](float c) { return static_cast<std::uint8_t>(std::lround(encodeSrgb(c) * 255.0f)); };
+  auto byte = [](float c) {
+    return static_cast<std::uint8_t>(std::lround(encodeSrgb(c) * 255.0f));
+  };
   for (std::size_t v = 0; v < colours.size(); ++v) {
     const glm::vec3 light = glm::mix(glm::vec3(colours[v]), glm::vec3(1.0f), 0.30f);
     for (int c = 0; c < 3; ++c) {
@@ -234,11 +236,8 @@ void uploadOutlineTones(GLuint& buffer, std::span<const glm::vec4> colours) {
 // Vertex arrays: attribute 0 position, 1 normal (interleaved, rewritten every frame), 2 colour,
 // 3 and 4 the outline's tones.
 void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
-  std::size_t vertices = 0, indices = 0;
-  for (const plugin::SkinnedMesh& source : level.meshes) {
-    vertices += source.positions.size();
-    indices += source.indices.size();
-  }
+  std::size_t vertices = 0;
+  for (const plugin::SkinnedMesh& source : level.meshes) vertices += source.positions.size();
   std::vector<glm::vec4> colours;
   colours.reserve(vertices);
   for (const plugin::SkinnedMesh& source : level.meshes) {
@@ -269,10 +268,10 @@ void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
   uploadOutlineTones(mesh.toneBuffer, colours);
+  // The index buffer is the vertex array's; each pose fills it with the triangles facing the
+  // camera.
   glGenBuffers(1, &mesh.indexBuffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indexBuffer);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices * sizeof(std::uint32_t)),
-               nullptr, GL_STREAM_DRAW);
   mesh.vertexCount = vertices;
   glBindVertexArray(0);
 }
@@ -483,8 +482,8 @@ struct GlRenderer::Impl {
     auto fill = link(shaders::outlineFillVertex(), shaders::outlineFillFragment(), "outline fill");
     if (!fill.ok()) return fill.error();
     made->outlineFill = std::move(fill).value();
-    auto lines = link(shaders::outlineLinesVertex(), shaders::outlineLinesFragment(),
-                      "outline lines");
+    auto lines =
+        link(shaders::outlineLinesVertex(), shaders::outlineLinesFragment(), "outline lines");
     if (!lines.ok()) return lines.error();
     made->outlineLines = std::move(lines).value();
     auto resolve =
@@ -652,7 +651,8 @@ void GlRenderer::Impl::drawSurfaces(ContextResources& gl, Program& program, cons
     const MeshBuffers::Part& first = buffers.parts[m];
     GLsizei count = first.indexCount;
     std::size_t next = m + 1;
-    while (next < meshes.size() && (!perMaterial || buffers.parts[next].material == first.material) &&
+    while (next < meshes.size() &&
+           (!perMaterial || buffers.parts[next].material == first.material) &&
            !outsideView(viewProjection, meshes[next].minimum, meshes[next].maximum)) {
       count += buffers.parts[next].indexCount;
       ++next;
@@ -936,8 +936,8 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
         glUniform1f(lines["uPull"], 0.0f);
         glUniform3f(lines["uPullVector"], pull.x, pull.y, pull.z);
       } else {
-        glUniform1f(lines["uPull"],
-                    pullFraction * 2.0f * std::tan(glm::radians(camera.verticalFieldOfView) / 2.0f));
+        glUniform1f(lines["uPull"], pullFraction * 2.0f *
+                                        std::tan(glm::radians(camera.verticalFieldOfView) / 2.0f));
         glUniform3f(lines["uPullVector"], 0.0f, 0.0f, 0.0f);
       }
       glUniform3fv(lines["uEye"], 1, glm::value_ptr(camera.position));
@@ -1062,8 +1062,7 @@ GlRenderer::~GlRenderer() = default;
 std::vector<plugin::RenderStyle> GlRenderer::doStyles() const noexcept {
   return {
       {kLifelikeStyle, "Life-like", "Lit, smooth surfaces with soft skin and highlights"},
-      {kOutlineStyle, "Outline",
-       "Flat fills with contour lines: fast and readable as thumbnails"},
+      {kOutlineStyle, "Outline", "Flat fills with contour lines: fast and readable as thumbnails"},
       {kWireframeStyle, "Wireframe", "The triangles of the meshes over hidden surfaces"},
   };
 }
