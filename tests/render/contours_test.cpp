@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "avatar_test_support.hpp"
 #include "signwright/renderer_gl/contours.hpp"
@@ -212,6 +213,49 @@ TEST(FacingTriangles, AreTheHalfOfAClosedMeshThatFacesTheEye) {
     }
   }
   EXPECT_GT(facing, 0u);
+}
+
+// Triangles in the plane z = 0 seen along -z through an orthographic 10 x 10 pixel grid (world
+// units are pixels): those between pixel centres are left out, the others kept in order.
+TEST(SampledTriangles, LeaveOutTrianglesBetweenPixelCentres) {
+  render::ContourView view = orthographicAlong({0.0f, 0.0f, -1.0f});
+  render::SampleGrid grid;
+  // World (x, y) in [0, 10] onto the 10 x 10 viewport.
+  grid.viewProjection = glm::mat4(1.0f);
+  grid.viewProjection[0][0] = grid.viewProjection[1][1] = 0.2f;
+  grid.viewProjection[3] = glm::vec4(-1.0f, -1.0f, 0.0f, 1.0f);
+  grid.viewportPixels = glm::vec2(10.0f);
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> indices;
+  auto add = [&](glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+    const auto first = static_cast<std::uint32_t>(positions.size());
+    for (glm::vec2 p : {a, b, c}) positions.emplace_back(p, 0.0f);
+    indices.insert(indices.end(), {first, first + 1, first + 2});
+  };
+  add({2.6f, 2.6f}, {3.4f, 2.6f}, {2.6f, 3.4f});    // 0: inside one pixel, no centre: left out
+  add({4.2f, 4.2f}, {4.8f, 4.2f}, {4.2f, 4.8f});    // 1: covers the centre (4.5, 4.5): kept
+  add({6.0f, 6.0f}, {7.0f, 6.0f}, {6.0f, 7.0f});    // 2: the centre (6.5, 6.5) on its edge: kept
+  add({6.0f, 1.0f}, {6.9f, 1.0f}, {6.0f, 1.9f});    // 3: box holds (6.5, 1.5), triangle not: out
+  add({1.0f, 7.0f}, {9.0f, 7.2f}, {1.0f, 7.4f});    // 4: a long sliver between two rows: left out
+  add({1.0f, 8.3f}, {9.0f, 8.5f}, {1.0f, 8.7f});    // 5: a long sliver over a row of centres: kept
+  add({1.0f, 1.0f}, {1.0f, 5.0f}, {5.0f, 1.0f});    // 6: over many centres, turned away: out
+  add({0.0f, 0.0f}, {10.0f, 0.0f}, {0.0f, 10.0f});  // 7: large: kept
+  std::vector<glm::vec3> scratch;
+  std::vector<std::uint32_t> kept;
+  render::appendSampledTriangles(positions, indices, view, grid, 100, scratch, kept);
+  const std::vector<std::uint32_t> expected = {103, 104, 105, 106, 107, 108,
+                                               115, 116, 117, 121, 122, 123};
+  EXPECT_EQ(kept, expected);
+  // A triangle reaching behind the eye (perspective, w <= 0) is kept whatever its projection.
+  positions.assign({{0.0f, 0.0f, 0.0f}, {0.1f, 0.0f, 0.0f}, {0.0f, 0.1f, 5.0f}});
+  indices.assign({0, 1, 2});
+  render::ContourView perspective;
+  perspective.eye = glm::vec3(0.0f, 0.0f, 2.0f);
+  grid.viewProjection = glm::perspective(glm::radians(40.0f), 1.0f, 0.1f, 10.0f) *
+                        glm::lookAt(perspective.eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
+  kept.clear();
+  render::appendSampledTriangles(positions, indices, perspective, grid, 0, scratch, kept);
+  EXPECT_EQ(kept.size(), 3u);
 }
 
 TEST(Contours, BoxEdgesAreTheTwelveAxisAlignedEdges) {

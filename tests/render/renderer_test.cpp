@@ -446,6 +446,62 @@ TEST_F(RendererTest, DrawManyMakesTheImagesDrawMakesOneByOne) {
   EXPECT_EQ(red, 0);
 }
 
+// The outline's fills leave out the triangles that fall between pixel centres (at a thumbnail's
+// size, most of them): the pictures must be exactly the ones drawn with every triangle, at every
+// level of detail, size and camera, thumbnails in a batch included.
+TEST_F(RendererTest, OutlineFillsDrawTheSameWithoutTheTrianglesBetweenPixelCentres) {
+  render::GlRendererOptions everyTriangle;
+  everyTriangle.cullSamplelessTriangles = false;
+  render::GlRenderer reference(everyTriangle);
+  std::vector<Posture> postures;
+  for (int i = 0; i < 4; ++i) {
+    Posture p = Posture::neutral();
+    p[Dof::rShoulder_swingA] = 15.0f * static_cast<float>(i);
+    p[Dof::rShoulder_raiseA] = 10.0f * static_cast<float>(i);
+    p[Dof::rForearm_bendA] = 30.0f + 25.0f * static_cast<float>(i);
+    p[Dof::lForearm_bendA] = 20.0f * static_cast<float>(i);
+    postures.push_back(p);
+  }
+  struct Case {
+    CameraPreset camera;
+    int width, height;
+    std::size_t level;
+  };
+  const Case cases[] = {{CameraPreset::Front, 128, 128, plugin::kAutomaticLevelOfDetail},
+                        {CameraPreset::Front, 128, 128, 0},
+                        {CameraPreset::Side, 64, 96, plugin::kAutomaticLevelOfDetail},
+                        {CameraPreset::ThreeQuarter, 320, 240, plugin::kAutomaticLevelOfDetail},
+                        {CameraPreset::RightHand, 96, 96, 1},
+                        {CameraPreset::LeftHand, 200, 150, plugin::kAutomaticLevelOfDetail}};
+  for (const Case& c : cases) {
+    for (const Posture& posture : postures) {
+      plugin::Scene s = scene(posture, c.camera, "outline");
+      s.levelOfDetail = c.level;
+      auto culled = renderer.drawImage(s, c.width, c.height);
+      auto everything = reference.drawImage(s, c.width, c.height);
+      ASSERT_TRUE(culled.ok() && everything.ok());
+      EXPECT_EQ(culled->rgba, everything->rgba)
+          << "camera " << static_cast<int>(c.camera) << ", " << c.width << "x" << c.height
+          << ", level "
+          << (c.level == plugin::kAutomaticLevelOfDetail ? std::string("auto")
+                                                         : std::to_string(c.level));
+    }
+  }
+  // A batch of thumbnails in one framebuffer.
+  std::vector<plugin::Scene> scenes;
+  std::vector<plugin::RenderTarget> left, right;
+  TestFramebuffer a(4 * 80, 80), b(4 * 80, 80);
+  for (int i = 0; i < 4; ++i) {
+    scenes.push_back(scene(postures[static_cast<std::size_t>(i)], CameraPreset::Front, "outline"));
+    left.push_back({a.framebuffer, i * 80, 0, 80, 80});
+    right.push_back({b.framebuffer, i * 80, 0, 80, 80});
+  }
+  ASSERT_TRUE(renderer.drawMany(scenes, left).ok());
+  ASSERT_TRUE(reference.drawMany(scenes, right).ok());
+  EXPECT_EQ(a.read(), b.read());
+  reference.releaseGraphicsResources();
+}
+
 TEST_F(RendererTest, DrawManyNamesTheSceneThatCannotBeDrawn) {
   const Posture posture = Posture::neutral();
   std::vector<plugin::Scene> scenes(2, scene(posture, CameraPreset::Front, "outline"));

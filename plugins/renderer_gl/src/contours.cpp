@@ -1,6 +1,7 @@
 #include "signwright/renderer_gl/contours.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -215,20 +216,109 @@ void appendContours(std::span<const glm::vec3> positions, std::span<const glm::v
   ContourMesh(indices).appendContours(positions, normals, view, segments);
 }
 
+namespace {
+
+// Whether a triangle faces away from the eye by more than 0.1 % of |n| |toEye| (a triangle seen
+// within about 0.06 degrees of edge-on stays, for the GPU to decide).
+bool turnedAway(glm::vec3 a, glm::vec3 b, glm::vec3 c, const ContourView& view) {
+  const glm::vec3 n = glm::cross(b - a, c - a);
+  const glm::vec3 toEye = view.orthographic ? -view.forward : view.eye - a;
+  const float facing = glm::dot(n, toEye);
+  return facing < 0.0f && facing * facing > 1e-6f * glm::dot(n, n) * glm::dot(toEye, toEye);
+}
+
+// The pixel-grid margin: a sample this close outside a triangle counts as inside.
+constexpr float kSampleMargin = 1.0f / 64.0f;
+// Triangles whose box holds more pixel centres than this are kept without testing them one by one.
+constexpr int kMostSamplesTested = 6;
+
+// floor and ceil without a library call (the baseline x86-64 instruction set has no rounding
+// instruction); exact for the window coordinates met here.
+int floorToInt(float x) {
+  const int i = static_cast<int>(x);
+  return i - (static_cast<float>(i) > x ? 1 : 0);
+}
+int ceilToInt(float x) {
+  const int i = static_cast<int>(x);
+  return i + (static_cast<float>(i) < x ? 1 : 0);
+}
+
+// Whether the window-space triangle (x, y; z unused) may cover a pixel centre.
+bool mayCoverSample(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+  const float minX = std::min(a.x, std::min(b.x, c.x)) - kSampleMargin;
+  const float maxX = std::max(a.x, std::max(b.x, c.x)) + kSampleMargin;
+  const float minY = std::min(a.y, std::min(b.y, c.y)) - kSampleMargin;
+  const float maxY = std::max(a.y, std::max(b.y, c.y)) + kSampleMargin;
+  // Centres at k + 0.5: the columns firstX..lastX and rows firstY..lastY lie in the box.
+  const int firstX = ceilToInt(minX - 0.5f), lastX = floorToInt(maxX - 0.5f);
+  const int firstY = ceilToInt(minY - 0.5f), lastY = floorToInt(maxY - 0.5f);
+  if (firstX > lastX || firstY > lastY) return false;
+  if ((lastX - firstX + 1) * (lastY - firstY + 1) > kMostSamplesTested) return true;
+  // Edge functions, signed by the triangle's winding; a centre outside an edge by at most the
+  // margin (edge function >= -margin x edge length) counts as inside.
+  const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  if (area == 0.0f) return false;
+  const float sign = area > 0.0f ? 1.0f : -1.0f;
+  const glm::vec2 from[3] = {a, b, c};
+  const glm::vec2 along[3] = {b - a, c - b, a - c};
+  float slack[3];  // (margin x edge length) squared
+  for (int e = 0; e < 3; ++e) {
+    slack[e] = kSampleMargin * kSampleMargin * glm::dot(along[e], along[e]);
+  }
+  for (int y = firstY; y <= lastY; ++y) {
+    for (int x = firstX; x <= lastX; ++x) {
+      const glm::vec2 p(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+      bool inside = true;
+      for (int e = 0; e < 3 && inside; ++e) {
+        const glm::vec2 d = p - from[e];
+        const float edge = sign * (along[e].x * d.y - along[e].y * d.x);
+        inside = edge >= 0.0f || edge * edge <= slack[e];
+      }
+      if (inside) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 void appendFacingTriangles(std::span<const glm::vec3> positions,
                            std::span<const std::uint32_t> indices, const ContourView& view,
                            std::uint32_t base, std::vector<std::uint32_t>& out) {
   const std::size_t triangles = indices.size() / 3;
   for (std::size_t t = 0; t < triangles; ++t) {
     const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
-    const glm::vec3 a = positions[i0];
-    const glm::vec3 n = glm::cross(positions[i1] - a, positions[i2] - a);
-    const glm::vec3 toEye = view.orthographic ? -view.forward : view.eye - a;
-    // Away by more than 0.1 % of |n| |toEye| (a triangle seen within about 0.06 degrees of edge-on
-    // stays, for the GPU to decide).
-    const float facing = glm::dot(n, toEye);
-    if (facing < 0.0f && facing * facing > 1e-6f * glm::dot(n, n) * glm::dot(toEye, toEye))
+    if (turnedAway(positions[i0], positions[i1], positions[i2], view)) continue;
+    out.push_back(base + i0);
+    out.push_back(base + i1);
+    out.push_back(base + i2);
+  }
+}
+
+void appendSampledTriangles(std::span<const glm::vec3> positions,
+                            std::span<const std::uint32_t> indices, const ContourView& view,
+                            const SampleGrid& grid, std::uint32_t base,
+                            std::vector<glm::vec3>& scratch, std::vector<std::uint32_t>& out) {
+  // Window coordinates of every vertex; z < 0 marks one at or behind the eye's plane.
+  scratch.resize(positions.size());
+  const glm::vec2 half = 0.5f * grid.viewportPixels;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const glm::vec4 clip = grid.viewProjection * glm::vec4(positions[v], 1.0f);
+    if (clip.w <= 1e-6f) {
+      scratch[v] = glm::vec3(0.0f, 0.0f, -1.0f);
       continue;
+    }
+    const float inverse = 1.0f / clip.w;
+    scratch[v] =
+        glm::vec3((clip.x * inverse + 1.0f) * half.x, (clip.y * inverse + 1.0f) * half.y, 1.0f);
+  }
+  const std::size_t triangles = indices.size() / 3;
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+    if (turnedAway(positions[i0], positions[i1], positions[i2], view)) continue;
+    const glm::vec3 &a = scratch[i0], &b = scratch[i1], &c = scratch[i2];
+    const bool behind = a.z < 0.0f || b.z < 0.0f || c.z < 0.0f;
+    if (!behind && !mayCoverSample(a, b, c)) continue;
     out.push_back(base + i0);
     out.push_back(base + i1);
     out.push_back(base + i2);

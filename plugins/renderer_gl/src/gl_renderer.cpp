@@ -525,9 +525,10 @@ struct GlRenderer::Impl {
  private:
   // Poses the scene's body and writes its vertices into the mesh buffers (made when the level of
   // detail is new). The vertex data is consumed when a draw call is made, so the next scene may
-  // overwrite the buffers right after drawing.
+  // overwrite the buffers right after drawing. With a `grid` (a single-sampled view), triangles
+  // that cover none of its samples are left out of the index buffer too.
   Result<PosedEntry*> poseAndUpload(ContextResources& gl, const plugin::Scene& scene,
-                                    std::size_t level);
+                                    std::size_t level, const SampleGrid* grid = nullptr);
   // The scene's level of detail; an automatic one from the body's size in a framebuffer
   // `pixelHeight` pixels tall.
   Result<std::size_t> levelFor(const plugin::Scene& scene, int pixelHeight);
@@ -544,6 +545,7 @@ struct GlRenderer::Impl {
 
   std::vector<float> interleaved_;
   std::vector<std::uint32_t> facing_;  // this pose's triangles that face the camera
+  std::vector<glm::vec3> projected_;   // a mesh's vertices in window coordinates
   // The outline's batch: segments (two points each), each scene's (first, count) and view.
   std::vector<glm::vec3> segments_;
   std::vector<std::pair<std::size_t, std::size_t>> segmentRanges_;
@@ -687,7 +689,8 @@ Result<std::size_t> GlRenderer::Impl::levelFor(const plugin::Scene& scene, int p
 }
 
 Result<PosedEntry*> GlRenderer::Impl::poseAndUpload(ContextResources& gl,
-                                                    const plugin::Scene& scene, std::size_t level) {
+                                                    const plugin::Scene& scene, std::size_t level,
+                                                    const SampleGrid* grid) {
   PosedEntry& entry = posedFor(scene.bodyModel, level);
   if (Status posedOk = entry.posed->pose(*scene.bodyModel, level, *scene.posture); !posedOk) {
     return posedOk.error();
@@ -715,8 +718,12 @@ Result<PosedEntry*> GlRenderer::Impl::poseAndUpload(ContextResources& gl,
     }
     MeshBuffers::Part& part = buffers.parts[m];
     part.firstIndex = static_cast<GLsizei>(facing_.size());
-    appendFacingTriangles(mesh.positions, entry.posed->level().meshes[m].indices, view, base,
-                          facing_);
+    const std::span<const std::uint32_t> indices = entry.posed->level().meshes[m].indices;
+    if (grid != nullptr) {
+      appendSampledTriangles(mesh.positions, indices, view, *grid, base, projected_, facing_);
+    } else {
+      appendFacingTriangles(mesh.positions, indices, view, base, facing_);
+    }
     part.indexCount = static_cast<GLsizei>(facing_.size()) - part.firstIndex;
   }
   // New storage for the buffers (the old may still be read by queued draws), then the data.
@@ -850,11 +857,14 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
       // for finer meshes.
       auto level = levelFor(scene, targets[i].height);
       if (!level.ok()) return level.error();
-      auto entry = poseAndUpload(gl, scene, *level);
-      if (!entry.ok()) return entry.error();
-      if (scene.environment.visible) makeBox(gl.box, scene.environment);
       setups_.push_back(viewFor(scene, targets[i].width, targets[i].height));
       const ViewSetup& setup = setups_.back();
+      // The cell is single-sampled: triangles between its pixel centres draw nothing.
+      const SampleGrid grid{setup.viewProjection, glm::vec2(cell.width, cell.height)};
+      auto entry =
+          poseAndUpload(gl, scene, *level, options.cullSamplelessTriangles ? &grid : nullptr);
+      if (!entry.ok()) return entry.error();
+      if (scene.environment.visible) makeBox(gl.box, scene.environment);
       glViewport(cell.x, cell.y, cell.width, cell.height);
       glScissor(cell.x, cell.y, cell.width, cell.height);
       if (!oneBackground) {
@@ -957,17 +967,34 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
 
-    // Second pass: each cell averaged down into its target.
+    // Second pass: each cell into its target. At 1x a copy into a single-sampled target: llvmpipe
+    // copies a blit between framebuffers of one format without drawing, which took a thumbnail
+    // batch about a tenth less time than drawing each cell into its target. Else each cell is
+    // averaged down into its target.
     Program& resolve = gl.outlineResolve;
-    glUseProgram(resolve.id);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, gl.outline.colour);
-    glUniform1i(resolve["uColour"], 0);
-    glUniform1i(resolve["uScale"], scale);
-    glBindVertexArray(gl.emptyVao);
+    bool resolveReady = false;
     for (std::size_t i = begin; i < end; ++i) {
       const plugin::RenderTarget& target = targets[i];
       const Cell& cell = cells[i - begin];
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+      GLint targetSamples = 0;
+      glGetIntegerv(GL_SAMPLE_BUFFERS, &targetSamples);
+      if (scale == 1 && targetSamples == 0) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.outline.framebuffer);
+        glBlitFramebuffer(cell.x, cell.y, cell.x + cell.width, cell.y + cell.height, target.x,
+                          target.y, target.x + target.width, target.y + target.height,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        continue;
+      }
+      if (!resolveReady) {
+        glUseProgram(resolve.id);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, gl.outline.colour);
+        glUniform1i(resolve["uColour"], 0);
+        glUniform1i(resolve["uScale"], scale);
+        glBindVertexArray(gl.emptyVao);
+        resolveReady = true;
+      }
       glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
       glViewport(target.x, target.y, target.width, target.height);
       glUniform2f(resolve["uOrigin"], static_cast<float>(target.x), static_cast<float>(target.y));

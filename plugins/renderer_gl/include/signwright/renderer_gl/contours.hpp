@@ -70,6 +70,24 @@ void appendFacingTriangles(std::span<const glm::vec3> positions,
                            std::span<const std::uint32_t> indices, const ContourView& view,
                            std::uint32_t base, std::vector<std::uint32_t>& out);
 
+// A single-sampled framebuffer's pixel grid seen through a view: where the samples (the pixel
+// centres) lie.
+struct SampleGrid {
+  glm::mat4 viewProjection{1.0f};
+  glm::vec2 viewportPixels{1.0f};
+};
+
+// As appendFacingTriangles, and also leaves out the triangles that cover no pixel centre of
+// `grid` (with a margin of 1/64 pixel for the GPU's own rounding), which rasterize to nothing
+// in a single-sampled framebuffer: at a thumbnail's size most triangles are about a pixel across
+// and many fall between the samples, yet each costs llvmpipe its setup and binning. What is
+// drawn is the same; a triangle that reaches behind the eye is always kept. `scratch` holds the
+// projected vertices.
+void appendSampledTriangles(std::span<const glm::vec3> positions,
+                            std::span<const std::uint32_t> indices, const ContourView& view,
+                            const SampleGrid& grid, std::uint32_t base,
+                            std::vector<glm::vec3>& scratch, std::vector<std::uint32_t>& out);
+
 // Appends the twelve edges of an axis-aligned box (the environment box's corners and floor lines).
 void appendBoxEdges(glm::vec3 minimum, glm::vec3 maximum, std::vector<glm::vec3>& segments);
 

@@ -28,6 +28,10 @@ struct GlRendererOptions {
   int samples = 4;       // multisampling of lifelike and wireframe (clamped to GL_MAX_SAMPLES)
   int outlineScale = 1;  // supersampling factor of the outline style, 1..4 (its lines and
                          // tone borders are anti-aliased by themselves)
+  // The outline's fills leave out triangles that cover no pixel centre of their single-sampled
+  // framebuffer (most of a thumbnail's): the image is the same. false draws every triangle that
+  // faces the camera (for checking that).
+  bool cullSamplelessTriangles = true;
 };
 
 class GlRenderer final : public plugin::Renderer {
