@@ -5,6 +5,7 @@
 #include <QCompleter>
 #include <QDial>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -524,6 +525,60 @@ TEST(MainView, DraggingAJointTurnsItWithinItsLimits) {
   // Tab goes to the joint's next motion (the forearm twist lives on the same joint).
   QTest::keyClick(view, Qt::Key_Tab);
   EXPECT_NE(view->selectedDof(), std::optional(Dof::rForearm_bendA));
+}
+
+// While the posture changes frame after frame, the main view draws every change and the hand
+// views take turns (each about every other frame), and when the changes stop every view draws the
+// last posture.
+TEST(MainView, HandViewsTakeTurnsWhileThePostureChangesFrameAfterFrame) {
+  EditorWindow editor;
+  editor::AvatarView* views[3] = {editor.window().view(editor::ViewId::Main),
+                                  editor.window().view(editor::ViewId::RightHand),
+                                  editor.window().view(editor::ViewId::LeftHand)};
+  for (editor::AvatarView* view : views) {
+    ASSERT_TRUE(QTest::qWaitFor([view] { return view->framesPresented() > 0; }, 30000));
+  }
+  QTest::qWait(2 * editor::ViewPacer::kMostWaitMs);
+  QElapsedTimer clock;
+  clock.start();
+  qint64 lastFrameAt[3] = {0, 0, 0};
+  quint64 framesBefore[3];
+  for (int v = 0; v < 3; ++v) {
+    framesBefore[v] = views[v]->framesPresented();
+    QObject::connect(views[v], &editor::AvatarView::framePresented, views[v],
+                     [&clock, &lastFrameAt, v] { lastFrameAt[v] = clock.elapsed(); });
+  }
+  constexpr int kChanges = 24;
+  qint64 lastChangeAt = 0;
+  for (int i = 1; i <= kChanges; ++i) {
+    const quint64 mainFrames = views[0]->framesPresented();
+    lastChangeAt = clock.elapsed();
+    editor.window().bodyModel().setValue(Dof::rShoulder_raiseA, 2.0f * static_cast<float>(i));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return views[0]->framesPresented() > mainFrames; }, 5000))
+        << "change " << i;
+  }
+  quint64 during[3];
+  for (int v = 0; v < 3; ++v) during[v] = views[v]->framesPresented() - framesBefore[v];
+  EXPECT_GE(during[0], static_cast<quint64>(kChanges));
+  // Each hand view drew, neither with every change.
+  for (int v = 1; v < 3; ++v) {
+    EXPECT_GE(during[v], static_cast<quint64>(kChanges / 3)) << "hand view " << v;
+    EXPECT_LE(during[v], static_cast<quint64>(kChanges * 3 / 4)) << "hand view " << v;
+  }
+  // Then every view shows the last posture: a frame after the last change.
+  QTest::qWait(3 * editor::ViewPacer::kMostWaitMs);
+  for (int v = 0; v < 3; ++v) {
+    EXPECT_GE(lastFrameAt[v], lastChangeAt) << "view " << v << " missed the last posture";
+  }
+  // A change when nothing else is drawn reaches every view at once.
+  QTest::qWait(editor::ViewPacer::kContinuousMs);
+  for (int v = 0; v < 3; ++v) framesBefore[v] = views[v]->framesPresented();
+  editor.window().bodyModel().setValue(Dof::rShoulder_raiseA, 10.0f);
+  for (int v = 0; v < 3; ++v) {
+    EXPECT_TRUE(QTest::qWaitFor([&] { return views[v]->framesPresented() > framesBefore[v]; },
+                                editor::ViewPacer::kMostWaitMs - 10))
+        << "view " << v;
+  }
 }
 
 TEST(Interface, SwitchingToGermanTranslatesMenusAndPanels) {

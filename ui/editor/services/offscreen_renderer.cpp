@@ -36,6 +36,12 @@ void prepareEditorApplication() {
       Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
   QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QSurfaceFormat::setDefaultFormat(editorGlFormat());
+  // A view's next frame right after the events that asked for it: Qt otherwise waits up to 5 ms
+  // of idle time first where the display gives no frame timing (X11 without a compositor), a
+  // sixth of a frame while a dial is dragged. A value set in the environment is kept.
+  if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME")) {
+    qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
+  }
 }
 
 plugin::Scene makeScene(const plugin::BodyModel* bodyModel, const Posture& posture,

@@ -4,8 +4,11 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
+#include <QToolTip>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 #include "camera_math.hpp"
@@ -58,22 +61,21 @@ std::string point(const QPointF& position) {
 
 AvatarView::AvatarView(ViewId view, PluginServices* services, EditorDocument& document,
                        GestureModel& gestures, SceneModel& scene, QWidget* parent)
-    : QOpenGLWidget(parent),
+    : QWidget(parent),
       view_(view),
       services_(services),
       document_(document),
       gestures_(gestures),
       scene_(scene) {
   setFocusPolicy(Qt::StrongFocus);
-  setMouseTracking(false);
   setMinimumSize(160, 160);
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setSamples(view == ViewId::Main ? 4 : 0);
-  setFormat(format);
+  surface_ = new AvatarSurface(*this);
+  container_ = QWidget::createWindowContainer(surface_, this);
+  container_->setFocusPolicy(Qt::StrongFocus);
+  setFocusProxy(container_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(container_);
 
   if (services_ != nullptr) {
     auto input = MouseKeyboardInput::open(*services_);
@@ -83,16 +85,178 @@ AvatarView::AvatarView(ViewId view, PluginServices* services, EditorDocument& do
       inputProblem_ = QString::fromStdString(input.error().message);
     }
   }
-  connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+  connect(surface_, &QOpenGLWindow::frameSwapped, this, [this] {
     ++frames_;
     emit framePresented();
   });
-  connect(&gestures_, &GestureModel::displayPostureChanged, this, qOverload<>(&QWidget::update));
-  connect(&scene_, &SceneModel::changed, this, qOverload<>(&QWidget::update));
+  connect(&gestures_, &GestureModel::displayPostureChanged, this, &AvatarView::requestFrame);
+  connect(&scene_, &SceneModel::changed, this, &AvatarView::requestFrame);
   connect(&scene_, &SceneModel::cameraChanged, this, [this](ViewId changed) {
-    if (changed == view_) update();
+    if (changed == view_) requestFrame();
   });
   retranslate();
+}
+
+AvatarSurface::AvatarSurface(AvatarView& view)
+    : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), view_(view) {
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  // The renderer anti-aliases by itself (it draws into a multisampled framebuffer of its own).
+  format.setSamples(0);
+  setFormat(format);
+  toolTipTimer_.setSingleShot(true);
+  toolTipTimer_.setInterval(700);
+  connect(&toolTipTimer_, &QTimer::timeout, this,
+          [this] { QToolTip::showText(mapToGlobal(toolTipAt_), view_.toolTip(), &view_); });
+}
+
+void AvatarSurface::initializeGL() {
+  view_.initializeGL();
+}
+
+void AvatarSurface::paintGL() {
+  view_.paintGL();
+}
+
+bool AvatarSurface::event(QEvent* event) {
+  // The window's input is the view's (the window covers it).
+  switch (event->type()) {
+    case QEvent::MouseButtonPress:
+      toolTipTimer_.stop();
+      QToolTip::hideText();
+      view_.mousePressEvent(static_cast<QMouseEvent*>(event));
+      return true;
+    case QEvent::MouseMove: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (mouse->buttons() == Qt::NoButton) {
+        toolTipAt_ = mouse->position().toPoint();
+        toolTipTimer_.start();
+      }
+      view_.mouseMoveEvent(mouse);
+      return true;
+    }
+    case QEvent::MouseButtonRelease:
+      view_.mouseReleaseEvent(static_cast<QMouseEvent*>(event));
+      return true;
+    case QEvent::MouseButtonDblClick:
+      view_.mouseDoubleClickEvent(static_cast<QMouseEvent*>(event));
+      return true;
+    case QEvent::Wheel:
+      view_.wheelEvent(static_cast<QWheelEvent*>(event));
+      return true;
+    case QEvent::Leave:
+      toolTipTimer_.stop();
+      break;
+    case QEvent::KeyPress:
+      // Tab, arrows and the other joint keys; the rest (menu shortcuts) is the window's.
+      if (view_.event(event) && event->isAccepted()) return true;
+      break;
+    default:
+      break;
+  }
+  return QOpenGLWindow::event(event);
+}
+
+void AvatarView::requestFrame() {
+  if (pacer_ != nullptr) {
+    pacer_->request(this);
+  } else {
+    drawFrame();
+  }
+}
+
+void AvatarView::drawFrame() {
+  if (surface_ != nullptr) surface_->update();
+}
+
+ViewPacer::ViewPacer(AvatarView* mainView, std::vector<AvatarView*> handViews, QObject* parent)
+    : QObject(parent), main_(mainView), hands_(std::move(handViews)) {
+  endOfPass_.setSingleShot(true);
+  endOfPass_.setInterval(0);
+  connect(&endOfPass_, &QTimer::timeout, this, &ViewPacer::endPass);
+  wait_.setSingleShot(true);
+  wait_.setInterval(kMostWaitMs);
+  connect(&wait_, &QTimer::timeout, this, [this] { releaseWaiting(); });
+}
+
+bool ViewPacer::continuous() const {
+  return sinceMainFrame_.isValid() && sinceMainFrame_.elapsed() < kContinuousMs;
+}
+
+void ViewPacer::release(AvatarView* view) {
+  if (view == main_) sinceMainFrame_.start();
+  waiting_.erase(std::remove(waiting_.begin(), waiting_.end(), view), waiting_.end());
+  view->drawFrame();
+}
+
+void ViewPacer::releaseWaiting() {
+  const std::vector<AvatarView*> all = waiting_;
+  for (AvatarView* view : all) release(view);
+  wait_.stop();
+}
+
+// The hand view whose turn it is, `view` taking it: the next turn is the other's.
+void ViewPacer::takeTurn(AvatarView* view) {
+  const auto at = std::find(hands_.begin(), hands_.end(), view);
+  turn_ = (static_cast<std::size_t>(at - hands_.begin()) + 1) % hands_.size();
+  pass_ = Pass::TurnTaken;
+  release(view);
+}
+
+void ViewPacer::request(AvatarView* view) {
+  // The views' requests for one change come in one pass of the event loop, the hand views' before
+  // or after the main view's.
+  if (!endOfPass_.isActive()) endOfPass_.start();
+  if (view == main_) {
+    const bool drawing = continuous();
+    release(main_);
+    if (!drawing) {
+      // The first frame after a rest: every view draws now.
+      pass_ = Pass::AllNow;
+      releaseWaiting();
+      return;
+    }
+    pass_ = Pass::TurnOpen;
+    // The hand whose turn it is draws with this frame (the other one if only it waits).
+    for (std::size_t k = 0; k < hands_.size(); ++k) {
+      AvatarView* hand = hands_[(turn_ + k) % hands_.size()];
+      if (std::find(waiting_.begin(), waiting_.end(), hand) != waiting_.end()) {
+        takeTurn(hand);
+        break;
+      }
+    }
+    return;
+  }
+  const bool turnIsOthers =
+      std::find(waiting_.begin(), waiting_.end(), hands_[turn_]) != waiting_.end() &&
+      hands_[turn_] != view;
+  if (pass_ == Pass::AllNow || (pass_ == Pass::TurnOpen && !turnIsOthers)) {
+    if (pass_ == Pass::TurnOpen) {
+      takeTurn(view);
+    } else {
+      release(view);
+    }
+    return;
+  }
+  if (std::find(waiting_.begin(), waiting_.end(), view) == waiting_.end()) {
+    waiting_.push_back(view);
+  }
+}
+
+void ViewPacer::endPass() {
+  // A hand view's request without the main view's draws at once unless the main view is drawing
+  // frame after frame; a hand view that waits draws with the main view's next frame, or when the
+  // main view has drawn nothing for kMostWaitMs.
+  if (pass_ == Pass::None && !continuous()) releaseWaiting();
+  pass_ = Pass::None;
+  if (waiting_.empty()) {
+    wait_.stop();
+  } else if (!wait_.isActive()) {
+    wait_.start();
+  }
 }
 
 AvatarView::~AvatarView() {
@@ -101,9 +265,9 @@ AvatarView::~AvatarView() {
 
 void AvatarView::releaseGraphics() {
   if (!renderer_) return;
-  makeCurrent();
+  surface_->makeCurrent();
   renderer_->releaseGraphicsResources();
-  doneCurrent();
+  surface_->doneCurrent();
   renderer_.reset();
 }
 
@@ -130,19 +294,19 @@ void AvatarView::retranslate() {
   }
   setToolTip(tip);
   setAccessibleName(title());
-  update();
+  requestFrame();
 }
 
 void AvatarView::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();
-  QOpenGLWidget::changeEvent(event);
+  QWidget::changeEvent(event);
 }
 
 void AvatarView::initializeGL() {
   // The context is new (first show, or the widget moved to another window): the old renderer's
   // objects went with the old context.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &AvatarView::releaseGraphics,
-          Qt::UniqueConnection);
+  connect(surface_->context(), &QOpenGLContext::aboutToBeDestroyed, this,
+          &AvatarView::releaseGraphics, Qt::UniqueConnection);
   renderer_.reset();
   problem_.clear();
   if (services_ == nullptr) {
@@ -164,13 +328,14 @@ plugin::Camera AvatarView::currentCamera() const {
 void AvatarView::paintGL() {
   const Posture& posture = gestures_.displayPosture();
   const SceneSettings& settings = scene_.scene();
-  const qreal ratio = devicePixelRatioF();
-  const int pixelWidth = static_cast<int>(std::lround(width() * ratio));
-  const int pixelHeight = static_cast<int>(std::lround(height() * ratio));
+  const qreal ratio = surface_->devicePixelRatio();
+  const int pixelWidth = static_cast<int>(std::lround(surface_->width() * ratio));
+  const int pixelHeight = static_cast<int>(std::lround(surface_->height() * ratio));
+  const QRect rect(0, 0, surface_->width(), surface_->height());
   QString trouble = problem_;
   // The renderer's GL calls run inside the painter's native painting, so that Qt's paint engine
   // sets its own state up again afterwards for the overlay.
-  QPainter painter(this);
+  QPainter painter(surface_);
   if (renderer_) {
     const auto bodyModel = services_->bodyModel(settings.character);
     if (!bodyModel) {
@@ -178,7 +343,8 @@ void AvatarView::paintGL() {
     } else {
       const plugin::Scene scene = makeScene(bodyModel.get(), posture, currentCamera(), settings,
                                             plugin::kAutomaticLevelOfDetail);
-      const plugin::RenderTarget target{defaultFramebufferObject(), 0, 0, pixelWidth, pixelHeight};
+      const plugin::RenderTarget target{surface_->defaultFramebufferObject(), 0, 0, pixelWidth,
+                                        pixelHeight};
       painter.beginNativePainting();
       const Status drawn = renderer_->draw(scene, target);
       painter.endNativePainting();
@@ -186,10 +352,10 @@ void AvatarView::paintGL() {
     }
   }
   if (!trouble.isEmpty() || !renderer_) {
-    painter.fillRect(rect(), QColor::fromRgbF(settings.background[0], settings.background[1],
-                                              settings.background[2]));
+    painter.fillRect(rect, QColor::fromRgbF(settings.background[0], settings.background[1],
+                                            settings.background[2]));
     painter.setPen(palette().color(QPalette::WindowText));
-    painter.drawText(rect().adjusted(12, 28, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+    painter.drawText(rect.adjusted(12, 28, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
                      tr("The avatar cannot be drawn.\n%1").arg(trouble));
   }
   painter.setRenderHint(QPainter::Antialiasing);
@@ -247,7 +413,7 @@ void AvatarView::handle(const std::vector<InputEvent>& events) {
         } else {
           emit selectionChanged(QString());
         }
-        update();
+        requestFrame();
         break;
       case InputPhase::DragBegin:
         if (gestures_.playing()) gestures_.setPlaying(false);
@@ -367,13 +533,13 @@ bool AvatarView::event(QEvent* event) {
       return true;
     }
   }
-  return QOpenGLWidget::event(event);
+  return QWidget::event(event);
 }
 
 void AvatarView::keyPressEvent(QKeyEvent* event) {
   const auto name = keyName(event->key());
   if (!name || !input_) {
-    QOpenGLWidget::keyPressEvent(event);
+    QWidget::keyPressEvent(event);
     return;
   }
   const bool shift = (event->modifiers() & Qt::ShiftModifier) && event->key() != Qt::Key_Backtab;

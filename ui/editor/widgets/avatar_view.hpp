@@ -1,16 +1,22 @@
 #pragma once
 // A 3D view of the avatar: the main view or a hand view (its camera follows the palm). It draws
-// through the renderer plugin into its QOpenGLWidget context. The mouse and keyboard go through the
-// mouse and keyboard input device plugin: drag a joint to turn it within its limits; arrows, Tab
-// and Page Up/Down select and step joints. Dragging empty space orbits the camera, the right button
-// pans, the wheel zooms, a double click resets the camera.
+// through the renderer plugin into a native OpenGL window of its own (a QOpenGLWindow in a window
+// container), which the display shows as it is: a QOpenGLWidget's frame would be drawn once more
+// into the whole main window with every frame, which with software OpenGL took longer than
+// drawing the avatar. The mouse and keyboard go through the mouse and keyboard input device
+// plugin: drag a joint to turn it within its limits; arrows, Tab and Page Up/Down select and step
+// joints. Dragging empty space orbits the camera, the right button pans, the wheel zooms, a double
+// click resets the camera.
 
 #include <QElapsedTimer>
-#include <QOpenGLWidget>
+#include <QOpenGLWindow>
 #include <QString>
+#include <QTimer>
+#include <QWidget>
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "mouse_keyboard_input.hpp"
 #include "scene_settings.hpp"
@@ -23,8 +29,62 @@ class EditorDocument;
 class GestureModel;
 class PluginServices;
 class SceneModel;
+class AvatarView;
 
-class AvatarView : public QOpenGLWidget {
+// The native window an AvatarView draws into; its input goes to the view.
+class AvatarSurface : public QOpenGLWindow {
+  Q_OBJECT
+
+ public:
+  explicit AvatarSurface(AvatarView& view);
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  bool event(QEvent* event) override;
+
+ private:
+  AvatarView& view_;
+  QTimer toolTipTimer_;  // a window has no tool tips of its own: the view's, after a rest
+  QPoint toolTipAt_;
+};
+
+// Paces the hand views behind the main view. While the main view draws frame after frame (a dial
+// or a joint dragged, a gesture played), the two hand views take turns: each draws every other
+// frame of the main view, so that the main view keeps its frame rate where drawing is slow
+// (software OpenGL). A request that waits is drawn with the next frame of the main view, or when
+// the main view has drawn nothing for kMostWaitMs, so every view ends on the last posture. When
+// the main view is not drawing, a hand view draws at once.
+class ViewPacer : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr int kMostWaitMs = 60;
+  // A frame of the main view within this time of the one before counts as continuous drawing.
+  static constexpr int kContinuousMs = 120;
+
+  ViewPacer(AvatarView* mainView, std::vector<AvatarView*> handViews, QObject* parent = nullptr);
+  // A view asks for a frame; the pacer decides after the events of this pass.
+  void request(AvatarView* view);
+
+ private:
+  enum class Pass { None, AllNow, TurnOpen, TurnTaken };  // this pass's decision
+  bool continuous() const;
+  void release(AvatarView* view);
+  void releaseWaiting();
+  void takeTurn(AvatarView* view);
+  void endPass();
+
+  AvatarView* main_;
+  std::vector<AvatarView*> hands_;
+  std::vector<AvatarView*> waiting_;
+  std::size_t turn_ = 0;
+  Pass pass_ = Pass::None;
+  QElapsedTimer sinceMainFrame_;
+  QTimer endOfPass_, wait_;
+};
+
+class AvatarView : public QWidget {
   Q_OBJECT
 
  public:
@@ -43,6 +103,12 @@ class AvatarView : public QOpenGLWidget {
   // Where a canonical joint appears in the view (device-independent pixels), if in front.
   std::optional<QPointF> jointPosition(CanonicalJoint joint) const;
   void retranslate();
+  // Asks for a new frame (the view's QWidget::update() repaints the container only), through the
+  // pacer when there is one.
+  void requestFrame();
+  void setPacer(ViewPacer* pacer) { pacer_ = pacer; }
+  // Asks for a new frame now, past the pacer.
+  void drawFrame();
 
  signals:
   void framePresented();
@@ -50,8 +116,9 @@ class AvatarView : public QOpenGLWidget {
   void message(const QString& text);
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
+  friend class AvatarSurface;
+  void initializeGL();
+  void paintGL();
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -68,6 +135,9 @@ class AvatarView : public QOpenGLWidget {
   QString title() const;
 
   ViewId view_;
+  AvatarSurface* surface_ = nullptr;  // owned by its container widget
+  ViewPacer* pacer_ = nullptr;
+  QWidget* container_ = nullptr;
   PluginServices* services_;
   EditorDocument& document_;
   GestureModel& gestures_;

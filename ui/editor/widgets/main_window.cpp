@@ -134,6 +134,9 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
   views_[viewIndex(ViewId::Main)] = mainView;
   topLayout->addWidget(mainView, 2);
   topLayout->addWidget(handColumn(Side::Left, ViewId::LeftHand), 1);
+  auto* pacer = new ViewPacer(
+      mainView, {views_[viewIndex(ViewId::RightHand)], views_[viewIndex(ViewId::LeftHand)]}, this);
+  for (AvatarView* view : views_) view->setPacer(pacer);
   for (AvatarView* view : views_) {
     connect(view, &AvatarView::framePresented, this, &MainWindow::checkComplete);
     connect(view, &AvatarView::selectionChanged, this, &MainWindow::showMessage);
