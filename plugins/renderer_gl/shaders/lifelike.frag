@@ -16,9 +16,16 @@ uniform vec3 uShadow;
 
 out vec4 outColour;
 
+// sRGB encoding. Above the linear toe, 1.055 c^(1/2.4) - 0.055 as a polynomial of degree 5 in
+// sqrt(c) (least squares over the curve; at most a quarter of an 8-bit level off): llvmpipe's
+// pow() per channel cost about a seventh of a life-like frame.
 vec3 encodeSrgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
-  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+  vec3 x = sqrt(c);
+  vec3 curve =
+      ((((0.3705292 * x - 1.21171527) * x + 1.60945982) * x - 1.21143579) * x + 1.48143467) * x -
+      0.03793377;
+  return mix(c * 12.92, curve, step(0.0031308, c));
 }
 
 float wrapped(vec3 n, vec3 l, float wrap) {
