@@ -189,6 +189,10 @@ void ContourMesh::appendContours(std::span<const glm::vec3> positions,
 
   s.visited.assign(triangles, 0);
   for (std::size_t t = 0; t < triangles; ++t) {
+    // Most triangles lie wholly on one side.
+    const bool facing = g[indices_[3 * t]] >= 0.0f;
+    if (facing == (g[indices_[3 * t + 1]] >= 0.0f) && facing == (g[indices_[3 * t + 2]] >= 0.0f))
+      continue;
     if (s.visited[t]) continue;
     const std::size_t first = otherCrossing(t, 3);
     if (first == 3) continue;
@@ -243,21 +247,26 @@ int ceilToInt(float x) {
   return i + (static_cast<float>(i) < x ? 1 : 0);
 }
 
-// Whether the window-space triangle (x, y; z unused) may cover a pixel centre.
-bool mayCoverSample(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
-  const float minX = std::min(a.x, std::min(b.x, c.x)) - kSampleMargin;
-  const float maxX = std::max(a.x, std::max(b.x, c.x)) + kSampleMargin;
-  const float minY = std::min(a.y, std::min(b.y, c.y)) - kSampleMargin;
-  const float maxY = std::max(a.y, std::max(b.y, c.y)) + kSampleMargin;
+// Whether the window-space triangle (x, y; z unused; counter-clockwise is front) may draw a
+// pixel of a single-sampled framebuffer that culls back faces: it is not clearly turned away and
+// a pixel centre lies in it, each within the margin.
+bool mayDrawSample(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+  const float minX = std::min(a.x, std::min(b.x, c.x)), maxX = std::max(a.x, std::max(b.x, c.x));
+  const float minY = std::min(a.y, std::min(b.y, c.y)), maxY = std::max(a.y, std::max(b.y, c.y));
+  // Turned away: the signed area is negative by more than moving each corner by the margin could
+  // change it.
+  const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  if (area < -4.0f * kSampleMargin * (maxX - minX + maxY - minY)) return false;
   // Centres at k + 0.5: the columns firstX..lastX and rows firstY..lastY lie in the box.
-  const int firstX = ceilToInt(minX - 0.5f), lastX = floorToInt(maxX - 0.5f);
-  const int firstY = ceilToInt(minY - 0.5f), lastY = floorToInt(maxY - 0.5f);
+  const int firstX = ceilToInt(minX - kSampleMargin - 0.5f);
+  const int lastX = floorToInt(maxX + kSampleMargin - 0.5f);
+  const int firstY = ceilToInt(minY - kSampleMargin - 0.5f);
+  const int lastY = floorToInt(maxY + kSampleMargin - 0.5f);
   if (firstX > lastX || firstY > lastY) return false;
   if ((lastX - firstX + 1) * (lastY - firstY + 1) > kMostSamplesTested) return true;
+  if (area == 0.0f) return false;
   // Edge functions, signed by the triangle's winding; a centre outside an edge by at most the
   // margin (edge function >= -margin x edge length) counts as inside.
-  const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  if (area == 0.0f) return false;
   const float sign = area > 0.0f ? 1.0f : -1.0f;
   const glm::vec2 from[3] = {a, b, c};
   const glm::vec2 along[3] = {b - a, c - b, a - c};
@@ -315,10 +324,14 @@ void appendSampledTriangles(std::span<const glm::vec3> positions,
   const std::size_t triangles = indices.size() / 3;
   for (std::size_t t = 0; t < triangles; ++t) {
     const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
-    if (turnedAway(positions[i0], positions[i1], positions[i2], view)) continue;
     const glm::vec3 &a = scratch[i0], &b = scratch[i1], &c = scratch[i2];
-    const bool behind = a.z < 0.0f || b.z < 0.0f || c.z < 0.0f;
-    if (!behind && !mayCoverSample(a, b, c)) continue;
+    // In front of the eye, the window-space winding says whether it faces the camera (as the
+    // GPU's culling decides); reaching behind the eye, the eye-space test.
+    if (a.z < 0.0f || b.z < 0.0f || c.z < 0.0f) {
+      if (turnedAway(positions[i0], positions[i1], positions[i2], view)) continue;
+    } else if (!mayDrawSample(a, b, c)) {
+      continue;
+    }
     out.push_back(base + i0);
     out.push_back(base + i1);
     out.push_back(base + i2);

@@ -77,12 +77,13 @@ struct SampleGrid {
   glm::vec2 viewportPixels{1.0f};
 };
 
-// As appendFacingTriangles, and also leaves out the triangles that cover no pixel centre of
-// `grid` (with a margin of 1/64 pixel for the GPU's own rounding), which rasterize to nothing
-// in a single-sampled framebuffer: at a thumbnail's size most triangles are about a pixel across
-// and many fall between the samples, yet each costs llvmpipe its setup and binning. What is
-// drawn is the same; a triangle that reaches behind the eye is always kept. `scratch` holds the
-// projected vertices.
+// As appendFacingTriangles for a single-sampled framebuffer that culls back faces
+// (counter-clockwise in front): leaves out the triangles turned away on screen and those that
+// cover no pixel centre of `grid` (each with a margin of 1/64 pixel for the GPU's own rounding),
+// which rasterize to nothing: at a thumbnail's size most triangles are about a pixel across and
+// many fall between the samples, yet each costs llvmpipe its setup and binning. What is drawn is
+// the same; a triangle that reaches behind the eye is kept unless appendFacingTriangles would
+// leave it out. `scratch` holds the projected vertices.
 void appendSampledTriangles(std::span<const glm::vec3> positions,
                             std::span<const std::uint32_t> indices, const ContourView& view,
                             const SampleGrid& grid, std::uint32_t base,
