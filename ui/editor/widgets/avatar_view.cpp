@@ -85,6 +85,15 @@ AvatarView::AvatarView(ViewId view, PluginServices* services, EditorDocument& do
       inputProblem_ = QString::fromStdString(input.error().message);
     }
   }
+  refine_.setSingleShot(true);
+  refine_.setInterval(ViewPacer::kContinuousMs + 20);
+  connect(&refine_, &QTimer::timeout, this, [this] {
+    if (pacer_ != nullptr && pacer_->pacing()) {
+      refine_.start();
+    } else {
+      requestFrame();
+    }
+  });
   connect(surface_, &QOpenGLWindow::frameSwapped, this, [this] {
     ++frames_;
     emit framePresented();
@@ -160,6 +169,35 @@ bool AvatarSurface::event(QEvent* event) {
   return QOpenGLWindow::event(event);
 }
 
+std::size_t AvatarView::levelToDraw(const plugin::BodyModel& model, const plugin::Camera& camera,
+                                    int pixelHeight) {
+  lastLevel_ = plugin::kAutomaticLevelOfDetail;
+  // While the main view draws frame after frame, a hand view draws the level whose edges cover up
+  // to two and a half times the pixels the automatic choice allows (in the editor's hand views
+  // the light level instead of the fine one: slightly simpler silhouettes and nails while the hand
+  // moves), and the automatic level again once the changes stop. The hand views then share the
+  // main view's posed body instead of skinning and setting up a fine one of their own.
+  if (view_ == ViewId::Main || pacer_ == nullptr || !pacer_->pacing()) return lastLevel_;
+  if (spacingsModel_ != &model || spacingsVariant_ != model.selectedVariant()) {
+    spacings_.clear();
+    for (std::size_t level = 0; level < model.levelOfDetailCount(); ++level) {
+      auto lod = model.levelOfDetail(level);
+      if (!lod.ok()) return lastLevel_;
+      spacings_.push_back(plugin::levelOfDetailSpacing(*lod));
+    }
+    spacingsModel_ = &model;
+    spacingsVariant_ = model.selectedVariant();
+  }
+  const float perMetre = plugin::pixelsPerMetre(camera, pixelHeight);
+  const std::size_t automatic = plugin::chooseLevelOfDetail(spacings_, perMetre);
+  const std::size_t moving =
+      plugin::chooseLevelOfDetail(spacings_, perMetre, 2.5f * plugin::kLevelOfDetailPixels);
+  if (moving == automatic) return lastLevel_;
+  refine_.start();
+  lastLevel_ = moving;
+  return moving;
+}
+
 void AvatarView::requestFrame() {
   if (pacer_ != nullptr) {
     pacer_->request(this);
@@ -213,6 +251,8 @@ void ViewPacer::request(AvatarView* view) {
   if (view == main_) {
     const bool drawing = continuous();
     release(main_);
+    if (!waiting_.empty()) wait_.start();
+    paced_ = drawing;
     if (!drawing) {
       // The first frame after a rest: every view draws now.
       pass_ = Pass::AllNow;
@@ -255,7 +295,7 @@ void ViewPacer::endPass() {
   if (waiting_.empty()) {
     wait_.stop();
   } else if (!wait_.isActive()) {
-    wait_.start();
+    wait_.start();  // restarted by every frame of the main view
   }
 }
 
@@ -341,8 +381,9 @@ void AvatarView::paintGL() {
     if (!bodyModel) {
       trouble = services_->bodyModelProblem();
     } else {
-      const plugin::Scene scene = makeScene(bodyModel.get(), posture, currentCamera(), settings,
-                                            plugin::kAutomaticLevelOfDetail);
+      const plugin::Camera camera = currentCamera();
+      const plugin::Scene scene = makeScene(bodyModel.get(), posture, camera, settings,
+                                            levelToDraw(*bodyModel, camera, pixelHeight));
       const plugin::RenderTarget target{surface_->defaultFramebufferObject(), 0, 0, pixelWidth,
                                         pixelHeight};
       painter.beginNativePainting();

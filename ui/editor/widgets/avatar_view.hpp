@@ -16,6 +16,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mouse_keyboard_input.hpp"
@@ -59,17 +60,21 @@ class ViewPacer : public QObject {
   Q_OBJECT
 
  public:
-  static constexpr int kMostWaitMs = 60;
+  static constexpr int kMostWaitMs = 100;
   // A frame of the main view within this time of the one before counts as continuous drawing.
-  static constexpr int kContinuousMs = 120;
+  static constexpr int kContinuousMs = 250;
 
   ViewPacer(AvatarView* mainView, std::vector<AvatarView*> handViews, QObject* parent = nullptr);
   // A view asks for a frame; the pacer decides after the events of this pass.
   void request(AvatarView* view);
+  // Whether the main view draws frame after frame (its last frame within kContinuousMs).
+  bool continuous() const;
+  // Whether the hand views are paced: the main view's last two frames came within kContinuousMs
+  // of each other, and the last within kContinuousMs of now.
+  bool pacing() const { return paced_ && continuous(); }
 
  private:
   enum class Pass { None, AllNow, TurnOpen, TurnTaken };  // this pass's decision
-  bool continuous() const;
   void release(AvatarView* view);
   void releaseWaiting();
   void takeTurn(AvatarView* view);
@@ -80,6 +85,7 @@ class ViewPacer : public QObject {
   std::vector<AvatarView*> waiting_;
   std::size_t turn_ = 0;
   Pass pass_ = Pass::None;
+  bool paced_ = false;
   QElapsedTimer sinceMainFrame_;
   QTimer endOfPass_, wait_;
 };
@@ -109,6 +115,9 @@ class AvatarView : public QWidget {
   void setPacer(ViewPacer* pacer) { pacer_ = pacer; }
   // Asks for a new frame now, past the pacer.
   void drawFrame();
+  // The level of detail of the last frame: plugin::kAutomaticLevelOfDetail, or the coarser one a
+  // hand view draws while the main view draws frame after frame (see paintGL).
+  std::size_t lastLevelOfDetail() const { return lastLevel_; }
 
  signals:
   void framePresented();
@@ -132,11 +141,20 @@ class AvatarView : public QWidget {
   void handle(const std::vector<InputEvent>& events);
   void releaseGraphics();
   plugin::Camera currentCamera() const;
+  std::size_t levelToDraw(const plugin::BodyModel& model, const plugin::Camera& camera,
+                          int pixelHeight);
   QString title() const;
 
   ViewId view_;
   AvatarSurface* surface_ = nullptr;  // owned by its container widget
   ViewPacer* pacer_ = nullptr;
+  // The body model's levels' vertex spacings (for the level a hand view draws while the posture
+  // changes), for the model and variant they were measured on.
+  std::vector<float> spacings_;
+  const void* spacingsModel_ = nullptr;
+  std::string spacingsVariant_;
+  std::size_t lastLevel_ = static_cast<std::size_t>(-1);
+  QTimer refine_;  // draws the automatic level again once the changes stop
   QWidget* container_ = nullptr;
   PluginServices* services_;
   EditorDocument& document_;
