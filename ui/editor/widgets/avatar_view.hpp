@@ -65,7 +65,10 @@ class ViewPacer : public QObject {
   static constexpr int kContinuousMs = 250;
 
   ViewPacer(AvatarView* mainView, std::vector<AvatarView*> handViews, QObject* parent = nullptr);
-  // A view asks for a frame; the pacer decides after the events of this pass.
+  // A view asks for a frame. The main view's request decides at once (its frame, and the hand
+  // view's whose turn it is); a hand view's request after the main view's in the same pass of the
+  // event loop may take the turn, one without it waits or (the main view at rest) draws at the
+  // end of the pass.
   void request(AvatarView* view);
   // Whether the main view draws frame after frame (its last frame within kContinuousMs).
   bool continuous() const;
