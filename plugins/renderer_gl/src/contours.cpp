@@ -1,7 +1,6 @@
 #include "signwright/renderer_gl/contours.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <utility>
 
 #include <glm/geometric.hpp>
