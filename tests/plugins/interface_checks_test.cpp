@@ -162,6 +162,7 @@ TEST(NotationSystemChecks, TranscribeAndSeedNeedTheCapabilityAndASign) {
 class FakeBody final : public BodyModel {
  public:
   mutable int poseCalls = 0;
+  mutable int levelCalls = 0;
   BodySkeleton skeletonAnswer;
   LevelOfDetail levelAnswer;
   float weightAnswer = 0.5f;
@@ -191,7 +192,10 @@ class FakeBody final : public BodyModel {
     return {};
   }
   std::size_t doLevelOfDetailCount() const noexcept override { return 1; }
-  Result<LevelOfDetail> doLevelOfDetail(std::size_t) const noexcept override { return levelAnswer; }
+  Result<LevelOfDetail> doLevelOfDetail(std::size_t) const noexcept override {
+    ++levelCalls;
+    return levelAnswer;
+  }
   std::vector<std::string> doMorphTargetNames() const noexcept override { return {"blink"}; }
   Status doMorphWeights(const Posture&, std::span<float> weights) const noexcept override {
     weights[0] = weightAnswer;
@@ -386,6 +390,22 @@ TEST(LevelOfDetail, SpacingIsTheMedianEdgeLength) {
   level.meshes.push_back(mesh);
   EXPECT_FLOAT_EQ(levelOfDetailSpacing(level), 0.01f);
   EXPECT_FLOAT_EQ(levelOfDetailSpacing(LevelOfDetail{}), 0.0f);
+}
+
+TEST(LevelOfDetailChoice, SpacingsAreMeasuredOncePerBodyModel) {
+  FakeBody body, other;
+  LevelOfDetailSpacings spacings;
+  auto first = spacings.of(body);
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  ASSERT_EQ(first->size(), 1u);
+  EXPECT_FLOAT_EQ((*first)[0], 1.0f);  // edges 1, 1 and sqrt(2): the median
+  EXPECT_EQ(body.levelCalls, 1);
+  ASSERT_TRUE(spacings.of(body).ok());
+  EXPECT_EQ(body.levelCalls, 1) << "measured again";
+  // Another model is measured on its own; a level the model cannot give is an error.
+  other.levelAnswer.meshes[0].indices.push_back(9);
+  EXPECT_FALSE(spacings.of(other).ok());
+  EXPECT_EQ(other.levelCalls, 1);
 }
 
 TEST(RendererChecks, AnAutomaticLevelOfDetailIsAlwaysValid) {

@@ -128,6 +128,24 @@ float levelOfDetailSpacing(const LevelOfDetail& level) {
   return *middle;
 }
 
+Result<std::span<const float>> LevelOfDetailSpacings::of(const BodyModel& model) {
+  const std::string variant = model.selectedVariant();
+  auto known = std::find_if(measured_.begin(), measured_.end(), [&](const Measured& m) {
+    return m.model == &model && m.variant == variant;
+  });
+  if (known == measured_.end()) {
+    Measured made{&model, variant, {}};
+    for (std::size_t level = 0; level < model.levelOfDetailCount(); ++level) {
+      auto lod = model.levelOfDetail(level);
+      if (!lod.ok()) return lod.error();
+      made.perLevel.push_back(levelOfDetailSpacing(*lod));
+    }
+    measured_.push_back(std::move(made));
+    known = measured_.end() - 1;
+  }
+  return std::span<const float>(known->perLevel);
+}
+
 namespace {
 
 Status checkTarget(const RenderTarget& target) {

@@ -550,14 +550,7 @@ struct GlRenderer::Impl {
   std::vector<glm::vec3> segments_;
   std::vector<std::pair<std::size_t, std::size_t>> segmentRanges_;
   std::vector<ViewSetup> setups_;
-  // Each level's vertex spacing per body model and variant (measured once: the levels are
-  // fetched, which may generate them).
-  struct Spacings {
-    const plugin::BodyModel* model = nullptr;
-    std::string variant;
-    std::vector<float> perLevel;
-  };
-  std::vector<Spacings> spacings_;
+  plugin::LevelOfDetailSpacings spacings_;
 };
 
 namespace {
@@ -669,23 +662,9 @@ void GlRenderer::Impl::drawSurfaces(ContextResources& gl, Program& program, cons
 
 Result<std::size_t> GlRenderer::Impl::levelFor(const plugin::Scene& scene, int pixelHeight) {
   if (scene.levelOfDetail != plugin::kAutomaticLevelOfDetail) return scene.levelOfDetail;
-  const plugin::BodyModel& model = *scene.bodyModel;
-  const std::string variant = model.selectedVariant();
-  auto known = std::find_if(spacings_.begin(), spacings_.end(), [&](const Spacings& s) {
-    return s.model == &model && s.variant == variant;
-  });
-  if (known == spacings_.end()) {
-    Spacings measured{&model, variant, {}};
-    for (std::size_t level = 0; level < model.levelOfDetailCount(); ++level) {
-      auto lod = model.levelOfDetail(level);
-      if (!lod.ok()) return lod.error();
-      measured.perLevel.push_back(plugin::levelOfDetailSpacing(*lod));
-    }
-    spacings_.push_back(std::move(measured));
-    known = spacings_.end() - 1;
-  }
-  return plugin::chooseLevelOfDetail(known->perLevel,
-                                     plugin::pixelsPerMetre(scene.camera, pixelHeight));
+  auto spacings = spacings_.of(*scene.bodyModel);
+  if (!spacings.ok()) return spacings.error();
+  return plugin::chooseLevelOfDetail(*spacings, plugin::pixelsPerMetre(scene.camera, pixelHeight));
 }
 
 Result<PosedEntry*> GlRenderer::Impl::poseAndUpload(ContextResources& gl,
@@ -973,12 +952,14 @@ Status GlRenderer::Impl::drawOutlines(ContextResources& gl, std::span<const plug
     // averaged down into its target.
     Program& resolve = gl.outlineResolve;
     bool resolveReady = false;
+    GLint targetSamples = 0;
     for (std::size_t i = begin; i < end; ++i) {
       const plugin::RenderTarget& target = targets[i];
       const Cell& cell = cells[i - begin];
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
-      GLint targetSamples = 0;
-      glGetIntegerv(GL_SAMPLE_BUFFERS, &targetSamples);
+      if (i == begin || target.framebuffer != targets[i - 1].framebuffer) {
+        glGetIntegerv(GL_SAMPLE_BUFFERS, &targetSamples);
+      }
       if (scale == 1 && targetSamples == 0) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.outline.framebuffer);
         glBlitFramebuffer(cell.x, cell.y, cell.x + cell.width, cell.y + cell.height, target.x,

@@ -178,20 +178,12 @@ std::size_t AvatarView::levelToDraw(const plugin::BodyModel& model, const plugin
   // moves), and the automatic level again once the changes stop. The hand views then share the
   // main view's posed body instead of skinning and setting up a fine one of their own.
   if (view_ == ViewId::Main || pacer_ == nullptr || !pacer_->pacing()) return lastLevel_;
-  if (spacingsModel_ != &model || spacingsVariant_ != model.selectedVariant()) {
-    spacings_.clear();
-    for (std::size_t level = 0; level < model.levelOfDetailCount(); ++level) {
-      auto lod = model.levelOfDetail(level);
-      if (!lod.ok()) return lastLevel_;
-      spacings_.push_back(plugin::levelOfDetailSpacing(*lod));
-    }
-    spacingsModel_ = &model;
-    spacingsVariant_ = model.selectedVariant();
-  }
+  auto spacings = spacings_.of(model);
+  if (!spacings.ok()) return lastLevel_;
   const float perMetre = plugin::pixelsPerMetre(camera, pixelHeight);
-  const std::size_t automatic = plugin::chooseLevelOfDetail(spacings_, perMetre);
+  const std::size_t automatic = plugin::chooseLevelOfDetail(*spacings, perMetre);
   const std::size_t moving =
-      plugin::chooseLevelOfDetail(spacings_, perMetre, 2.5f * plugin::kLevelOfDetailPixels);
+      plugin::chooseLevelOfDetail(*spacings, perMetre, 2.5f * plugin::kLevelOfDetailPixels);
   if (moving == automatic) return lastLevel_;
   refine_.start();
   lastLevel_ = moving;

@@ -152,10 +152,8 @@ class AvatarView : public QWidget {
   AvatarSurface* surface_ = nullptr;  // owned by its container widget
   ViewPacer* pacer_ = nullptr;
   // The body model's levels' vertex spacings (for the level a hand view draws while the posture
-  // changes), for the model and variant they were measured on.
-  std::vector<float> spacings_;
-  const void* spacingsModel_ = nullptr;
-  std::string spacingsVariant_;
+  // changes).
+  plugin::LevelOfDetailSpacings spacings_;
   std::size_t lastLevel_ = static_cast<std::size_t>(-1);
   QTimer refine_;  // draws the automatic level again once the changes stop
   QWidget* container_ = nullptr;

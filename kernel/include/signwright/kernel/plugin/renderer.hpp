@@ -134,6 +134,23 @@ std::size_t chooseLevelOfDetail(std::span<const float> spacings, float pixelsPer
 // The typical spacing of a level: the median length of its triangles' edges, metres.
 float levelOfDetailSpacing(const LevelOfDetail& level);
 
+// Each level's spacing per body model and variant, measured once (measuring fetches every level,
+// which may generate it), for chooseLevelOfDetail.
+class LevelOfDetailSpacings {
+ public:
+  // The spacings of `model`'s levels (finest first) for its selected variant; valid until the
+  // next call.
+  Result<std::span<const float>> of(const BodyModel& model);
+
+ private:
+  struct Measured {
+    const BodyModel* model = nullptr;
+    std::string variant;
+    std::vector<float> perLevel;
+  };
+  std::vector<Measured> measured_;
+};
+
 // The checks draw() and drawImage() apply to a scene, given the renderer's styles.
 Status validateScene(const Scene& scene, std::span<const RenderStyle> styles);
 
