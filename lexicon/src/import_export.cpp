@@ -57,12 +57,12 @@ class ImportCache {
   std::int64_t before_;
 };
 
-// The autocomplete indexes whose keys are the candidate texts: a row lands at a random place in
-// each. A large import drops them and builds them again after writing (CREATE INDEX sorts the
-// keys once), inside the import's transaction, so a failed import still changes nothing.
-// completion_by_entry stays: its keys grow with the entry ids, and replacing reads through it.
-constexpr std::string_view kDeferredIndexes[] = {"completion_by_text", "completion_by_first",
-                                                 "completion_by_first_two"};
+// The autocomplete indexes ordered by score within a first character or two: a row lands at a
+// random place in each. A large import drops them and builds them again after writing (CREATE
+// INDEX sorts the keys once), inside the import's transaction, so a failed import still changes
+// nothing. completion_by_text stays: new candidates meet the existing ones through it, and they
+// are written in its order.
+constexpr std::string_view kDeferredIndexes[] = {"completion_by_first", "completion_by_first_two"};
 // Below this many new candidates, or below a quarter of the rows already there, updating the
 // indexes row by row costs less than building them again.
 constexpr std::int64_t kDeferIndexesFrom = 10000;

@@ -225,10 +225,48 @@ ALTER TABLE sign_link_v3 RENAME TO sign_link;
 CREATE INDEX sign_link_by_target ON sign_link (target_id);
 )sql";
 
+// Version 4: one autocomplete candidate per distinct text instead of one per entry and text. A
+// candidate is a gloss, keyword, notation code or name (as folded) of one entry kind, sign
+// language, source and notation system; it counts the entries that carry it, holds the sum of
+// their weights (its weight is the mean) and the exclusive or of their ids (the entry itself
+// while only one carries it). What was learnt from choices stays with the text. An import of
+// 100,000 signs wrote 500,000 candidate rows and their four indexes; the same texts are 130,000
+// rows here. bit_xor() is an aggregate the lexicon's connections define.
+constexpr std::string_view kVersion4 = R"sql(
+CREATE TABLE completion_v4 (
+  id INTEGER PRIMARY KEY,
+  folded TEXT NOT NULL,
+  text TEXT NOT NULL,
+  source TEXT NOT NULL
+    CHECK (source = 'gloss' OR source = 'keyword' OR source = 'notation' OR source = 'name'),
+  system TEXT NOT NULL DEFAULT '',
+  entry_kind TEXT NOT NULL CHECK (entry_kind = 'sign' OR entry_kind = 'handConfiguration'),
+  language TEXT NOT NULL DEFAULT '',
+  entries INTEGER NOT NULL CHECK (entries > 0),
+  entry_xor INTEGER NOT NULL,
+  weight_sum REAL NOT NULL CHECK (weight_sum > 0),
+  uses INTEGER NOT NULL DEFAULT 0 CHECK (uses >= 0)
+);
+INSERT INTO completion_v4 (folded, text, source, system, entry_kind, language, entries, entry_xor,
+                           weight_sum, uses)
+  SELECT folded, min(text), source, system, entry_kind, language, count(*), bit_xor(entry_id),
+         sum(weight), sum(uses)
+  FROM completion GROUP BY folded, entry_kind, language, source, system
+  ORDER BY folded, entry_kind, language, source, system;
+DROP TABLE completion;
+ALTER TABLE completion_v4 RENAME TO completion;
+CREATE UNIQUE INDEX completion_by_text ON completion (folded, entry_kind, language, source, system);
+CREATE INDEX completion_by_first ON completion (substr(folded, 1, 1), weight_sum / entries + uses DESC);
+CREATE INDEX completion_by_first_two ON completion (substr(folded, 1, 2),
+                                                    weight_sum / entries + uses DESC);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "entries, notations, words, links, full-text search, autocomplete by weight", kVersion1},
     {2, "autocomplete learns from choices; posture counts per location combination", kVersion2},
     {3, "CHECK constraints without IN lists of more than two values (faster inserts)", kVersion3},
+    {4, "one autocomplete candidate per distinct text, counting the entries that carry it",
+     kVersion4},
 };
 
 constexpr std::string_view kRequiredTables[] = {

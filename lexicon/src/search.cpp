@@ -149,26 +149,29 @@ Result<std::vector<Completion>> Lexicon::complete(std::string_view prefix,
     // Short prefixes read an index ordered by score within each first one or two characters, so
     // the best candidates come first without sorting; longer prefixes select a range of the text
     // index (few rows) and sort it.
+    // A candidate's weight is the mean of its entries' weights; its entry is named when one
+    // entry carries it (entry_xor is then that entry's id).
     static constexpr const char* kColumns =
-        "c.id, c.text, c.source, c.system, c.entry_kind, c.entry_id, c.language, c.weight, c.uses, "
-        "CASE c.entry_kind WHEN 'sign' THEN (SELECT gloss FROM sign WHERE id = c.entry_id) "
-        "ELSE (SELECT name FROM hand_configuration WHERE id = c.entry_id) END";
-    static const std::string kByFirst =
+        "c.id, c.text, c.source, c.system, c.entry_kind, c.entries, c.entry_xor, c.language, "
+        "c.weight_sum / c.entries, c.uses, "
+        "CASE WHEN c.entries <> 1 THEN NULL WHEN c.entry_kind = 'sign' THEN (SELECT gloss FROM "
+        "sign WHERE id = c.entry_xor) ELSE (SELECT name FROM hand_configuration WHERE id = "
+        "c.entry_xor) END";
+    static constexpr const char* kFilter =
+        "AND (?3 = '' OR c.entry_kind = ?3) AND (?4 = '' OR c.language = ?4) ";
+    static constexpr const char* kOrder = "ORDER BY c.weight_sum / c.entries + c.uses DESC ";
+    static const std::string kByFirst = std::string("SELECT ") + kColumns +
+                                        " FROM completion c WHERE substr(c.folded, 1, 1) = ?1 " +
+                                        kFilter + kOrder + "LIMIT ?5";
+    static const std::string kByFirstTwo = std::string("SELECT ") + kColumns +
+                                           " FROM completion c WHERE substr(c.folded, 1, 2) = ?1 " +
+                                           kFilter + kOrder + "LIMIT ?5";
+    // The range's best ids first, so that the entry names are read for those alone.
+    static const std::string kByRange =
         std::string("SELECT ") + kColumns +
-        " FROM completion c WHERE substr(c.folded, 1, 1) = ?1 "
-        "AND (?3 = '' OR c.entry_kind = ?3) AND (?4 = '' OR c.language = ?4) "
-        "ORDER BY c.weight + c.uses DESC LIMIT ?5";
-    static const std::string kByFirstTwo =
-        std::string("SELECT ") + kColumns +
-        " FROM completion c WHERE substr(c.folded, 1, 2) = ?1 "
-        "AND (?3 = '' OR c.entry_kind = ?3) AND (?4 = '' OR c.language = ?4) "
-        "ORDER BY c.weight + c.uses DESC LIMIT ?5";
-    static const std::string kByRange = std::string("SELECT ") + kColumns +
-                                        " FROM completion c WHERE c.id IN (SELECT id FROM "
-                                        "completion WHERE folded >= ?1 AND folded < ?2 "
-                                        "AND (?3 = '' OR entry_kind = ?3) AND (?4 = '' OR language "
-                                        "= ?4) ORDER BY weight + uses DESC LIMIT ?5) "
-                                        "ORDER BY c.weight + c.uses DESC";
+        " FROM completion c WHERE c.id IN (SELECT c.id FROM completion c WHERE c.folded >= ?1 AND "
+        "c.folded < ?2 " +
+        kFilter + kOrder + "LIMIT ?5) " + kOrder;
     sql::Statement& select = impl_->db.cached(length == 1   ? kByFirst
                                               : length == 2 ? kByFirstTwo
                                                             : kByRange);
@@ -182,11 +185,12 @@ Result<std::vector<Completion>> Lexicon::complete(std::string_view prefix,
       c.source = sourceFrom(select.text(2)).value_or(CompletionSource::Gloss);
       c.system = select.text(3);
       c.entryKind = select.text(4) == "sign" ? EntryKind::Sign : EntryKind::HandConfiguration;
-      c.entryId = select.integer(5);
-      c.language = select.text(6);
-      c.weight = select.real(7);
-      c.uses = select.integer(8);
-      c.entryName = select.text(9);
+      c.entries = select.integer(5);
+      if (c.entries == 1) c.entryId = select.integer(6);
+      c.language = select.text(7);
+      c.weight = select.real(8);
+      c.uses = select.integer(9);
+      c.entryName = select.text(10);
       c.score = c.weight + static_cast<double>(c.uses);
       candidates.push_back(std::move(c));
     }
@@ -204,10 +208,11 @@ Status Lexicon::choose(std::int64_t completionId) {
     raise.run();
     if (impl_->db.changes() == 0)
       return Error{"no autocomplete candidate with id " + std::to_string(completionId)};
+    // The sign learns too when the text leads to it alone.
     sql::Statement& sign = impl_->db.cached(
-        "UPDATE sign SET uses = uses + 1 WHERE id = (SELECT entry_id FROM completion WHERE id = ?1 "
-        "AND "
-        "entry_kind = 'sign')");
+        "UPDATE sign SET uses = uses + 1 WHERE id = (SELECT entry_xor FROM completion WHERE id = "
+        "?1 "
+        "AND entry_kind = 'sign' AND entries = 1)");
     sign.bind(1, completionId);
     sign.run();
     transaction.commit();

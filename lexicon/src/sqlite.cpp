@@ -111,6 +111,27 @@ bool Statement::isNull(int column) const {
   return sqlite3_column_type(stmt_, column) == SQLITE_NULL;
 }
 
+namespace {
+
+// bit_xor(x): the exclusive or of a group's integers (0 for none). The autocomplete candidates
+// keep the exclusive or of their entries' ids (see schema version 4).
+void bitXorStep(sqlite3_context* context, int, sqlite3_value** values) {
+  auto* sum =
+      static_cast<sqlite3_int64*>(sqlite3_aggregate_context(context, sizeof(sqlite3_int64)));
+  if (sum == nullptr) {
+    sqlite3_result_error_nomem(context);
+    return;
+  }
+  if (sqlite3_value_type(values[0]) != SQLITE_NULL) *sum ^= sqlite3_value_int64(values[0]);
+}
+
+void bitXorFinal(sqlite3_context* context) {
+  auto* sum = static_cast<sqlite3_int64*>(sqlite3_aggregate_context(context, 0));
+  sqlite3_result_int64(context, sum == nullptr ? 0 : *sum);
+}
+
+}  // namespace
+
 Database Database::open(const std::string& path, OpenFlags flags) {
   sqlite3* db = nullptr;
   int mode = flags.readOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
@@ -124,6 +145,8 @@ Database Database::open(const std::string& path, OpenFlags flags) {
     throw SqliteError(code & 0xff, message);
   }
   sqlite3_extended_result_codes(db, 0);
+  sqlite3_create_function_v2(db, "bit_xor", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, nullptr, nullptr,
+                             bitXorStep, bitXorFinal, nullptr);
   return Database(db);
 }
 
@@ -196,7 +219,7 @@ void Database::busyTimeout(int milliseconds) {
 
 BatchInsert::BatchInsert(Database& db, std::string_view table,
                          std::initializer_list<std::string_view> columns, int rowsPerStatement,
-                         BatchInsert* parent)
+                         BatchInsert* parent, std::string_view upsert)
     : parent_(parent), columns_(static_cast<int>(columns.size())), rows_(rowsPerStatement) {
   std::string sql = "INSERT OR FAIL INTO " + std::string(table) + " (";
   for (std::string_view column : columns) {
@@ -209,6 +232,7 @@ BatchInsert::BatchInsert(Database& db, std::string_view table,
   row += ")";
   for (int r = 0; r < rows_; ++r) sql += (r == 0 ? "" : ", ") + row;
   sql += ") WHERE column1 IS NOT NULL";
+  if (!upsert.empty()) sql += " " + std::string(upsert);
   // Cached: a connection that imports again reuses the statement.
   statement_ = &db.cached(sql);
 }

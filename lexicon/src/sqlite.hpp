@@ -115,10 +115,11 @@ class Database {
 // For use inside a transaction that is rolled back when a write fails. OR FAIL keeps the rows a
 // failing statement wrote before the failing one, so that SQLite needs no statement journal for a
 // table without foreign keys (a foreign key checked at each statement still needs one).
+// `upsert`, when given, follows the rows: "ON CONFLICT (...) DO UPDATE SET ...".
 class BatchInsert {
  public:
   BatchInsert(Database& db, std::string_view table, std::initializer_list<std::string_view> columns,
-              int rowsPerStatement, BatchInsert* parent = nullptr);
+              int rowsPerStatement, BatchInsert* parent = nullptr, std::string_view upsert = {});
   BatchInsert(const BatchInsert&) = delete;
   BatchInsert& operator=(const BatchInsert&) = delete;
 

@@ -1,8 +1,10 @@
 #include "store_writes.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <tuple>
+#include <unordered_map>
 
 #include "document_checks.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
@@ -60,25 +62,110 @@ Review reviewFrom(const std::string& text) {
   return parseReview(text).value_or(Review::Approximation);
 }
 
-// (source, system, folded text) -> uses, so that replacing an entry keeps what was learnt.
-using LearntUses = std::map<std::tuple<std::string, std::string, std::string>, std::int64_t>;
+// One autocomplete text of an entry: its gloss or name, a keyword or a notation code. The views
+// point into the entry.
+struct Candidate {
+  std::string_view source, system, text;
+  double weight = 0.0;
+};
 
-LearntUses learntUses(sql::Database& db, EntryKind kind, std::int64_t id) {
-  LearntUses uses;
-  sql::Statement& select = db.cached(
-      "SELECT source, system, folded, uses FROM completion WHERE entry_kind = ?1 AND entry_id = ?2 "
-      "AND uses > 0");
-  select.bind(1, completionKind(kind)).bind(2, id);
-  while (select.step()) uses[{select.text(0), select.text(1), select.text(2)}] = select.integer(3);
-  select.reset();
-  return uses;
+template <typename Use>
+void forEachCandidate(const SignEntry& entry, Use use) {
+  use(Candidate{"gloss", "", entry.gloss, kGlossWeight});
+  for (const SignWord& w : entry.words) {
+    if (w.relation == WordRelation::Keyword) use(Candidate{"keyword", "", w.word, w.weight});
+  }
+  for (const Notation& n : entry.notations)
+    use(Candidate{"notation", n.system, n.code, kNotationWeight});
 }
 
-std::int64_t learntUsesOf(const LearntUses& learnt, std::string_view source,
-                          std::string_view system, const std::string& folded) {
-  if (learnt.empty()) return 0;
-  const auto it = learnt.find({std::string(source), std::string(system), folded});
-  return it == learnt.end() ? 0 : it->second;
+template <typename Use>
+void forEachCandidate(const HandConfigurationEntry& entry, Use use) {
+  use(Candidate{"name", "", entry.name, kNameWeight});
+  for (const Notation& n : entry.notations)
+    use(Candidate{"notation", n.system, n.code, kNotationWeight});
+}
+
+// The column names of a candidate's key, in the order of the unique index completion_by_text.
+constexpr const char* kCandidateKey = "folded, entry_kind, language, source, system";
+
+// One more entry carries the candidate (a new row when none did).
+void addCandidate(sql::Database& db, EntryKind kind, std::int64_t id, std::string_view language,
+                  const Candidate& c) {
+  static const std::string sql =
+      std::string(
+          "INSERT INTO completion (folded, text, source, system, entry_kind, language, entries, "
+          "entry_xor, weight_sum) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 1, ?7, ?8) ON CONFLICT (") +
+      kCandidateKey +
+      ") DO UPDATE SET entries = entries + 1, entry_xor = (entry_xor | excluded.entry_xor) - "
+      "(entry_xor & excluded.entry_xor), weight_sum = weight_sum + excluded.weight_sum";
+  sql::Statement& upsert = db.cached(sql);
+  upsert.bind(1, foldText(c.text)).bind(2, c.text).bind(3, c.source).bind(4, c.system);
+  upsert.bind(5, completionKind(kind)).bind(6, language).bind(7, id).bind(8, c.weight);
+  upsert.run();
+}
+
+// The entry no longer carries the candidate (the row goes with its last entry, and with it what
+// was learnt from choices).
+void removeCandidate(sql::Database& db, EntryKind kind, std::int64_t id, std::string_view language,
+                     const Candidate& c) {
+  const std::string folded = foldText(c.text);
+  sql::Statement& drop = db.cached(
+      "DELETE FROM completion WHERE folded = ?1 AND entry_kind = ?2 AND language = ?3 AND source "
+      "= ?4 AND system = ?5 AND entries = 1");
+  drop.bind(1, folded).bind(2, completionKind(kind)).bind(3, language).bind(4, c.source);
+  drop.bind(5, c.system);
+  drop.run();
+  if (db.changes() > 0) return;
+  // The sum of the others' weights is positive; max() keeps rounding from making it 0.
+  sql::Statement& update = db.cached(
+      "UPDATE completion SET entries = entries - 1, entry_xor = (entry_xor | ?6) - (entry_xor & "
+      "?6), weight_sum = max(weight_sum - ?7, 1e-9) WHERE folded = ?1 AND entry_kind = ?2 AND "
+      "language = ?3 AND source = ?4 AND system = ?5");
+  update.bind(1, folded).bind(2, completionKind(kind)).bind(3, language).bind(4, c.source);
+  update.bind(5, c.system).bind(6, id).bind(7, c.weight);
+  update.run();
+}
+
+// What a stored sign's candidates come from: its gloss, language, keywords and notations.
+std::vector<Notation> readNotations(sql::Database& db, const char* sql, std::int64_t id);
+
+SignEntry storedSignCandidates(sql::Database& db, std::int64_t id) {
+  SignEntry entry;
+  sql::Statement& sign = db.cached("SELECT gloss, language FROM sign WHERE id = ?1");
+  sign.bind(1, id);
+  if (sign.step()) {
+    entry.gloss = sign.text(0);
+    entry.language = sign.text(1);
+  }
+  sign.reset();
+  sql::Statement& words = db.cached(
+      "SELECT word, weight FROM sign_word WHERE sign_id = ?1 AND relation = 'keyword' ORDER BY "
+      "position");
+  words.bind(1, id);
+  while (words.step()) entry.words.push_back({words.text(0), WordRelation::Keyword, words.real(1)});
+  words.reset();
+  entry.notations =
+      readNotations(db, "SELECT system, code FROM sign_notation WHERE sign_id = ?1", id);
+  return entry;
+}
+
+HandConfigurationEntry storedHandCandidates(sql::Database& db, std::int64_t id) {
+  HandConfigurationEntry entry;
+  sql::Statement& hand = db.cached("SELECT name FROM hand_configuration WHERE id = ?1");
+  hand.bind(1, id);
+  if (hand.step()) entry.name = hand.text(0);
+  hand.reset();
+  entry.notations = readNotations(
+      db, "SELECT system, code FROM hand_configuration_notation WHERE hand_configuration_id = ?1",
+      id);
+  return entry;
+}
+
+template <typename Entry>
+void removeCandidates(sql::Database& db, EntryKind kind, std::int64_t id, std::string_view language,
+                      const Entry& stored) {
+  forEachCandidate(stored, [&](const Candidate& c) { removeCandidate(db, kind, id, language, c); });
 }
 
 // Rows written one statement each: edits of single entries, replacements, small imports.
@@ -108,43 +195,18 @@ class RowStatements {
     insert.bind(1, id).bind(2, gloss).bind(3, keywords).bind(4, related).bind(5, notations);
     insert.run();
   }
-  void completion(EntryKind kind, std::int64_t id, std::string_view language,
-                  std::string_view source, std::string_view system, const std::string& text,
-                  const std::string& folded, double weight, std::int64_t uses) {
-    sql::Statement& insert = db_.cached(
-        "INSERT INTO completion (folded, text, source, system, entry_kind, entry_id, language, "
-        "weight, uses) "
-        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
-    insert.bind(1, folded).bind(2, text).bind(3, source).bind(4, system);
-    insert.bind(5, completionKind(kind)).bind(6, id).bind(7, language).bind(8, weight);
-    insert.bind(9, uses);
-    insert.run();
+  void candidate(EntryKind kind, std::int64_t id, std::string_view language, const Candidate& c) {
+    addCandidate(db_, kind, id, language, c);
   }
+  sql::Database& database() const { return db_; }
 
  private:
   sql::Database& db_;
 };
 
-template <typename Rows>
-void addCompletion(Rows& rows, EntryKind kind, std::int64_t id, std::string_view language,
-                   std::string_view source, std::string_view system, const std::string& text,
-                   double weight, const LearntUses& learnt) {
-  const std::string folded = foldText(text);
-  rows.completion(kind, id, language, source, system, text, folded, weight,
-                  learntUsesOf(learnt, source, system, folded));
-}
-
-void dropCompletions(sql::Database& db, EntryKind kind, std::int64_t id) {
-  sql::Statement& drop =
-      db.cached("DELETE FROM completion WHERE entry_kind = ?1 AND entry_id = ?2");
-  drop.bind(1, completionKind(kind)).bind(2, id);
-  drop.run();
-}
-
 // ---- Hand configurations ----
 
-void writeHandDetails(sql::Database& db, std::int64_t id, const HandConfigurationEntry& entry,
-                      const LearntUses& learnt) {
+void writeHandDetails(sql::Database& db, std::int64_t id, const HandConfigurationEntry& entry) {
   sql::Statement& notation = db.cached(
       "INSERT INTO hand_configuration_notation (hand_configuration_id, system, code) VALUES (?1, "
       "?2, ?3)");
@@ -152,13 +214,9 @@ void writeHandDetails(sql::Database& db, std::int64_t id, const HandConfiguratio
     notation.bind(1, id).bind(2, n.system).bind(3, n.code);
     notation.run();
   }
-  RowStatements rows(db);
-  addCompletion(rows, EntryKind::HandConfiguration, id, "", "name", "", entry.name, kNameWeight,
-                learnt);
-  for (const Notation& n : entry.notations) {
-    addCompletion(rows, EntryKind::HandConfiguration, id, "", "notation", n.system, n.code,
-                  kNotationWeight, learnt);
-  }
+  forEachCandidate(entry, [&](const Candidate& c) {
+    addCandidate(db, EntryKind::HandConfiguration, id, "", c);
+  });
 }
 
 void bindHand(sql::Statement& statement, const HandConfigurationEntry& entry) {
@@ -239,8 +297,7 @@ void bindFacial(sql::Statement& statement, const FacialSignalEntry& entry) {
 // A sign's rows besides its own: notations, words, the full-text row and the autocomplete
 // candidates. `Rows` writes them, one statement per row or many rows per statement.
 template <typename Rows>
-void writeSignDetails(Rows& rows, std::int64_t id, const SignEntry& entry,
-                      const LearntUses& learnt) {
+void writeSignDetails(Rows& rows, std::int64_t id, const SignEntry& entry) {
   for (const Notation& n : entry.notations) rows.notation(id, n);
   std::string keywords, related;
   int position = 0;
@@ -252,17 +309,8 @@ void writeSignDetails(Rows& rows, std::int64_t id, const SignEntry& entry,
   }
   rows.search(id, entry.gloss, std::move(keywords), std::move(related),
               notationSearchText(entry.notations));
-  addCompletion(rows, EntryKind::Sign, id, entry.language, "gloss", "", entry.gloss, kGlossWeight,
-                learnt);
-  for (const SignWord& w : entry.words) {
-    if (w.relation != WordRelation::Keyword) continue;
-    addCompletion(rows, EntryKind::Sign, id, entry.language, "keyword", "", w.word, w.weight,
-                  learnt);
-  }
-  for (const Notation& n : entry.notations) {
-    addCompletion(rows, EntryKind::Sign, id, entry.language, "notation", n.system, n.code,
-                  kNotationWeight, learnt);
-  }
+  forEachCandidate(
+      entry, [&](const Candidate& c) { rows.candidate(EntryKind::Sign, id, entry.language, c); });
 }
 
 void bindSign(sql::Statement& statement, const SignEntry& entry) {
@@ -280,7 +328,6 @@ void dropSignDetails(sql::Database& db, std::int64_t id) {
     statement.bind(1, id);
     statement.run();
   }
-  dropCompletions(db, EntryKind::Sign, id);
 }
 
 std::vector<Notation> readNotations(sql::Database& db, const char* sql, std::int64_t id) {
@@ -345,12 +392,14 @@ std::int64_t insert(sql::Database& db, const HandConfigurationEntry& entry) {
   bindHand(statement, entry);
   statement.run();
   const std::int64_t id = db.lastInsertId();
-  writeHandDetails(db, id, entry, {});
+  writeHandDetails(db, id, entry);
   return id;
 }
 
 void replace(sql::Database& db, std::int64_t id, const HandConfigurationEntry& entry) {
-  const LearntUses learnt = learntUses(db, EntryKind::HandConfiguration, id);
+  // The new candidates are added before the old ones are removed, so that a text both carry keeps
+  // what was learnt from choices.
+  const HandConfigurationEntry stored = storedHandCandidates(db, id);
   sql::Statement& statement = db.cached(
       "UPDATE hand_configuration SET name = ?1, angles = ?2, icon = ?3, description = ?4, review = "
       "?5, source = ?6 "
@@ -362,8 +411,8 @@ void replace(sql::Database& db, std::int64_t id, const HandConfigurationEntry& e
       db.cached("DELETE FROM hand_configuration_notation WHERE hand_configuration_id = ?1");
   drop.bind(1, id);
   drop.run();
-  dropCompletions(db, EntryKind::HandConfiguration, id);
-  writeHandDetails(db, id, entry, learnt);
+  writeHandDetails(db, id, entry);
+  removeCandidates(db, EntryKind::HandConfiguration, id, "", stored);
 }
 
 std::int64_t insert(sql::Database& db, const PostureEntry& entry) {
@@ -437,12 +486,12 @@ std::int64_t insert(sql::Database& db, const SignEntry& entry) {
   statement.run();
   const std::int64_t id = db.lastInsertId();
   RowStatements rows(db);
-  writeSignDetails(rows, id, entry, {});
+  writeSignDetails(rows, id, entry);
   return id;
 }
 
 void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
-  const LearntUses learnt = learntUses(db, EntryKind::Sign, id);
+  const SignEntry stored = storedSignCandidates(db, id);  // added before removed, as for hands
   sql::Statement& statement = db.cached(
       "UPDATE sign SET (gloss, language, document, description, review, source) = (?1, ?2, ?3, ?4, "
       "?5, ?6) "
@@ -452,17 +501,15 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
   statement.run();
   dropSignDetails(db, id);
   RowStatements rows(db);
-  writeSignDetails(rows, id, entry, learnt);
+  writeSignDetails(rows, id, entry);
+  removeCandidates(db, EntryKind::Sign, id, stored.language, stored);
 }
 
 // Rows of many signs, written many rows per statement (but for the full-text index). The notations
 // and words refer to their sign through a foreign key, so their statements write the waiting signs
-// first.
-// Rows of many signs, written many rows per statement (but for the full-text index). The notations
-// and words refer to their sign through a foreign key, so their statements write the waiting signs
-// first. Text of the entries is
-// bound without a copy (bindRef): the entries outlive the statements (see finish()); text made
-// here is copied.
+// first. Text of the entries is bound without a copy (bindRef): the entries outlive the statements
+// (see finish()); text made here is copied. The autocomplete candidates are gathered per distinct
+// text and written at the end in the order of their unique index.
 struct SignBulkWriter::Batches {
   explicit Batches(sql::Database& db)
       : rows(db),
@@ -471,11 +518,7 @@ struct SignBulkWriter::Batches {
               kRowsPerStatement),
         notations(db, "sign_notation", {"sign_id", "system", "code"}, kRowsPerStatement, &signs),
         words(db, "sign_word", {"sign_id", "relation", "folded", "word", "weight", "position"},
-              kRowsPerStatement, &signs),
-        completions(db, "completion",
-                    {"folded", "text", "source", "system", "entry_kind", "entry_id", "language",
-                     "weight", "uses"},
-                    kRowsPerStatement) {}
+              kRowsPerStatement, &signs) {}
 
   // Enough to make the cost of a statement small against its rows' (one statement per row wrote a
   // completion row in about twice the time); more only makes longer statements.
@@ -503,24 +546,29 @@ struct SignBulkWriter::Batches {
     searches.push_back(
         {id, &gloss, std::move(keywords), std::move(related), std::move(notationText)});
   }
-  // `text` is the entry's own; `source` and `system` are names or the entry's own.
-  void completion(EntryKind kind, std::int64_t id, std::string_view language,
-                  std::string_view source, std::string_view system, const std::string& text,
-                  const std::string& folded, double weight, std::int64_t uses) {
-    completions.row().bindRef(1, text).bindRef(2, source).bindRef(3, system);
-    if (folded == text) {
-      completions.bindRef(0, text);
-    } else {
-      completions.bind(0, folded);
+  void candidate(EntryKind kind, std::int64_t id, std::string_view language, const Candidate& c) {
+    std::string folded = foldText(c.text);
+    std::string key = folded;
+    for (std::string_view part :
+         {std::string_view(completionKind(kind)), language, c.source, c.system}) {
+      key += '\0';
+      key += part;
     }
-    completions.bindRef(4, completionKind(kind)).bind(5, id).bindRef(6, language);
-    completions.bind(7, weight).bind(8, uses);
+    auto [it, added] = pendingIndex.try_emplace(std::move(key), pending.size());
+    if (added) {
+      pending.push_back({std::move(folded), std::string(c.text), completionKind(kind),
+                         std::string(language), c.source, std::string(c.system)});
+    }
+    PendingCandidate& p = pending[it->second];
+    ++p.entries;
+    p.entryXor ^= id;
+    p.weightSum += c.weight;
   }
   void flush() {
     signs.flush();
     notations.flush();
     words.flush();
-    completions.flush();
+    writeCandidates();
     for (const SearchRow& row : searches) {
       rows.search(row.id, *row.gloss, row.keywords, row.related, row.notations);
     }
@@ -532,10 +580,51 @@ struct SignBulkWriter::Batches {
     const std::string* gloss;
     std::string keywords, related, notations;
   };
+  struct PendingCandidate {
+    std::string folded, text;
+    std::string_view kind;  // a name
+    std::string language;
+    std::string_view source;  // a name
+    std::string system;
+    std::int64_t entries = 0, entryXor = 0;
+    double weightSum = 0.0;
+  };
+
+  void writeCandidates() {
+    if (pending.empty()) return;
+    std::vector<const PendingCandidate*> order;
+    order.reserve(pending.size());
+    for (const PendingCandidate& p : pending) order.push_back(&p);
+    auto key = [](const PendingCandidate* p) {
+      return std::tie(p->folded, p->kind, p->language, p->source, p->system);
+    };
+    std::sort(
+        order.begin(), order.end(),
+        [&](const PendingCandidate* a, const PendingCandidate* b) { return key(a) < key(b); });
+    sql::BatchInsert candidates(
+        rows.database(), "completion",
+        {"folded", "text", "source", "system", "entry_kind", "language", "entries", "entry_xor",
+         "weight_sum"},
+        kRowsPerStatement, nullptr,
+        std::string("ON CONFLICT (") + kCandidateKey +
+            ") DO UPDATE SET entries = entries + excluded.entries, entry_xor = (entry_xor | "
+            "excluded.entry_xor) - (entry_xor & excluded.entry_xor), weight_sum = weight_sum + "
+            "excluded.weight_sum");
+    for (const PendingCandidate* p : order) {
+      candidates.row().bindRef(0, p->folded).bindRef(1, p->text).bindRef(2, p->source);
+      candidates.bindRef(3, p->system).bindRef(4, p->kind).bindRef(5, p->language);
+      candidates.bind(6, p->entries).bind(7, p->entryXor).bind(8, p->weightSum);
+    }
+    candidates.flush();
+    pending.clear();
+    pendingIndex.clear();
+  }
 
   RowStatements rows;
-  sql::BatchInsert signs, notations, words, completions;
+  sql::BatchInsert signs, notations, words;
   std::vector<SearchRow> searches;
+  std::vector<PendingCandidate> pending;
+  std::unordered_map<std::string, std::size_t> pendingIndex;
 };
 
 SignBulkWriter::SignBulkWriter(sql::Database& db) : db_(db) {
@@ -559,7 +648,7 @@ std::int64_t SignBulkWriter::insert(const SignEntry& entry) {
   signs.row().bind(0, id).bindRef(1, entry.gloss).bindRef(2, entry.language);
   signs.bind(3, entry.document.dump()).bindRef(4, entry.info.description);
   signs.bindRef(5, reviewName(entry.info.review)).bindRef(6, entry.info.source);
-  writeSignDetails(*batches_, id, entry, {});
+  writeSignDetails(*batches_, id, entry);
   return id;
 }
 
@@ -583,8 +672,13 @@ void writeLinks(sql::Database& db, std::int64_t signId, const std::vector<SignLi
 }
 
 bool remove(sql::Database& db, EntryKind kind, std::int64_t id) {
-  if (kind == EntryKind::Sign) dropSignDetails(db, id);
-  if (kind == EntryKind::HandConfiguration) dropCompletions(db, kind, id);
+  if (kind == EntryKind::Sign) {
+    const SignEntry stored = storedSignCandidates(db, id);
+    removeCandidates(db, kind, id, stored.language, stored);
+    dropSignDetails(db, id);
+  }
+  if (kind == EntryKind::HandConfiguration)
+    removeCandidates(db, kind, id, "", storedHandCandidates(db, id));
   sql::Statement statement =
       db.prepare(std::string("DELETE FROM ") + tableOf(kind) + " WHERE id = ?1");
   statement.bind(1, id);

@@ -104,8 +104,8 @@ TEST(LexiconImport, ALargeImportWritesWhatAddingEachSignWrites) {
            "SELECT * FROM sign_word ORDER BY sign_id, position",
            "SELECT * FROM sign_link ORDER BY sign_id, position",
            "SELECT rowid, gloss, keywords, related, notations FROM sign_search ORDER BY rowid",
-           "SELECT folded, text, source, system, entry_kind, entry_id, language, weight, uses FROM "
-           "completion ORDER BY entry_kind, entry_id, source, system, folded",
+           "SELECT folded, text, source, system, entry_kind, language, entries, entry_xor, "
+           "weight_sum, uses FROM completion ORDER BY folded, entry_kind, language, source, system",
        }) {
     const auto written = rowsOf(bulkPath, sql);
     EXPECT_EQ(written, rowsOf(singlePath, sql)) << sql;

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <optional>
+
 #include "lexicon_test_support.hpp"
 
 namespace signwright::lexicon::test {
@@ -74,11 +77,48 @@ TEST_F(LexiconMigration, OpensAVersion1FileAndMigratesItKeepingEverything) {
   EXPECT_EQ(lexicon->findPostures({})->count, 2);
   auto candidates = *lexicon->complete("s");
   ASSERT_EQ(candidates.size(), 1u);
+  EXPECT_EQ(candidates[0].entries, 1);
+  EXPECT_EQ(candidates[0].entryName, "EASY");
   ASSERT_TRUE(lexicon->choose(candidates[0].id));
   EXPECT_EQ((*lexicon->complete("s"))[0].uses, 1);
   // New entries go in as usual.
   ASSERT_TRUE(lexicon->add(sampleSign("SIMPLE", "chest", "B")));
   EXPECT_EQ(lexicon->stats()->signs, 3);
+}
+
+// Version 4 keeps one candidate per text: rows of several signs become one that counts them, at
+// their mean weight, with their uses, and still knows its entries when they go.
+TEST_F(LexiconMigration, CandidatesOfSeveralSignsBecomeOneThatCountsThem) {
+  buildFromSql(path_, R"sql(
+    INSERT INTO sign (id, gloss, language, document) VALUES (3, 'SIMPLE', 'ase',
+      '{"format":"signwright.sign/1","gloss":"SIMPLE","language":"ase","parts":[{"kind":"hold","duration":0.2,"use":{"posture":"chest"}}]}');
+    INSERT INTO sign_word (sign_id, relation, folded, word, weight, position) VALUES
+      (3, 'keyword', 'simple', 'Simple', 0.4, 0);
+    INSERT INTO sign_search (rowid, gloss, keywords, related, notations) VALUES
+      (3, 'SIMPLE', 'Simple', '', '');
+    INSERT INTO completion (id, folded, text, source, system, entry_kind, entry_id, language, weight)
+      VALUES (9, 'simple', 'Simple', 'keyword', '', 'sign', 3, 'ase', 0.4);
+  )sql");
+  auto lexicon = Lexicon::open(path_);
+  ASSERT_TRUE(lexicon) << lexicon.error().message;
+  auto keyword = [&]() -> std::optional<Completion> {
+    const std::vector<Completion> candidates = lexicon->complete("simp").value();
+    const auto found = std::find_if(candidates.begin(), candidates.end(), [](const Completion& c) {
+      return c.source == CompletionSource::Keyword;
+    });
+    if (found == candidates.end()) return std::nullopt;
+    return *found;
+  };
+  ASSERT_TRUE(keyword());
+  EXPECT_EQ(keyword()->entries, 2);
+  EXPECT_EQ(keyword()->entryId, 0);
+  EXPECT_DOUBLE_EQ(keyword()->weight, 0.6);
+  ASSERT_TRUE(lexicon->remove(EntryKind::Sign, 1));  // EASY
+  ASSERT_TRUE(keyword());
+  EXPECT_EQ(keyword()->entries, 1);
+  EXPECT_EQ(keyword()->entryId, 3);
+  EXPECT_EQ(keyword()->entryName, "SIMPLE");
+  EXPECT_NEAR(keyword()->weight, 0.4, 1e-12);
 }
 
 TEST_F(LexiconMigration, MigratedSchemaIsTheSchemaOfANewLexicon) {
@@ -94,7 +134,9 @@ TEST_F(LexiconMigration, ReadOnlyOpeningDoesNotMigrate) {
   options.readOnly = true;
   const auto lexicon = Lexicon::open(path_, options);
   ASSERT_FALSE(lexicon);
-  EXPECT_NE(lexicon.error().message.find("must be migrated to version 3"), std::string::npos)
+  EXPECT_NE(
+      lexicon.error().message.find("must be migrated to version " + std::to_string(kSchemaVersion)),
+      std::string::npos)
       << lexicon.error().message;
   EXPECT_EQ(checksum(path_), before);
   EXPECT_EQ(checkLexiconFile(path_)->schemaVersion, 1);

@@ -86,7 +86,8 @@ TEST_F(LexiconRefusal, LexiconFromANewerSchemaIsRefused) {
   sqlite(path, "PRAGMA user_version = 99");
   expectRefused(
       path,
-      "was written by a newer Signwright (lexicon schema version 99, this build reads up to 3)");
+      "was written by a newer Signwright (lexicon schema version 99, this build reads up to " +
+          std::to_string(kSchemaVersion) + ")");
 }
 
 TEST_F(LexiconRefusal, LexiconWithoutItsTablesIsRefused) {

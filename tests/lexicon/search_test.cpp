@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <random>
 
 #include "lexicon_test_support.hpp"
@@ -120,11 +121,20 @@ TEST_F(LexiconSearch, ChoosingASignRaisesItsSearchScore) {
 }
 
 TEST_F(LexiconSearch, CompletesGlossesKeywordsAndNotationCodesByPrefix) {
-  // Ranked by weight: glosses and full keywords (1.0) before notation codes (0.8) and the
-  // lighter keyword "simple" of EASY (0.6).
-  EXPECT_EQ(completions("si"), (std::vector<std::string>{
-                                   "SIMPLE>SIMPLE", "simple>SIMPLE", "SIGN>SIGN", "sign>SIGN",
-                                   "SIGN-NAME>SIGN-NAME", "signature>SIGN-NAME", "simple>EASY"}));
+  // Ranked by weight: glosses and full keywords (1.0), the keyword "signature" (0.9), then the
+  // keyword "simple", which SIMPLE (1.0) and EASY (0.6) share: one candidate of both, weighing
+  // their mean and leading to no single sign.
+  EXPECT_EQ(completions("si"),
+            (std::vector<std::string>{"SIMPLE>SIMPLE", "SIGN>SIGN", "sign>SIGN",
+                                      "SIGN-NAME>SIGN-NAME", "signature>SIGN-NAME", "simple>"}));
+  const Completion simple = (*lexicon_->complete("si")).back();
+  EXPECT_EQ(simple.source, CompletionSource::Keyword);
+  EXPECT_EQ(simple.entries, 2);
+  EXPECT_EQ(simple.entryId, 0);
+  EXPECT_DOUBLE_EQ(simple.weight, 0.8);
+  const Completion hard = (*lexicon_->complete("difficult")).front();
+  EXPECT_EQ(hard.entries, 1);
+  EXPECT_EQ(hard.entryId, (*lexicon_->sign("HARD", "ase"))->id);
   EXPECT_EQ(completions("SIM"), completions("sim")) << "case does not matter";
   EXPECT_EQ(completions("S14c"), (std::vector<std::string>{"S14c20>5"}));
   EXPECT_EQ(completions("M518"),
@@ -149,23 +159,60 @@ TEST_F(LexiconSearch, CompletionFiltersByKindLanguageAndLimit) {
 
 TEST_F(LexiconSearch, ChoosingACandidateRanksItHigherAndIsRemembered) {
   auto candidates = *lexicon_->complete("sim");
-  ASSERT_EQ(candidates.back().entryName, "EASY");
-  const std::int64_t easy = candidates.back().id;
-  ASSERT_TRUE(lexicon_->choose(easy));
+  ASSERT_EQ(candidates.back().text, "simple");
+  const std::int64_t simple = candidates.back().id;
+  ASSERT_TRUE(lexicon_->choose(simple));
   auto after = *lexicon_->complete("sim");
-  EXPECT_EQ(after.front().id, easy) << "0.6 + 1 use ranks above 1.0";
+  EXPECT_EQ(after.front().id, simple) << "0.8 + 1 use ranks above 1.0";
   EXPECT_EQ(after.front().uses, 1);
-  EXPECT_DOUBLE_EQ(after.front().score, 1.6);
+  EXPECT_DOUBLE_EQ(after.front().score, 1.8);
   // The short-prefix indexes see the same ranking.
-  EXPECT_EQ((*lexicon_->complete("s")).front().id, easy);
-  EXPECT_EQ((*lexicon_->complete("si")).front().id, easy);
+  EXPECT_EQ((*lexicon_->complete("s")).front().id, simple);
+  EXPECT_EQ((*lexicon_->complete("si")).front().id, simple);
 
   lexicon_.reset();
   auto reopened = Lexicon::open(path_);
   ASSERT_TRUE(reopened);
-  EXPECT_EQ((*reopened->complete("simp")).front().id, easy) << "stored, not kept in memory";
-  EXPECT_EQ((*reopened->sign("EASY", "ase"))->uses, 1);
+  EXPECT_EQ((*reopened->complete("simp")).front().id, simple) << "stored, not kept in memory";
+  EXPECT_EQ((*reopened->sign("EASY", "ase"))->uses, 0) << "the text leads to two signs";
+  EXPECT_EQ((*reopened->sign("SIMPLE", "ase"))->uses, 0);
   EXPECT_FALSE(reopened->choose(987654)) << "no such candidate";
+}
+
+// A text several entries carry is one candidate; it follows the entries as they come and go.
+TEST_F(LexiconSearch, ASharedTextIsOneCandidateThatFollowsItsEntries) {
+  auto simpleCandidate = [this]() -> std::optional<Completion> {
+    const std::vector<Completion> candidates = lexicon_->complete("simple").value();
+    const auto keyword =
+        std::find_if(candidates.begin(), candidates.end(),
+                     [](const Completion& c) { return c.source == CompletionSource::Keyword; });
+    if (keyword == candidates.end()) return std::nullopt;
+    return *keyword;
+  };
+  ASSERT_TRUE(lexicon_->choose(simpleCandidate()->id));
+  add("PLAIN", {{"simple", WordRelation::Keyword, 0.2}});
+  EXPECT_EQ(simpleCandidate()->entries, 3);
+  EXPECT_DOUBLE_EQ(simpleCandidate()->weight, 0.6) << "(1.0 + 0.6 + 0.2) / 3";
+  EXPECT_EQ(simpleCandidate()->uses, 1);
+
+  ASSERT_TRUE(lexicon_->remove(EntryKind::Sign, (*lexicon_->sign("SIMPLE", "ase"))->id));
+  auto easy = **lexicon_->sign("EASY", "ase");
+  easy.words.erase(std::remove_if(easy.words.begin(), easy.words.end(),
+                                  [](const SignWord& w) { return w.word == "simple"; }),
+                   easy.words.end());
+  ASSERT_TRUE(lexicon_->update(easy));
+  const auto left = simpleCandidate();
+  ASSERT_TRUE(left);
+  EXPECT_EQ(left->entries, 1);
+  EXPECT_EQ(left->entryId, (*lexicon_->sign("PLAIN", "ase"))->id);
+  EXPECT_EQ(left->entryName, "PLAIN");
+  EXPECT_NEAR(left->weight, 0.2, 1e-12);
+  EXPECT_EQ(left->uses, 1) << "learnt while an entry carried it";
+  ASSERT_TRUE(lexicon_->choose(left->id));
+  EXPECT_EQ((*lexicon_->sign("PLAIN", "ase"))->uses, 1) << "now it leads to PLAIN alone";
+
+  ASSERT_TRUE(lexicon_->remove(EntryKind::Sign, (*lexicon_->sign("PLAIN", "ase"))->id));
+  EXPECT_FALSE(simpleCandidate()) << "gone with its last entry";
 }
 
 TEST_F(LexiconSearch, ReplacingASignKeepsWhatWasLearnt) {
@@ -195,7 +242,7 @@ TEST(LexiconCompletion, MatchesABruteForceRankingOnGeneratedWords) {
     std::string text;
     double weight;
   };
-  std::vector<Candidate> expected;
+  std::map<std::string, std::pair<double, int>> carried;  // word -> weight sum, signs
   for (int i = 0; i < 300; ++i) {
     std::string word;
     for (int s = 0; s < 3; ++s) word += syllables[rng() % 10];
@@ -204,8 +251,12 @@ TEST(LexiconCompletion, MatchesABruteForceRankingOnGeneratedWords) {
     const double weight = 0.05 + 0.9 * static_cast<double>(rng() % 1000) / 1000.0;
     sign.words = {{word, WordRelation::Keyword, weight}};
     content.signs.push_back(std::move(sign));
-    expected.push_back({word, weight});
+    carried[word].first += weight;
+    carried[word].second += 1;
   }
+  std::vector<Candidate> expected;  // one per distinct word, at the mean weight
+  for (const auto& [word, sum] : carried) expected.push_back({word, sum.first / sum.second});
+  ASSERT_LT(expected.size(), 300u) << "some words are shared";
   ASSERT_TRUE(lexicon.importContent(content));
   for (const std::string prefix : {"k", "ka", "kak", "kake", "sos", "t"}) {
     std::vector<double> want;

@@ -233,6 +233,13 @@ int runSearch(CommandContext& ctx) {
   return kExitOk;
 }
 
+// Where a candidate leads: its entry, or how many entries carry it.
+std::string leadsTo(const Completion& c) {
+  if (c.entries == 1) return c.entryName;
+  const bool signs = c.entryKind == EntryKind::Sign;
+  return std::to_string(c.entries) + (signs ? " signs" : " hand configurations");
+}
+
 int runComplete(CommandContext& ctx) {
   Arguments args(ctx.args, {"--json"}, {"--kind", "--language", "--limit", "--choose"});
   if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
@@ -266,9 +273,10 @@ int runComplete(CommandContext& ctx) {
               {"text", c.text},
               {"source", completionSourceName(c.source)},
               {"kind", entryKindName(c.entryKind)},
-              {"entry", c.entryName},
+              {"entries", c.entries},
               {"score", c.score},
               {"uses", c.uses}};
+    if (c.entries == 1) item["entry"] = c.entryName;
     if (!c.language.empty()) item["language"] = c.language;
     if (!c.system.empty()) item["system"] = c.system;
     return item;
@@ -287,9 +295,8 @@ int runComplete(CommandContext& ctx) {
       item["score"] = chosen.score + 1.0;
       ctx.out << Json{{"chosen", item}}.dump(2) << '\n';
     } else {
-      ctx.out << "chose " << chosen.entryName
-              << (chosen.language.empty() ? "" : " (" + chosen.language + ")") << " for '"
-              << chosen.text << "'\n";
+      ctx.out << "chose '" << chosen.text << "' -> " << leadsTo(chosen)
+              << (chosen.language.empty() ? "" : " (" + chosen.language + ")") << "\n";
     }
     return kExitOk;
   }
@@ -302,7 +309,7 @@ int runComplete(CommandContext& ctx) {
   }
   for (std::size_t i = 0; i < candidates->size(); ++i) {
     const Completion& c = (*candidates)[i];
-    ctx.out << (i + 1) << ". " << c.text << "  -> " << c.entryName
+    ctx.out << (i + 1) << ". " << c.text << "  -> " << leadsTo(c)
             << (c.language.empty() ? "" : " (" + c.language + ")") << "  ["
             << completionSourceName(c.source) << (c.system.empty() ? "" : " " + c.system)
             << ", used " << c.uses << "]\n";

@@ -32,7 +32,7 @@ namespace signwright::lexicon {
 // "SWLX" in the SQLite header's application_id field.
 inline constexpr std::int32_t kApplicationId = 0x53574C58;
 // The schema version this build writes (PRAGMA user_version); older versions are migrated.
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 struct OpenOptions {
   bool create = false;           // create a new lexicon when the file does not exist
@@ -85,18 +85,21 @@ struct CompletionOptions {
   std::string language;           // only signs of this sign language
 };
 
+// One text that starts with the prefix: a gloss, keyword, notation code or name, once per entry
+// kind, sign language, source and notation system however many entries carry it.
 struct Completion {
   std::int64_t id = 0;  // pass to choose()
-  std::string text;     // what matched the prefix, as written
+  std::string text;     // what matched the prefix, as written (by the first entry that had it)
   CompletionSource source = CompletionSource::Gloss;
   std::string system;  // notation system for CompletionSource::Notation
   EntryKind entryKind = EntryKind::Sign;
-  std::int64_t entryId = 0;
-  std::string entryName;  // the sign's gloss or the hand configuration's name
-  std::string language;   // the sign's language ("" for hand configurations)
-  double weight = 0.0;    // the candidate's own weight
-  std::int64_t uses = 0;  // times it was chosen
-  double score = 0.0;     // weight + uses: the ranking
+  std::int64_t entries = 0;  // how many entries carry the text
+  std::int64_t entryId = 0;  // the entry when exactly one carries it, else 0
+  std::string entryName;     // that entry's gloss or name ("" when several carry the text)
+  std::string language;      // the signs' language ("" for hand configurations)
+  double weight = 0.0;       // the mean weight the entries give the text
+  std::int64_t uses = 0;     // times it was chosen
+  double score = 0.0;        // weight + uses: the ranking
 };
 
 struct PostureMatch {
