@@ -1,9 +1,25 @@
 // Import (validate everything, then apply everything in one transaction) and export.
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+static double phaseNow() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+static double gPhase = 0;
+static void phase(const char* n) {
+  double t = phaseNow();
+  if (std::getenv("PHASES")) std::fprintf(stderr, "%s %.0f\n", n, t - gPhase);
+  gPhase = t;
+}
+#include <atomic>
+#include <exception>
 #include <iterator>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "database_resolver.hpp"
 #include "document_checks.hpp"
@@ -108,6 +124,100 @@ std::int64_t newCandidates(const LexiconContent& content) {
   return static_cast<std::int64_t>(count);
 }
 
+// The gesture and sign documents of an import: every name they use must resolve (in the content
+// first, then in the lexicon) and every sign must flatten under the Movement-Hold rules; and the
+// text each new sign's document is stored as. A large import does this on a thread of its own with
+// a read-only connection while the import's connection writes: its snapshot is the lexicon as it
+// was when the import took the write lock, which is what the checks must see (the content itself
+// comes from the overlay), and nothing else can change it before the import commits. The writer
+// takes each text when it needs it, waiting if it came too soon; problems are collected and
+// reported after the writes, which the import then rolls back.
+class DocumentWork {
+ public:
+  DocumentWork(sql::Database& db, const std::filesystem::path& path, const LexiconContent& content)
+      : content_(content), texts_(content.signs.size()) {
+    if (content.gestures.size() + content.signs.size() < kThreadFrom) {
+      run(db);
+      return;
+    }
+    thread_ = std::thread([this, path] {
+      try {
+        sql::Database reader = sql::Database::open(path.string(), {.readOnly = true});
+        reader.busyTimeout(10000);
+        sql::Transaction snapshot(reader, sql::Transaction::Mode::Read);
+        run(reader);
+      } catch (...) {
+        failure_ = std::current_exception();
+        made_.store(texts_.size(), std::memory_order_release);
+        made_.notify_all();
+      }
+    });
+  }
+  ~DocumentWork() {
+    stop_.store(true, std::memory_order_relaxed);
+    if (thread_.joinable()) thread_.join();
+  }
+  DocumentWork(const DocumentWork&) = delete;
+  DocumentWork& operator=(const DocumentWork&) = delete;
+
+  // The text sign `i`'s document is stored as; valid while this lives.
+  const std::string& signText(std::size_t i) {
+    std::size_t made = made_.load(std::memory_order_acquire);
+    while (made <= i) {
+      made_.wait(made, std::memory_order_acquire);
+      made = made_.load(std::memory_order_acquire);
+    }
+    if (failure_) std::rethrow_exception(failure_);
+    return texts_[i];
+  }
+  // Waits for the checks; the problems they found (empty when none). Rethrows what stopped them.
+  std::string finish() {
+    if (thread_.joinable()) thread_.join();
+    if (failure_) std::rethrow_exception(failure_);
+    std::string problems = gestureProblems_;
+    if (!signProblems_.empty()) addProblem(problems, signProblems_);
+    return problems;
+  }
+
+ private:
+  // Below this many documents the checks run on the import's own connection, before the writes.
+  static constexpr std::size_t kThreadFrom = 256;
+  // The writer is told about new texts in steps of this many (each telling may wake it).
+  static constexpr std::size_t kPublishEvery = 64;
+
+  void run(sql::Database& db) {
+    const auto& origins = content_.origins;
+    const DatabaseResolver resolver(db, &content_, true);
+    for (std::size_t i = 0; i < content_.signs.size(); ++i) {
+      if (stop_.load(std::memory_order_relaxed)) return;
+      texts_[i] = content_.signs[i].document.dump();
+      if ((i + 1) % kPublishEvery == 0 || i + 1 == content_.signs.size()) {
+        made_.store(i + 1, std::memory_order_release);
+        made_.notify_all();
+      }
+      if (Status valid = checkSignDocument(content_.signs[i].document, resolver,
+                                           entryPath("signs", origins.signs, i) + ".");
+          !valid) {
+        addProblem(signProblems_, valid.error().message);
+      }
+    }
+    for (std::size_t i = 0; i < content_.gestures.size(); ++i) {
+      if (stop_.load(std::memory_order_relaxed)) return;
+      auto gesture = readGestureDocument(content_.gestures[i].document, resolver,
+                                         entryPath("gestures", origins.gestures, i) + ".");
+      if (!gesture) addProblem(gestureProblems_, gesture.error().message);
+    }
+  }
+
+  const LexiconContent& content_;
+  std::vector<std::string> texts_;
+  std::atomic<std::size_t> made_{0};
+  std::atomic<bool> stop_{false};
+  std::exception_ptr failure_;
+  std::string gestureProblems_, signProblems_;
+  std::thread thread_;
+};
+
 // What import will do with one entry: add it, or replace the entry with this id.
 struct Plan {
   std::vector<std::int64_t> handConfigurations, postures, facialSignals, gestures, signs;  // 0: add
@@ -148,6 +258,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     sql::Database& db = impl.db;
     const ImportCache cache(db);
     // The write lock is taken first, so nothing changes between the checks and the writes.
+    phase("start");
     sql::Transaction transaction(db);
     const auto& origins = content.origins;
     Plan plan;
@@ -237,24 +348,14 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
         }
       }
     }
-    // Gesture and sign documents: every name they use must resolve (in this content first, then in
-    // the lexicon) and every sign must flatten under the Movement-Hold rules.
-    {
-      const DatabaseResolver resolver(db, &content, true);
-      for (std::size_t i = 0; i < content.gestures.size(); ++i) {
-        auto gesture = readGestureDocument(content.gestures[i].document, resolver,
-                                           entryPath("gestures", origins.gestures, i) + ".");
-        if (!gesture) addProblem(problems, gesture.error().message);
-      }
-      for (std::size_t i = 0; i < content.signs.size(); ++i) {
-        if (Status valid = checkSignDocument(content.signs[i].document, resolver,
-                                             entryPath("signs", origins.signs, i) + ".");
-            !valid) {
-          addProblem(problems, valid.error().message);
-        }
-      }
+    phase("plan");
+    // Gesture and sign documents (checked meanwhile when there are many).
+    DocumentWork documents(db, impl.path, content);
+    phase("checkstart");
+    if (!problems.empty()) {
+      if (const std::string found = documents.finish(); !found.empty()) addProblem(problems, found);
+      return Error{problems};  // the transaction rolls back: nothing changed
     }
-    if (!problems.empty()) return Error{problems};  // the transaction rolls back: nothing changed
 
     ImportReport report;
     DeferredIndexes deferred(db, newCandidates(content));
@@ -293,11 +394,13 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
           signIds.push_back(id);
           ++report.replaced.signs;
         } else {
-          signIds.push_back(writer.insert(content.signs[i]));
+          signIds.push_back(writer.insert(content.signs[i], documents.signText(i)));
           ++report.added.signs;
         }
       }
+      phase("signrows");
       writer.finish();
+      phase("flush");
     }
     for (std::size_t i = 0; i < content.signs.size(); ++i) {
       if (content.signs[i].links.empty() && plan.signs[i] == 0) continue;
@@ -307,8 +410,15 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       }
       store::writeLinks(db, signIds[i], content.signs[i].links, targets);
     }
+    phase("links");
     deferred.rebuild();
+    phase("rebuild");
+    if (const std::string found = documents.finish(); !found.empty()) {
+      return Error{found};  // the transaction rolls back: nothing changed
+    }
+    phase("join");
     transaction.commit();
+    phase("commit");
     return report;
   } catch (const sql::SqliteError& error) {
     return Error{impl.describe(error)};
@@ -330,9 +440,15 @@ Result<ImportReport> Lexicon::importDocument(const Json& document, const ImportO
 
 Result<ImportReport> Lexicon::importText(std::string_view text, const ImportOptions& options) {
   std::string problems;
+  phase("begin");
   auto content = readLexiconText(text, problems);
+  phase("read");
   if (!content) return content.error();
-  return runImport(*impl_, *content, options, std::move(problems));
+  auto r = runImport(*impl_, *content, options, std::move(problems));
+  phase("x");
+  content = Error{"x"};
+  phase("destroy");
+  return r;
 }
 
 Result<LexiconContent> Lexicon::exportContent(const ExportOptions& options) {

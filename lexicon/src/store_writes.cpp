@@ -636,7 +636,7 @@ SignBulkWriter::SignBulkWriter(sql::Database& db) : db_(db) {
 
 SignBulkWriter::~SignBulkWriter() = default;
 
-std::int64_t SignBulkWriter::insert(const SignEntry& entry) {
+std::int64_t SignBulkWriter::insert(const SignEntry& entry, const std::string& documentText) {
   if (nextId_ == 0) {
     finish();
     return store::insert(db_, entry);
@@ -646,7 +646,7 @@ std::int64_t SignBulkWriter::insert(const SignEntry& entry) {
   nextId_ = id < std::numeric_limits<std::int64_t>::max() ? id + 1 : 0;
   sql::BatchInsert& signs = batches_->signs;
   signs.row().bind(0, id).bindRef(1, entry.gloss).bindRef(2, entry.language);
-  signs.bind(3, entry.document.dump()).bindRef(4, entry.info.description);
+  signs.bindRef(3, documentText).bindRef(4, entry.info.description);
   signs.bindRef(5, reviewName(entry.info.review)).bindRef(6, entry.info.source);
   writeSignDetails(*batches_, id, entry);
   return id;

@@ -39,7 +39,9 @@ class SignBulkWriter {
   ~SignBulkWriter();
   SignBulkWriter(const SignBulkWriter&) = delete;
   SignBulkWriter& operator=(const SignBulkWriter&) = delete;
-  std::int64_t insert(const SignEntry& entry);  // returns the new sign's id
+  // Returns the new sign's id. `documentText` is entry.document.dump(), made by the caller; it must
+  // stay as it is until finish(), as the entry.
+  std::int64_t insert(const SignEntry& entry, const std::string& documentText);
   void finish();
 
  private:

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,9 @@
 namespace signwright::test {
 
 CommandResult runSignwright(const std::vector<std::string>& args, const std::string& input) {
+  // A command that refuses its input may exit before reading all of it: writing the rest must
+  // fail with EPIPE instead of ending the test with SIGPIPE.
+  ::signal(SIGPIPE, SIG_IGN);
   int inPipe[2], outPipe[2], errPipe[2];
   if (pipe(inPipe) != 0 || pipe(outPipe) != 0 || pipe(errPipe) != 0)
     throw std::runtime_error("pipe failed");
@@ -22,6 +26,7 @@ CommandResult runSignwright(const std::vector<std::string>& args, const std::str
     dup2(outPipe[1], 1);
     dup2(errPipe[1], 2);
     for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], errPipe[0], errPipe[1]}) close(fd);
+    ::signal(SIGPIPE, SIG_DFL);  // an ignored signal would stay ignored across exec
     std::vector<char*> argv;
     std::string exe = SIGNWRIGHT_EXECUTABLE;
     argv.push_back(exe.data());

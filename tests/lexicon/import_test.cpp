@@ -164,6 +164,47 @@ TEST(LexiconImport, ALargeImportWithALateErrorChangesNothing) {
   EXPECT_EQ(checksum(path), before) << "the file is byte for byte as it was";
 }
 
+// Problems only the documents' checks find: a large import checks them while it writes, then
+// reports them in document order and rolls everything back.
+TEST(LexiconImport, ALargeImportWhoseDocumentsAloneAreWrongChangesNothing) {
+  TempDir dir;
+  const auto path = dir / "lexicon.sqlite";
+  {
+    Lexicon lexicon = createLexicon(path);
+    ASSERT_TRUE(lexicon.importText(kBase));
+  }
+  const std::uint64_t before = checksum(path);
+  LexiconContent content;
+  content.signs = manySigns(3000);
+  Json document = writeLexiconDocument(content);
+  const Json first10 = document["signs"][10]["parts"][0]["use"]["posture"];
+  const Json first2999 = document["signs"][2999]["parts"][0]["use"]["posture"];
+  document["signs"][10]["parts"][0]["use"]["posture"] = "elsewhere";
+  document["signs"][2999]["parts"][0]["use"]["posture"] = "nowhere";
+  {
+    auto lexicon = Lexicon::open(path);
+    ASSERT_TRUE(lexicon);
+    const auto report = lexicon->importText(document.dump());
+    ASSERT_FALSE(report);
+    const std::string& message = report.error().message;
+    const auto first =
+        message.find("signs[10].parts[0].use.posture: no posture named \"elsewhere\"");
+    const auto last =
+        message.find("signs[2999].parts[0].use.posture: no posture named \"nowhere\"");
+    EXPECT_NE(first, std::string::npos) << message;
+    EXPECT_NE(last, std::string::npos) << message;
+    EXPECT_LT(first, last) << "in document order";
+    EXPECT_EQ(lexicon->stats()->signs, 0);
+    // The lexicon takes the corrected document afterwards.
+    document["signs"][10]["parts"][0]["use"]["posture"] = first10;
+    document["signs"][2999]["parts"][0]["use"]["posture"] = first2999;
+    const auto again = lexicon->importText(document.dump());
+    ASSERT_TRUE(again) << (again ? "" : again.error().message.substr(0, 500));
+    EXPECT_EQ(again->added.signs, 3000);
+  }
+  EXPECT_NE(checksum(path), before);
+}
+
 // A failure while the rows are written (here a CHECK constraint: content built in code is not read
 // by the document reader, which would have refused the weight) rolls back the rows written so far.
 TEST(LexiconImport, AFailureWhileWritingRollsBackEveryRow) {

@@ -1,5 +1,7 @@
 #include "lexicon_test_support.hpp"
 
+#include <sqlite3.h>
+
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -89,6 +91,21 @@ SignEntry sampleSign(const std::string& gloss, const std::string& posture,
   sign.language = "ase";
   sign.document = signDocument(gloss, "ase", posture, hand);
   return sign;
+}
+
+// SQLite's own check of the full-text index against the text it holds (rank 1: the stored text
+// too).
+std::string fullTextIndexProblem(const std::filesystem::path& path) {
+  sqlite3* db = nullptr;
+  sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
+  char* error = nullptr;
+  const int code =
+      sqlite3_exec(db, "INSERT INTO sign_search (sign_search, rank) VALUES ('integrity-check', 1)",
+                   nullptr, nullptr, &error);
+  std::string problem = code == SQLITE_OK ? "" : (error != nullptr ? error : "failed");
+  sqlite3_free(error);
+  sqlite3_close(db);
+  return problem;
 }
 
 }  // namespace signwright::lexicon::test

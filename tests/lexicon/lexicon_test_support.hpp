@@ -40,4 +40,8 @@ SignEntry sampleSign(const std::string& gloss, const std::string& posture = "che
 nlohmann::ordered_json signDocument(const std::string& gloss, const std::string& language,
                                     const std::string& posture, const std::string& hand);
 
+// SQLite's own check of the full-text index against the text it holds: "" when they agree, else
+// SQLite's message.
+std::string fullTextIndexProblem(const std::filesystem::path& path);
+
 }  // namespace signwright::lexicon::test

@@ -1,6 +1,7 @@
 // Full-text search and autocomplete on a real lexicon: what is found, in which order, and how
 // choosing a candidate changes the order.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <map>
@@ -213,6 +214,34 @@ TEST_F(LexiconSearch, ASharedTextIsOneCandidateThatFollowsItsEntries) {
 
   ASSERT_TRUE(lexicon_->remove(EntryKind::Sign, (*lexicon_->sign("PLAIN", "ase"))->id));
   EXPECT_FALSE(simpleCandidate()) << "gone with its last entry";
+}
+
+// Each change of a sign takes its old terms out of the full-text index and puts the new ones in.
+TEST_F(LexiconSearch, TheFullTextIndexFollowsEveryChangeOfASign) {
+  EXPECT_EQ(fullTextIndexProblem(path_), "");
+  auto hard = **lexicon_->sign("HARD", "ase");
+  hard.words = {{"tough", WordRelation::Keyword, 1.0}, {"rigid", WordRelation::Related, 0.5}};
+  hard.notations = {{"stokoe", "X"}, {"signwriting", "M518x529S20500490x490"}};
+  ASSERT_TRUE(lexicon_->update(hard));
+  EXPECT_EQ(glosses("tough"), (std::vector<std::string>{"HARD"}));
+  EXPECT_EQ(glosses("S20500"), (std::vector<std::string>{"HARD"})) << "a symbol of its new code";
+  EXPECT_TRUE(glosses("difficult").empty()) << "its old keyword is gone from the index";
+  EXPECT_EQ(fullTextIndexProblem(path_), "");
+
+  ASSERT_TRUE(lexicon_->remove(EntryKind::Sign, hard.id));
+  EXPECT_TRUE(glosses("tough").empty());
+  EXPECT_EQ(fullTextIndexProblem(path_), "");
+
+  LexiconContent content;  // replace by import, with a new sign beside it
+  auto easy = **lexicon_->sign("EASY", "ase");
+  easy.words = {{"effortless", WordRelation::Keyword, 1.0}};
+  content.signs = {easy, sampleSign("CALM")};
+  ImportOptions replace;
+  replace.replace = true;
+  ASSERT_TRUE(lexicon_->importContent(content, replace));
+  EXPECT_EQ(glosses("effortless"), (std::vector<std::string>{"EASY"}));
+  EXPECT_EQ(glosses("calm"), (std::vector<std::string>{"CALM"}));
+  EXPECT_EQ(fullTextIndexProblem(path_), "");
 }
 
 TEST_F(LexiconSearch, ReplacingASignKeepsWhatWasLearnt) {
