@@ -1,19 +1,6 @@
 // Import (validate everything, then apply everything in one transaction) and export.
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-static double phaseNow() {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-static double gPhase = 0;
-static void phase(const char* n) {
-  double t = phaseNow();
-  if (std::getenv("PHASES")) std::fprintf(stderr, "%s %.0f\n", n, t - gPhase);
-  gPhase = t;
-}
 #include <atomic>
 #include <exception>
 #include <iterator>
@@ -218,6 +205,9 @@ class DocumentWork {
   std::thread thread_;
 };
 
+// Imports of fewer signs free their content where they are.
+constexpr std::size_t kDisposeFrom = 1000;
+
 // What import will do with one entry: add it, or replace the entry with this id.
 struct Plan {
   std::vector<std::int64_t> handConfigurations, postures, facialSignals, gestures, signs;  // 0: add
@@ -251,14 +241,17 @@ void planList(sql::Database& db, EntryKind kind, const std::vector<Entry>& entri
   }
 }
 
+// `disposable`, when given, is `content` itself, which the caller drops afterwards: it is freed on
+// another thread while the import builds its indexes and commits (freeing the documents of
+// 100,000 signs took about as long as committing them).
 Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& content,
-                               const ImportOptions& options, std::string problems) {
+                               const ImportOptions& options, std::string problems,
+                               LexiconContent* disposable = nullptr) {
   if (impl.readOnly) return Error{impl.path.string() + ": opened read-only"};
   try {
     sql::Database& db = impl.db;
     const ImportCache cache(db);
     // The write lock is taken first, so nothing changes between the checks and the writes.
-    phase("start");
     sql::Transaction transaction(db);
     const auto& origins = content.origins;
     Plan plan;
@@ -348,10 +341,8 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
         }
       }
     }
-    phase("plan");
     // Gesture and sign documents (checked meanwhile when there are many).
     DocumentWork documents(db, impl.path, content);
-    phase("checkstart");
     if (!problems.empty()) {
       if (const std::string found = documents.finish(); !found.empty()) addProblem(problems, found);
       return Error{problems};  // the transaction rolls back: nothing changed
@@ -398,9 +389,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
           ++report.added.signs;
         }
       }
-      phase("signrows");
       writer.finish();
-      phase("flush");
     }
     for (std::size_t i = 0; i < content.signs.size(); ++i) {
       if (content.signs[i].links.empty() && plan.signs[i] == 0) continue;
@@ -410,15 +399,15 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       }
       store::writeLinks(db, signIds[i], content.signs[i].links, targets);
     }
-    phase("links");
-    deferred.rebuild();
-    phase("rebuild");
-    if (const std::string found = documents.finish(); !found.empty()) {
-      return Error{found};  // the transaction rolls back: nothing changed
+    const std::string found = documents.finish();
+    // Nothing below reads the content.
+    std::jthread disposer;
+    if (disposable != nullptr && content.signs.size() >= kDisposeFrom) {
+      disposer = std::jthread([gone = std::move(*disposable)] {});
     }
-    phase("join");
+    if (!found.empty()) return Error{found};  // the transaction rolls back: nothing changed
+    deferred.rebuild();
     transaction.commit();
-    phase("commit");
     return report;
   } catch (const sql::SqliteError& error) {
     return Error{impl.describe(error)};
@@ -434,21 +423,15 @@ Result<ImportReport> Lexicon::importContent(const LexiconContent& content,
 
 Result<ImportReport> Lexicon::importDocument(const Json& document, const ImportOptions& options) {
   std::string problems;
-  const LexiconContent content = readLexiconDocument(document, problems);
-  return runImport(*impl_, content, options, std::move(problems));
+  LexiconContent content = readLexiconDocument(document, problems);
+  return runImport(*impl_, content, options, std::move(problems), &content);
 }
 
 Result<ImportReport> Lexicon::importText(std::string_view text, const ImportOptions& options) {
   std::string problems;
-  phase("begin");
   auto content = readLexiconText(text, problems);
-  phase("read");
   if (!content) return content.error();
-  auto r = runImport(*impl_, *content, options, std::move(problems));
-  phase("x");
-  content = Error{"x"};
-  phase("destroy");
-  return r;
+  return runImport(*impl_, *content, options, std::move(problems), &*content);
 }
 
 Result<LexiconContent> Lexicon::exportContent(const ExportOptions& options) {

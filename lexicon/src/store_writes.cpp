@@ -546,20 +546,25 @@ struct SignBulkWriter::Batches {
     searches.push_back(
         {id, &gloss, std::move(keywords), std::move(related), std::move(notationText)});
   }
+  // Candidates are found by their folded text first (few share one), then by the rest of the
+  // key. The texts, languages and systems are the entries' own.
   void candidate(EntryKind kind, std::int64_t id, std::string_view language, const Candidate& c) {
-    std::string folded = foldText(c.text);
-    std::string key = folded;
-    for (std::string_view part :
-         {std::string_view(completionKind(kind)), language, c.source, c.system}) {
-      key += '\0';
-      key += part;
+    const std::string_view kindName = completionKind(kind);
+    auto [it, added] = byFolded.try_emplace(foldText(c.text), kNone);
+    std::size_t* link = &it->second;
+    while (*link != kNone) {
+      PendingCandidate& p = pending[*link];
+      if (p.kind == kindName && p.language == language && p.source == c.source &&
+          p.system == c.system) {
+        break;
+      }
+      link = &p.next;
     }
-    auto [it, added] = pendingIndex.try_emplace(std::move(key), pending.size());
-    if (added) {
-      pending.push_back({std::move(folded), std::string(c.text), completionKind(kind),
-                         std::string(language), c.source, std::string(c.system)});
+    if (*link == kNone) {
+      *link = pending.size();
+      pending.push_back({&it->first, c.text, kindName, language, c.source, c.system});
     }
-    PendingCandidate& p = pending[it->second];
+    PendingCandidate& p = pending[*link];
     ++p.entries;
     p.entryXor ^= id;
     p.weightSum += c.weight;
@@ -580,14 +585,13 @@ struct SignBulkWriter::Batches {
     const std::string* gloss;
     std::string keywords, related, notations;
   };
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   struct PendingCandidate {
-    std::string folded, text;
-    std::string_view kind;  // a name
-    std::string language;
-    std::string_view source;  // a name
-    std::string system;
+    const std::string* folded;  // a key of byFolded
+    std::string_view text, kind, language, source, system;
     std::int64_t entries = 0, entryXor = 0;
     double weightSum = 0.0;
+    std::size_t next = kNone;  // the next candidate of the same folded text
   };
 
   void writeCandidates() {
@@ -596,7 +600,7 @@ struct SignBulkWriter::Batches {
     order.reserve(pending.size());
     for (const PendingCandidate& p : pending) order.push_back(&p);
     auto key = [](const PendingCandidate* p) {
-      return std::tie(p->folded, p->kind, p->language, p->source, p->system);
+      return std::tie(*p->folded, p->kind, p->language, p->source, p->system);
     };
     std::sort(
         order.begin(), order.end(),
@@ -611,20 +615,20 @@ struct SignBulkWriter::Batches {
             "excluded.entry_xor) - (entry_xor & excluded.entry_xor), weight_sum = weight_sum + "
             "excluded.weight_sum");
     for (const PendingCandidate* p : order) {
-      candidates.row().bindRef(0, p->folded).bindRef(1, p->text).bindRef(2, p->source);
+      candidates.row().bindRef(0, *p->folded).bindRef(1, p->text).bindRef(2, p->source);
       candidates.bindRef(3, p->system).bindRef(4, p->kind).bindRef(5, p->language);
       candidates.bind(6, p->entries).bind(7, p->entryXor).bind(8, p->weightSum);
     }
     candidates.flush();
     pending.clear();
-    pendingIndex.clear();
+    byFolded.clear();
   }
 
   RowStatements rows;
   sql::BatchInsert signs, notations, words;
   std::vector<SearchRow> searches;
   std::vector<PendingCandidate> pending;
-  std::unordered_map<std::string, std::size_t> pendingIndex;
+  std::unordered_map<std::string, std::size_t> byFolded;  // the first candidate of each
 };
 
 SignBulkWriter::SignBulkWriter(sql::Database& db) : db_(db) {
