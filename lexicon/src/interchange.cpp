@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -692,6 +693,11 @@ class StreamReader {
   using string_t = Json::string_t;
   using binary_t = Json::binary_t;
 
+  StreamReader() = default;
+  // A reader of part of a document's signs: `{"signs": [...]}` whose first entry is entry
+  // `firstSign` of the whole document. The document's own fields are not checked.
+  explicit StreamReader(std::size_t firstSign) : part_(true), firstSign_(firstSign) {}
+
   bool null() { return value(Json(nullptr)); }
   bool boolean(bool b) { return value(Json(b)); }
   bool number_integer(number_integer_t n) { return value(Json(n)); }
@@ -732,7 +738,7 @@ class StreamReader {
       problems.add("(document)", "expected a JSON object, not " + rootType_);
       return {};
     }
-    checkDocumentFields(fields_, problems);
+    if (!part_) checkDocumentFields(fields_, problems);
     for (const std::string& lines : listProblems_) problems.addLines(lines);
     return std::move(content_);
   }
@@ -796,7 +802,7 @@ class StreamReader {
       origins.clear();
     });
     listProblems_[list].clear();
-    entries_[list] = 0;
+    entries_[list] = withSigns(list) ? firstSign_ : 0;
   }
 
   ValueBuilder builder_;
@@ -810,7 +816,72 @@ class StreamReader {
   std::string listProblems_[std::size(kLists)];
   std::size_t entries_[std::size(kLists)] = {};
   std::string error_;
+  bool part_ = false;
+  std::size_t firstSign_ = 0;
+
+  static bool withSigns(std::size_t list) { return kLists[list] == "signs"; }
 };
+
+// Where a large document's signs can be split in two for two parsers: the second half of the
+// array's entries, found by a scan that follows strings and nesting only. Nothing when the
+// document is not plainly an object with one "signs" array (a key written with an escape, a list
+// given twice, a scan that does not end where the object does): then one parser reads it all.
+struct SignsSplit {
+  std::size_t cutFrom = 0;    // the comma before the second half's first entry
+  std::size_t cutTo = 0;      // the array's closing bracket
+  std::size_t firstSign = 0;  // the index of the second half's first entry
+};
+
+std::optional<SignsSplit> findSignsSplit(std::string_view text, std::size_t minimumSigns) {
+  const std::size_t n = text.size();
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  std::size_t i = 0;
+  while (i < n && space(text[i])) ++i;
+  if (i == n || text[i] != '{') return std::nullopt;
+  ++i;
+  int depth = 1;
+  bool expectKey = true, inSigns = false, sawSigns = false, signsKey = false;
+  std::string_view key;
+  std::vector<std::size_t> commas;  // between the signs' entries
+  std::size_t close = 0;
+  while (i < n && depth > 0) {
+    const char c = text[i];
+    if (c == '"') {
+      const std::size_t start = ++i;
+      while (i < n && text[i] != '"') i += text[i] == '\\' ? 2 : 1;
+      if (i >= n) return std::nullopt;
+      if (depth == 1 && expectKey) {
+        key = text.substr(start, i - start);
+        if (key.find('\\') != std::string_view::npos) return std::nullopt;
+        if (key == "signs") {
+          if (signsKey) return std::nullopt;  // given twice: the last one counts
+          signsKey = true;
+        }
+        expectKey = false;
+      }
+      ++i;
+      continue;
+    }
+    if (c == '{' || c == '[') {
+      if (depth == 1 && c == '[' && key == "signs") sawSigns = inSigns = true;
+      ++depth;
+    } else if (c == '}' || c == ']') {
+      --depth;
+      if (inSigns && depth == 1) {
+        inSigns = false;
+        close = i;
+      }
+    } else if (c == ',') {
+      if (depth == 1) expectKey = true;
+      if (inSigns && depth == 2) commas.push_back(i);
+    }
+    ++i;
+  }
+  if (depth != 0 || !sawSigns || close == 0 || commas.size() + 1 < minimumSigns)
+    return std::nullopt;
+  const std::size_t half = (commas.size() + 1) / 2;
+  return SignsSplit{commas[half - 1], close, half};
+}
 
 }  // namespace
 
@@ -842,7 +913,41 @@ LexiconContent readLexiconDocument(Json&& document, std::string& problems) {
   return readContent(owned, problems);
 }
 
+namespace {
+
+// Documents of at least this many signs are read by two parsers at once, each half of the signs.
+constexpr std::size_t kSplitFromSigns = 4096;
+
+// Reads the two halves of a document's signs at once: this thread the document without the
+// second half, another thread the second half. Nothing when either part does not parse (the
+// caller then reads the whole document, which reports the syntax error where it is).
+std::optional<LexiconContent> readInTwo(std::string_view text, const SignsSplit& split,
+                                        std::string& problems) {
+  std::string second = "{\"signs\":[";
+  second.append(text.substr(split.cutFrom + 1, split.cutTo - split.cutFrom - 1));
+  second += "]}";
+  StreamReader secondReader(split.firstSign);
+  bool secondRead = false;
+  std::thread other(
+      [&] { secondRead = Json::sax_parse(second.begin(), second.end(), &secondReader); });
+  std::string first(text.substr(0, split.cutFrom));
+  first.append(text.substr(split.cutTo));
+  StreamReader firstReader;
+  const bool firstRead = Json::sax_parse(first.begin(), first.end(), &firstReader);
+  other.join();
+  if (!firstRead || !secondRead) return std::nullopt;
+  // The signs are the last list: the second half's problems follow everything else.
+  LexiconContent content = firstReader.finish(problems);
+  content.append(secondReader.finish(problems));
+  return content;
+}
+
+}  // namespace
+
 Result<LexiconContent> readLexiconText(std::string_view text, std::string& problems) {
+  if (const auto split = findSignsSplit(text, kSplitFromSigns)) {
+    if (auto content = readInTwo(text, *split, problems)) return std::move(*content);
+  }
   StreamReader reader;
   if (!Json::sax_parse(text.begin(), text.end(), &reader)) {
     return Error{"(document): not valid JSON: " + reader.error()};

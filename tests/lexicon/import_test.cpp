@@ -276,6 +276,65 @@ TEST(LexiconImport, ReplacedAndNewSignsInOneImport) {
 
 // The text reader reads each document as readLexiconDocument reads it once parsed: the same
 // entries, origins and problems, in the same order.
+// A document of many signs is read by two parsers, each half of the signs: the content, its
+// origins and the problems (in document order) are those of one parser; a document it cannot
+// split plainly, or whose second half does not parse, is read by one parser.
+TEST(LexiconImport, ALargeDocumentIsReadInTwoHalvesAsInOne) {
+  LexiconContent content;
+  content.signs = manySigns(5000);
+  Json base = writeLexiconDocument(content);
+  base["signs"][100]["keywords"][0] = Json{{"word", "w"}, {"weight", 2}};
+  base["signs"][3000] = 17;                                                  // not an object
+  base["signs"][4999]["keywords"][0] = Json{{"word", "v"}, {"weight", -1}};  // the last entry
+  base["signs"][2500]["gloss"] = "with \"quotes\", [brackets] and {braces}";
+  base["gestures"] = Json::array({Json{{"name", "g"}}});  // a list after the signs
+  Json twice = base;
+  twice["signs\u0000"] = 1;  // a key the scan cannot take for "signs": unknown field
+  std::vector<std::string> texts = {base.dump(), base.dump(2), twice.dump()};
+  // "signs" twice, the last not an array: the last one counts.
+  texts.push_back(base.dump().insert(1, "\"signs\": 5, "));
+  std::string laterSigns = base.dump();
+  laterSigns.insert(laterSigns.size() - 1, ", \"signs\": []");
+  texts.push_back(laterSigns);
+  std::string escapedKey = base.dump();
+  escapedKey.replace(escapedKey.find("\"signs\""), 7, "\"sign\\u0073\"");
+  texts.push_back(escapedKey);
+  for (const std::string& text : texts) {
+    std::string parsedProblems, textProblems;
+    const LexiconContent parsed = readLexiconDocument(Json::parse(text), parsedProblems);
+    const auto read = readLexiconText(text, textProblems);
+    ASSERT_TRUE(read) << read.error().message;
+    EXPECT_EQ(textProblems, parsedProblems) << text.substr(0, 80);
+    EXPECT_EQ(read->signs.size(), parsed.signs.size());
+    EXPECT_EQ(writeLexiconDocument(*read).dump(), writeLexiconDocument(parsed).dump());
+    EXPECT_EQ(read->origins.signs, parsed.origins.signs);
+    EXPECT_EQ(read->origins.gestures, parsed.origins.gestures);
+  }
+  std::string problems;
+  ASSERT_TRUE(readLexiconText(texts[0], problems));
+  EXPECT_NE(problems.find("signs[100].keywords[0].weight"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("signs[3000]: expected a signwright.sign/1 document"), std::string::npos)
+      << problems;
+  EXPECT_NE(problems.find("signs[4999].keywords[0].weight"), std::string::npos) << problems;
+  EXPECT_LT(problems.find("signs[100]"), problems.find("signs[4999]")) << "in document order";
+
+  // A syntax error in the second half is reported where it is in the whole document.
+  std::string broken = texts[0];
+  broken.insert(broken.find("\"MANY-4500\"") + 11, " ::");
+  std::string expected;
+  try {
+    const Json parsed = Json::parse(broken);
+    ADD_FAILURE() << "parsed: " << parsed.size();
+  } catch (const Json::parse_error& error) {
+    expected = error.what();
+  }
+  ASSERT_FALSE(expected.empty());
+  std::string ignored;
+  const auto refused = readLexiconText(broken, ignored);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find(expected), std::string::npos) << refused.error().message;
+}
+
 TEST(LexiconImport, TheTextReaderReadsAsTheDocumentReader) {
   const std::vector<std::string> documents = {
       kBase,
