@@ -4,6 +4,7 @@
 #include <atomic>
 #include <exception>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <set>
 #include <thread>
@@ -112,8 +113,9 @@ std::int64_t newCandidates(const LexiconContent& content) {
 }
 
 // The gesture and sign documents of an import: every name they use must resolve (in the content
-// first, then in the lexicon) and every sign must flatten under the Movement-Hold rules; and the
-// text each new sign's document is stored as. A large import does this on a thread of its own with
+// first, then in the lexicon) and every sign must flatten under the Movement-Hold rules; and what
+// the rows of each new sign need (its stored document, full-text columns, folded words) with the
+// autocomplete candidates of all of them. A large import does this on a thread of its own with
 // a read-only connection while the import's connection writes: its snapshot is the lexicon as it
 // was when the import took the write lock, which is what the checks must see (the content itself
 // comes from the overlay), and nothing else can change it before the import commits. The writer
@@ -121,8 +123,11 @@ std::int64_t newCandidates(const LexiconContent& content) {
 // reported after the writes, which the import then rolls back.
 class DocumentWork {
  public:
-  DocumentWork(sql::Database& db, const std::filesystem::path& path, const LexiconContent& content)
-      : content_(content), texts_(content.signs.size()) {
+  // `replaced[i]` is the id sign i replaces (0: a new sign); new signs get ids from `firstId` on
+  // (0: none, their candidates are not gathered).
+  DocumentWork(sql::Database& db, const std::filesystem::path& path, const LexiconContent& content,
+               const std::vector<std::int64_t>& replaced, std::int64_t firstId)
+      : content_(content), replaced_(replaced), firstId_(firstId), prepared_(content.signs.size()) {
     if (content.gestures.size() + content.signs.size() < kThreadFrom) {
       run(db);
       return;
@@ -135,7 +140,7 @@ class DocumentWork {
         run(reader);
       } catch (...) {
         failure_ = std::current_exception();
-        made_.store(texts_.size(), std::memory_order_release);
+        made_.store(prepared_.size(), std::memory_order_release);
         made_.notify_all();
       }
     });
@@ -147,16 +152,15 @@ class DocumentWork {
   DocumentWork(const DocumentWork&) = delete;
   DocumentWork& operator=(const DocumentWork&) = delete;
 
-  // The text sign `i`'s document is stored as; valid while this lives.
-  const std::string& signText(std::size_t i) {
-    std::size_t made = made_.load(std::memory_order_acquire);
-    while (made <= i) {
-      made_.wait(made, std::memory_order_acquire);
-      made = made_.load(std::memory_order_acquire);
-    }
-    if (failure_) std::rethrow_exception(failure_);
-    return texts_[i];
+  // What the rows of sign `i` need; valid while this lives.
+  const store::PreparedSign& prepared(std::size_t i) {
+    waitFor(i + 1);
+    return prepared_[i];
   }
+  // Where the candidates of every new sign are gathered (null when they are not): complete after
+  // waitForAll().
+  store::CandidateBatch* candidates() { return firstId_ == 0 ? nullptr : &candidates_; }
+  void waitForAll() { waitFor(prepared_.size()); }
   // Waits for the checks; the problems they found (empty when none). Rethrows what stopped them.
   std::string finish() {
     if (thread_.joinable()) thread_.join();
@@ -172,16 +176,34 @@ class DocumentWork {
   // The writer is told about new texts in steps of this many (each telling may wake it).
   static constexpr std::size_t kPublishEvery = 64;
 
+  void waitFor(std::size_t count) {
+    std::size_t made = made_.load(std::memory_order_acquire);
+    while (made < count) {
+      made_.wait(made, std::memory_order_acquire);
+      made = made_.load(std::memory_order_acquire);
+    }
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+  // First what the writer waits for, then the checks, which it does not.
   void run(sql::Database& db) {
-    const auto& origins = content_.origins;
-    const DatabaseResolver resolver(db, &content_, true);
+    std::int64_t nextId = firstId_;
     for (std::size_t i = 0; i < content_.signs.size(); ++i) {
       if (stop_.load(std::memory_order_relaxed)) return;
-      texts_[i] = content_.signs[i].document.dump();
+      prepared_[i] = store::prepareSign(content_.signs[i]);
+      if (replaced_[i] == 0 && nextId != 0) {  // the ids the writer gives, while they last
+        candidates_.add(content_.signs[i], nextId);
+        nextId = nextId < std::numeric_limits<std::int64_t>::max() ? nextId + 1 : 0;
+      }
       if ((i + 1) % kPublishEvery == 0 || i + 1 == content_.signs.size()) {
         made_.store(i + 1, std::memory_order_release);
         made_.notify_all();
       }
+    }
+    const auto& origins = content_.origins;
+    const DatabaseResolver resolver(db, &content_, true);
+    for (std::size_t i = 0; i < content_.signs.size(); ++i) {
+      if (stop_.load(std::memory_order_relaxed)) return;
       if (Status valid = checkSignDocument(content_.signs[i].document, resolver,
                                            entryPath("signs", origins.signs, i) + ".");
           !valid) {
@@ -197,7 +219,10 @@ class DocumentWork {
   }
 
   const LexiconContent& content_;
-  std::vector<std::string> texts_;
+  const std::vector<std::int64_t>& replaced_;
+  std::int64_t firstId_;
+  std::vector<store::PreparedSign> prepared_;
+  store::CandidateBatch candidates_;
   std::atomic<std::size_t> made_{0};
   std::atomic<bool> stop_{false};
   std::exception_ptr failure_;
@@ -342,7 +367,8 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       }
     }
     // Gesture and sign documents (checked meanwhile when there are many).
-    DocumentWork documents(db, impl.path, content);
+    const std::int64_t firstSignId = store::nextSignId(db);
+    DocumentWork documents(db, impl.path, content, plan.signs, firstSignId);
     if (!problems.empty()) {
       if (const std::string found = documents.finish(); !found.empty()) addProblem(problems, found);
       return Error{problems};  // the transaction rolls back: nothing changed
@@ -378,17 +404,18 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     {
       // New signs many rows per statement; a replaced sign keeps what autocomplete learnt for it,
       // row by row.
-      store::SignBulkWriter writer(db);
+      store::SignBulkWriter writer(db, documents.candidates());
       for (std::size_t i = 0; i < content.signs.size(); ++i) {
         if (const std::int64_t id = plan.signs[i]; id != 0) {
           store::replace(db, id, content.signs[i]);
           signIds.push_back(id);
           ++report.replaced.signs;
         } else {
-          signIds.push_back(writer.insert(content.signs[i], documents.signText(i)));
+          signIds.push_back(writer.insert(content.signs[i], documents.prepared(i)));
           ++report.added.signs;
         }
       }
+      documents.waitForAll();
       writer.finish();
     }
     for (std::size_t i = 0; i < content.signs.size(); ++i) {

@@ -505,11 +505,111 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
   removeCandidates(db, EntryKind::Sign, id, stored.language, stored);
 }
 
+// ---- Many new signs ----
+
+PreparedSign prepareSign(const SignEntry& entry) {
+  PreparedSign prepared;
+  prepared.document = entry.document.dump();
+  prepared.folded.reserve(entry.words.size());
+  for (const SignWord& w : entry.words) {
+    prepared.folded.push_back(foldText(w.word));
+    std::string& text = w.relation == WordRelation::Keyword ? prepared.keywords : prepared.related;
+    if (!text.empty()) text += ' ';
+    text += w.word;
+  }
+  prepared.notations = notationSearchText(entry.notations);
+  return prepared;
+}
+
+// The candidates gathered so far, each the first of a chain of those with the same folded text
+// (few share one), found by the rest of the key along the chain. The texts, languages and systems
+// are the entries' own.
+struct CandidateBatch::Impl {
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  struct Pending {
+    const std::string* folded;  // a key of byFolded
+    std::string_view text, kind, language, source, system;
+    std::int64_t entries = 0, entryXor = 0;
+    double weightSum = 0.0;
+    std::size_t next = kNone;  // the next candidate of the same folded text
+  };
+
+  void add(EntryKind kind, std::int64_t id, std::string_view language, const Candidate& c) {
+    const std::string_view kindName = completionKind(kind);
+    auto [it, added] = byFolded.try_emplace(foldText(c.text), kNone);
+    std::size_t* link = &it->second;
+    while (*link != kNone) {
+      Pending& p = pending[*link];
+      if (p.kind == kindName && p.language == language && p.source == c.source &&
+          p.system == c.system) {
+        break;
+      }
+      link = &p.next;
+    }
+    if (*link == kNone) {
+      *link = pending.size();
+      pending.push_back({&it->first, c.text, kindName, language, c.source, c.system});
+    }
+    Pending& p = pending[*link];
+    ++p.entries;
+    p.entryXor ^= id;
+    p.weightSum += c.weight;
+  }
+
+  std::vector<Pending> pending;
+  std::unordered_map<std::string, std::size_t> byFolded;
+};
+
+CandidateBatch::CandidateBatch() : impl_(std::make_unique<Impl>()) {}
+CandidateBatch::~CandidateBatch() = default;
+CandidateBatch::CandidateBatch(CandidateBatch&&) noexcept = default;
+CandidateBatch& CandidateBatch::operator=(CandidateBatch&&) noexcept = default;
+
+void CandidateBatch::add(const SignEntry& entry, std::int64_t id) {
+  forEachCandidate(entry,
+                   [&](const Candidate& c) { impl_->add(EntryKind::Sign, id, entry.language, c); });
+}
+
+bool CandidateBatch::empty() const {
+  return impl_->pending.empty();
+}
+
+// Written in the order of the unique index, many rows per statement, each adding to a candidate
+// that is there already.
+void CandidateBatch::write(sql::Database& db) {
+  auto& pending = impl_->pending;
+  if (pending.empty()) return;
+  std::vector<const Impl::Pending*> order;
+  order.reserve(pending.size());
+  for (const Impl::Pending& p : pending) order.push_back(&p);
+  auto key = [](const Impl::Pending* p) {
+    return std::tie(*p->folded, p->kind, p->language, p->source, p->system);
+  };
+  std::sort(order.begin(), order.end(),
+            [&](const Impl::Pending* a, const Impl::Pending* b) { return key(a) < key(b); });
+  sql::BatchInsert candidates(
+      db, "completion",
+      {"folded", "text", "source", "system", "entry_kind", "language", "entries", "entry_xor",
+       "weight_sum"},
+      64, nullptr,
+      std::string("ON CONFLICT (") + kCandidateKey +
+          ") DO UPDATE SET entries = entries + excluded.entries, entry_xor = (entry_xor | "
+          "excluded.entry_xor) - (entry_xor & excluded.entry_xor), weight_sum = weight_sum + "
+          "excluded.weight_sum");
+  for (const Impl::Pending* p : order) {
+    candidates.row().bindRef(0, *p->folded).bindRef(1, p->text).bindRef(2, p->source);
+    candidates.bindRef(3, p->system).bindRef(4, p->kind).bindRef(5, p->language);
+    candidates.bind(6, p->entries).bind(7, p->entryXor).bind(8, p->weightSum);
+  }
+  candidates.flush();
+  pending.clear();
+  impl_->byFolded.clear();
+}
+
 // Rows of many signs, written many rows per statement (but for the full-text index). The notations
 // and words refer to their sign through a foreign key, so their statements write the waiting signs
-// first. Text of the entries is bound without a copy (bindRef): the entries outlive the statements
-// (see finish()); text made here is copied. The autocomplete candidates are gathered per distinct
-// text and written at the end in the order of their unique index.
+// first. Text of the entries and of their prepared rows is bound without a copy (bindRef): both
+// outlive the statements (see finish()).
 struct SignBulkWriter::Batches {
   explicit Batches(sql::Database& db)
       : rows(db),
@@ -524,58 +624,19 @@ struct SignBulkWriter::Batches {
   // completion row in about twice the time); more only makes longer statements.
   static constexpr int kRowsPerStatement = 64;
 
-  void notation(std::int64_t id, const Notation& n) {
-    notations.row().bind(0, id).bindRef(1, n.system).bindRef(2, n.code);
-  }
-  void word(std::int64_t id, const SignWord& w, const std::string& folded, int position) {
-    words.row().bind(0, id).bindRef(1, wordRelationName(w.relation)).bindRef(3, w.word);
-    if (folded == w.word) {
-      words.bindRef(2, w.word);
-    } else {
-      words.bind(2, folded);
-    }
-    words.bind(4, w.weight).bind(5, position);
-  }
   // The full-text rows are written last, one statement per row. A statement of many rows into a
   // table with a foreign key takes a savepoint, and at every savepoint FTS5 writes the terms it
   // holds as a new segment: written in between, the full-text index came out in a segment per 64
   // signs, which cost merging while writing and made searches slower afterwards. (A statement of
   // many rows into the full-text table itself always takes a savepoint.)
-  void search(std::int64_t id, const std::string& gloss, std::string keywords, std::string related,
-              std::string notationText) {
-    searches.push_back(
-        {id, &gloss, std::move(keywords), std::move(related), std::move(notationText)});
-  }
-  // Candidates are found by their folded text first (few share one), then by the rest of the
-  // key. The texts, languages and systems are the entries' own.
-  void candidate(EntryKind kind, std::int64_t id, std::string_view language, const Candidate& c) {
-    const std::string_view kindName = completionKind(kind);
-    auto [it, added] = byFolded.try_emplace(foldText(c.text), kNone);
-    std::size_t* link = &it->second;
-    while (*link != kNone) {
-      PendingCandidate& p = pending[*link];
-      if (p.kind == kindName && p.language == language && p.source == c.source &&
-          p.system == c.system) {
-        break;
-      }
-      link = &p.next;
-    }
-    if (*link == kNone) {
-      *link = pending.size();
-      pending.push_back({&it->first, c.text, kindName, language, c.source, c.system});
-    }
-    PendingCandidate& p = pending[*link];
-    ++p.entries;
-    p.entryXor ^= id;
-    p.weightSum += c.weight;
-  }
-  void flush() {
+  void flush(bool withCandidates) {
     signs.flush();
     notations.flush();
     words.flush();
-    writeCandidates();
+    if (withCandidates) candidates->write(rows.database());
     for (const SearchRow& row : searches) {
-      rows.search(row.id, *row.gloss, row.keywords, row.related, row.notations);
+      rows.search(row.id, *row.gloss, row.prepared->keywords, row.prepared->related,
+                  row.prepared->notations);
     }
     searches.clear();
   }
@@ -583,81 +644,60 @@ struct SignBulkWriter::Batches {
   struct SearchRow {
     std::int64_t id;
     const std::string* gloss;
-    std::string keywords, related, notations;
+    const PreparedSign* prepared;
   };
-  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  struct PendingCandidate {
-    const std::string* folded;  // a key of byFolded
-    std::string_view text, kind, language, source, system;
-    std::int64_t entries = 0, entryXor = 0;
-    double weightSum = 0.0;
-    std::size_t next = kNone;  // the next candidate of the same folded text
-  };
-
-  void writeCandidates() {
-    if (pending.empty()) return;
-    std::vector<const PendingCandidate*> order;
-    order.reserve(pending.size());
-    for (const PendingCandidate& p : pending) order.push_back(&p);
-    auto key = [](const PendingCandidate* p) {
-      return std::tie(*p->folded, p->kind, p->language, p->source, p->system);
-    };
-    std::sort(
-        order.begin(), order.end(),
-        [&](const PendingCandidate* a, const PendingCandidate* b) { return key(a) < key(b); });
-    sql::BatchInsert candidates(
-        rows.database(), "completion",
-        {"folded", "text", "source", "system", "entry_kind", "language", "entries", "entry_xor",
-         "weight_sum"},
-        kRowsPerStatement, nullptr,
-        std::string("ON CONFLICT (") + kCandidateKey +
-            ") DO UPDATE SET entries = entries + excluded.entries, entry_xor = (entry_xor | "
-            "excluded.entry_xor) - (entry_xor & excluded.entry_xor), weight_sum = weight_sum + "
-            "excluded.weight_sum");
-    for (const PendingCandidate* p : order) {
-      candidates.row().bindRef(0, *p->folded).bindRef(1, p->text).bindRef(2, p->source);
-      candidates.bindRef(3, p->system).bindRef(4, p->kind).bindRef(5, p->language);
-      candidates.bind(6, p->entries).bind(7, p->entryXor).bind(8, p->weightSum);
-    }
-    candidates.flush();
-    pending.clear();
-    byFolded.clear();
-  }
 
   RowStatements rows;
   sql::BatchInsert signs, notations, words;
   std::vector<SearchRow> searches;
-  std::vector<PendingCandidate> pending;
-  std::unordered_map<std::string, std::size_t> byFolded;  // the first candidate of each
+  CandidateBatch* candidates = nullptr;  // written with the rows
+  CandidateBatch own;                    // ... when the writer gathers them itself
 };
 
-SignBulkWriter::SignBulkWriter(sql::Database& db) : db_(db) {
+SignBulkWriter::SignBulkWriter(sql::Database& db, CandidateBatch* gathered) : db_(db) {
   // The ids INSERT would give: one more than the largest. (When the largest is the largest
   // possible, SQLite picks unused ids at random; those signs go through store::insert.)
-  const std::int64_t last = db_.scalar("SELECT coalesce(max(id), 0) FROM sign");
-  if (last < std::numeric_limits<std::int64_t>::max()) nextId_ = last + 1;
+  nextId_ = nextSignId(db);
+  batches_ = std::make_unique<Batches>(db_);
+  gathered_ = gathered != nullptr;
+  batches_->candidates = gathered != nullptr ? gathered : &batches_->own;
 }
 
 SignBulkWriter::~SignBulkWriter() = default;
 
-std::int64_t SignBulkWriter::insert(const SignEntry& entry, const std::string& documentText) {
-  if (nextId_ == 0) {
-    finish();
+std::int64_t SignBulkWriter::insert(const SignEntry& entry, const PreparedSign& prepared) {
+  if (nextId_ == 0) {  // the waiting signs first: the id SQLite picks must not be one of theirs
+    batches_->flush(false);
     return store::insert(db_, entry);
   }
-  if (batches_ == nullptr) batches_ = std::make_unique<Batches>(db_);
   const std::int64_t id = nextId_;
   nextId_ = id < std::numeric_limits<std::int64_t>::max() ? id + 1 : 0;
-  sql::BatchInsert& signs = batches_->signs;
-  signs.row().bind(0, id).bindRef(1, entry.gloss).bindRef(2, entry.language);
-  signs.bindRef(3, documentText).bindRef(4, entry.info.description);
-  signs.bindRef(5, reviewName(entry.info.review)).bindRef(6, entry.info.source);
-  writeSignDetails(*batches_, id, entry);
+  Batches& b = *batches_;
+  b.signs.row().bind(0, id).bindRef(1, entry.gloss).bindRef(2, entry.language);
+  b.signs.bindRef(3, prepared.document).bindRef(4, entry.info.description);
+  b.signs.bindRef(5, reviewName(entry.info.review)).bindRef(6, entry.info.source);
+  for (const Notation& n : entry.notations)
+    b.notations.row().bind(0, id).bindRef(1, n.system).bindRef(2, n.code);
+  for (std::size_t k = 0; k < entry.words.size(); ++k) {
+    const SignWord& w = entry.words[k];
+    b.words.row()
+        .bind(0, id)
+        .bindRef(1, wordRelationName(w.relation))
+        .bindRef(2, prepared.folded[k]);
+    b.words.bindRef(3, w.word).bind(4, w.weight).bind(5, static_cast<std::int64_t>(k));
+  }
+  b.searches.push_back({id, &entry.gloss, &prepared});
+  if (!gathered_) b.own.add(entry, id);
   return id;
 }
 
 void SignBulkWriter::finish() {
-  if (batches_ != nullptr) batches_->flush();
+  batches_->flush(true);
+}
+
+std::int64_t nextSignId(sql::Database& db) {
+  const std::int64_t last = db.scalar("SELECT coalesce(max(id), 0) FROM sign");
+  return last < std::numeric_limits<std::int64_t>::max() ? last + 1 : 0;
 }
 
 void writeLinks(sql::Database& db, std::int64_t signId, const std::vector<SignLink>& links,

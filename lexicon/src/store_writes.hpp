@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "signwright/lexicon/entries.hpp"
 #include "sqlite.hpp"
@@ -28,20 +29,50 @@ void replace(sql::Database& db, std::int64_t id, const PostureEntry& entry);
 void replace(sql::Database& db, std::int64_t id, const FacialSignalEntry& entry);
 void replace(sql::Database& db, std::int64_t id, const GestureEntry& entry);
 void replace(sql::Database& db, std::int64_t id, const SignEntry& entry);
+// What the rows of a new sign need besides the entry, made beforehand (on any thread).
+struct PreparedSign {
+  std::string document;                      // entry.document.dump()
+  std::string keywords, related, notations;  // its full-text columns besides the gloss
+  std::vector<std::string> folded;           // each word as search compares it
+};
+PreparedSign prepareSign(const SignEntry& entry);
+
+// The autocomplete candidates of many new signs gathered per distinct text (on any thread), then
+// written at once. The entries must stay as they are until write().
+class CandidateBatch {
+ public:
+  CandidateBatch();
+  ~CandidateBatch();
+  CandidateBatch(CandidateBatch&&) noexcept;
+  CandidateBatch& operator=(CandidateBatch&&) noexcept;
+  void add(const SignEntry& entry, std::int64_t id);  // every candidate of a new sign
+  bool empty() const;
+  void write(sql::Database& db);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The id the next new sign gets from SQLite (one more than the largest), 0 when the largest is the
+// largest possible (SQLite then picks unused ids at random).
+std::int64_t nextSignId(sql::Database& db);
+
 // Adds new signs with statements of many rows each (for imports of many signs). Each sign gets the
-// id INSERT would give it (one more than the largest so far). Rows are written when a statement is
-// full; finish() writes the rest and must come before anything reads or refers to the new signs.
-// The entries are read when their rows are written: they must stay as they are until finish().
-// For a transaction that is rolled back if a write fails (see sql::BatchInsert).
+// id INSERT would give it (nextSignId() and on). Rows are written when a statement is full;
+// finish() writes the rest and must come before anything reads or refers to the new signs. The
+// entries and their prepared rows are read when their rows are written: they must stay as they
+// are until finish(). The candidates are gathered by the writer unless `gathered` holds those of
+// every sign given to insert() with the ids it will give (nextSignId() and on, in order, as long
+// as they do not run out). For a transaction that is rolled back if a write fails (see
+// sql::BatchInsert).
 class SignBulkWriter {
  public:
-  explicit SignBulkWriter(sql::Database& db);
+  explicit SignBulkWriter(sql::Database& db, CandidateBatch* gathered = nullptr);
   ~SignBulkWriter();
   SignBulkWriter(const SignBulkWriter&) = delete;
   SignBulkWriter& operator=(const SignBulkWriter&) = delete;
-  // Returns the new sign's id. `documentText` is entry.document.dump(), made by the caller; it must
-  // stay as it is until finish(), as the entry.
-  std::int64_t insert(const SignEntry& entry, const std::string& documentText);
+  std::int64_t insert(const SignEntry& entry, const PreparedSign& prepared);  // the new id
   void finish();
 
  private:
@@ -49,6 +80,7 @@ class SignBulkWriter {
   sql::Database& db_;
   std::unique_ptr<Batches> batches_;
   std::int64_t nextId_ = 0;  // 0: the ids ran out, insert row by row
+  bool gathered_ = false;
 };
 
 // Replaces a sign's links; every target must exist (targetIds gives their ids in order).
