@@ -89,10 +89,14 @@ class DeferredIndexes {
     list = sql::Statement();
     for (const auto& [name, sql] : indexes_) db_.exec("DROP INDEX " + name);
   }
-  // Builds the dropped indexes again from their own definitions.
+  // Builds the dropped indexes again from their own definitions, sorting with a helper thread.
   void rebuild() {
+    if (indexes_.empty()) return;
+    const std::int64_t threads = db_.scalar("PRAGMA threads");
+    db_.exec("PRAGMA threads = 2");
     for (const auto& [name, sql] : indexes_) db_.exec(sql);
     indexes_.clear();
+    db_.exec("PRAGMA threads = " + std::to_string(threads));
   }
 
  private:
@@ -161,6 +165,8 @@ class DocumentWork {
   // waitForAll().
   store::CandidateBatch* candidates() { return firstId_ == 0 ? nullptr : &candidates_; }
   void waitForAll() { waitFor(prepared_.size()); }
+  // The prepared rows, to be freed elsewhere (after finish()).
+  std::vector<store::PreparedSign> releasePrepared() { return std::move(prepared_); }
   // Waits for the checks; the problems they found (empty when none). Rethrows what stopped them.
   std::string finish() {
     if (thread_.joinable()) thread_.join();
@@ -429,8 +435,10 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     const std::string found = documents.finish();
     // Nothing below reads the content.
     std::jthread disposer;
-    if (disposable != nullptr && content.signs.size() >= kDisposeFrom) {
-      disposer = std::jthread([gone = std::move(*disposable)] {});
+    if (content.signs.size() >= kDisposeFrom) {
+      LexiconContent gone;
+      if (disposable != nullptr) gone = std::move(*disposable);
+      disposer = std::jthread([gone = std::move(gone), prepared = documents.releasePrepared()] {});
     }
     if (!found.empty()) return Error{found};  // the transaction rolls back: nothing changed
     deferred.rebuild();

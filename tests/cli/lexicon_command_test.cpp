@@ -161,17 +161,43 @@ TEST_F(LexiconCommand, CompleteLearnsFromChoices) {
   const Json before = list();
   ASSERT_GE(before.size(), 3u);
   const std::string third =
-      before[2]["text"].get<std::string>() + ">" + before[2]["entry"].get<std::string>();
+      before[2]["text"].get<std::string>() + ">" + before[2].value("entry", std::string());
   auto result = lexicon({"complete", "h", "--choose", "3", "--json"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(Json::parse(result.out)["chosen"]["uses"], 1);
   const Json after = list();
-  EXPECT_EQ(after[0]["text"].get<std::string>() + ">" + after[0]["entry"].get<std::string>(),
+  EXPECT_EQ(after[0]["text"].get<std::string>() + ">" + after[0].value("entry", std::string()),
             third);
   EXPECT_EQ(after[0]["uses"], 1);
   result = lexicon({"complete", "h", "--choose", "99"});
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_NE(result.err.find("there are only"), std::string::npos);
+}
+
+// A keyword two signs share is one candidate that says how many signs it leads to.
+TEST_F(LexiconCommand, CompleteShowsASharedTextOnceWithItsSigns) {
+  ASSERT_EQ(lexicon({"init"}).exitCode, 0);
+  const fs::path two = dir_ / "two.json";
+  write(two, R"({"format": "signwright.lexicon/1", "signs": [
+    {"gloss": "TOGETHER-A", "language": "ase", "keywords": ["zusammen"],
+     "parts": [{"kind": "hold", "duration": 0.2, "use": {"posture": "neutral"}}]},
+    {"gloss": "TOGETHER-B", "language": "ase", "keywords": [{"word": "Zusammen", "weight": 0.5}],
+     "parts": [{"kind": "hold", "duration": 0.2, "use": {"posture": "neutral"}}]}]})");
+  auto result = lexicon({"import", two.string()});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  result = lexicon({"complete", "zus"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.out, "1. zusammen  -> 2 signs (ase)  [keyword, used 0]\n");
+  const Json candidate = Json::parse(lexicon({"complete", "zus", "--json"}).out)["candidates"][0];
+  EXPECT_EQ(candidate["entries"], 2);
+  EXPECT_DOUBLE_EQ(candidate["score"].get<double>(), 0.75);
+  EXPECT_FALSE(candidate.contains("entry"));
+  result = lexicon({"complete", "together-b"});
+  EXPECT_NE(result.out.find("TOGETHER-B  -> TOGETHER-B (ase)  [gloss, used 0]"), std::string::npos)
+      << result.out;
+  result = lexicon({"complete", "zus", "--choose", "1"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.out, "chose 'zusammen' -> 2 signs (ase)\n");
 }
 
 TEST_F(LexiconCommand, PosturesByLocationClassesWithTheirCount) {

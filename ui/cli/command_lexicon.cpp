@@ -432,8 +432,9 @@ const CommandRegistration complete{
      "usage: signwright [--db PATH] lexicon complete PREFIX [--kind sign|handConfiguration]\n"
      "                  [--language CODE] [--limit N] [--choose N] [--json]\n\n"
      "Lists the candidates that start with PREFIX, numbered, ranked by weight plus the times each\n"
-     "was chosen. --choose N records that candidate N was chosen, which ranks it higher next "
-     "time.\n",
+     "was chosen. A text several entries carry is one candidate, shown with how many (\"-> 3\n"
+     "signs\"); a text of one entry leads to it. --choose N records that candidate N was chosen,\n"
+     "which ranks it higher next time.\n",
      runComplete}};
 
 const CommandRegistration postures{
