@@ -144,6 +144,7 @@ class DocumentWork {
         run(reader);
       } catch (...) {
         failure_ = std::current_exception();
+        failed_.store(true, std::memory_order_release);
         made_.store(prepared_.size(), std::memory_order_release);
         made_.notify_all();
       }
@@ -188,7 +189,8 @@ class DocumentWork {
       made_.wait(made, std::memory_order_acquire);
       made = made_.load(std::memory_order_acquire);
     }
-    if (failure_) std::rethrow_exception(failure_);
+    // failure_ is read only once failed_ says it was written (it may be while the checks run).
+    if (failed_.load(std::memory_order_acquire)) std::rethrow_exception(failure_);
   }
 
   // First what the writer waits for, then the checks, which it does not.
@@ -232,6 +234,7 @@ class DocumentWork {
   std::atomic<std::size_t> made_{0};
   std::atomic<bool> stop_{false};
   std::exception_ptr failure_;
+  std::atomic<bool> failed_{false};
   std::string gestureProblems_, signProblems_;
   std::thread thread_;
 };
