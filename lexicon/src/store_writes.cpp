@@ -192,7 +192,9 @@ class RowStatements {
     sql::Statement& insert = db_.cached(
         "INSERT INTO sign_search (rowid, gloss, keywords, related, notations) VALUES (?1, ?2, ?3, "
         "?4, ?5)");
-    insert.bind(1, id).bind(2, gloss).bind(3, keywords).bind(4, related).bind(5, notations);
+    // The texts outlive the statement's run: bound without a copy.
+    insert.bind(1, id).bindRef(2, gloss).bindRef(3, keywords).bindRef(4, related);
+    insert.bindRef(5, notations);
     insert.run();
   }
   void candidate(EntryKind kind, std::int64_t id, std::string_view language, const Candidate& c) {
@@ -294,21 +296,28 @@ void bindFacial(sql::Statement& statement, const FacialSignalEntry& entry) {
 
 // ---- Signs ----
 
-// A sign's rows besides its own: notations, words, the full-text row and the autocomplete
-// candidates. `Rows` writes them, one statement per row or many rows per statement.
-template <typename Rows>
-void writeSignDetails(Rows& rows, std::int64_t id, const SignEntry& entry) {
-  for (const Notation& n : entry.notations) rows.notation(id, n);
-  std::string keywords, related;
-  int position = 0;
+// The full-text columns and folded words of a sign (all of PreparedSign but the document).
+PreparedSign searchRows(const SignEntry& entry) {
+  PreparedSign prepared;
+  prepared.folded.reserve(entry.words.size());
   for (const SignWord& w : entry.words) {
-    rows.word(id, w, foldText(w.word), position++);
-    std::string& text = w.relation == WordRelation::Keyword ? keywords : related;
+    prepared.folded.push_back(foldText(w.word));
+    std::string& text = w.relation == WordRelation::Keyword ? prepared.keywords : prepared.related;
     if (!text.empty()) text += ' ';
     text += w.word;
   }
-  rows.search(id, entry.gloss, std::move(keywords), std::move(related),
-              notationSearchText(entry.notations));
+  prepared.notations = notationSearchText(entry.notations);
+  return prepared;
+}
+
+// A sign's rows besides its own, one statement each: notations, words, the full-text row and the
+// autocomplete candidates (SignBulkWriter writes the same rows, many per statement).
+void writeSignDetails(RowStatements& rows, std::int64_t id, const SignEntry& entry) {
+  for (const Notation& n : entry.notations) rows.notation(id, n);
+  const PreparedSign prepared = searchRows(entry);
+  for (std::size_t k = 0; k < entry.words.size(); ++k)
+    rows.word(id, entry.words[k], prepared.folded[k], static_cast<int>(k));
+  rows.search(id, entry.gloss, prepared.keywords, prepared.related, prepared.notations);
   forEachCandidate(
       entry, [&](const Candidate& c) { rows.candidate(EntryKind::Sign, id, entry.language, c); });
 }
@@ -508,16 +517,8 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
 // ---- Many new signs ----
 
 PreparedSign prepareSign(const SignEntry& entry) {
-  PreparedSign prepared;
+  PreparedSign prepared = searchRows(entry);
   prepared.document = entry.document.dump();
-  prepared.folded.reserve(entry.words.size());
-  for (const SignWord& w : entry.words) {
-    prepared.folded.push_back(foldText(w.word));
-    std::string& text = w.relation == WordRelation::Keyword ? prepared.keywords : prepared.related;
-    if (!text.empty()) text += ' ';
-    text += w.word;
-  }
-  prepared.notations = notationSearchText(entry.notations);
   return prepared;
 }
 
