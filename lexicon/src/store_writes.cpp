@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
 #include <tuple>
 #include <unordered_map>
 
@@ -569,10 +568,6 @@ CandidateBatch& CandidateBatch::operator=(CandidateBatch&&) noexcept = default;
 void CandidateBatch::add(const SignEntry& entry, std::int64_t id) {
   forEachCandidate(entry,
                    [&](const Candidate& c) { impl_->add(EntryKind::Sign, id, entry.language, c); });
-}
-
-bool CandidateBatch::empty() const {
-  return impl_->pending.empty();
 }
 
 // Written in the order of the unique index, many rows per statement, each adding to a candidate

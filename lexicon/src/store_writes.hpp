@@ -46,7 +46,6 @@ class CandidateBatch {
   CandidateBatch(CandidateBatch&&) noexcept;
   CandidateBatch& operator=(CandidateBatch&&) noexcept;
   void add(const SignEntry& entry, std::int64_t id);  // every candidate of a new sign
-  bool empty() const;
   void write(sql::Database& db);
 
  private:
