@@ -232,6 +232,34 @@ TEST(LexiconImport, AFailureWhileWritingRollsBackEveryRow) {
   EXPECT_EQ(checksum(path), before) << "the file is byte for byte as it was";
 }
 
+// The documents of a large import are checked through a second connection to the file. When that
+// cannot open (here the file was moved away after the lexicon opened it), the import says so,
+// waits for nothing and writes nothing.
+TEST(LexiconImport, ALargeImportWhoseCheckingConnectionFailsChangesNothing) {
+  TempDir dir;
+  const auto path = dir / "lexicon.sqlite";
+  const auto moved = dir / "moved.sqlite";
+  {
+    Lexicon lexicon = createLexicon(path);
+    ASSERT_TRUE(lexicon.importText(kBase));
+  }
+  const std::uint64_t before = checksum(path);
+  {
+    auto lexicon = Lexicon::open(path);
+    ASSERT_TRUE(lexicon);
+    std::filesystem::rename(path, moved);
+    LexiconContent content;
+    content.signs = manySigns(1000);
+    const auto report = lexicon->importContent(content);
+    std::filesystem::rename(moved, path);
+    ASSERT_FALSE(report);
+    EXPECT_NE(report.error().message.find(path.string() + ": unable to open"), std::string::npos)
+        << report.error().message;
+    EXPECT_EQ(lexicon->stats()->signs, 0);
+  }
+  EXPECT_EQ(checksum(path), before) << "the file is byte for byte as it was";
+}
+
 // Replacing and adding in one import: the replaced sign keeps its id and what autocomplete learnt.
 TEST(LexiconImport, ReplacedAndNewSignsInOneImport) {
   TempDir dir;
