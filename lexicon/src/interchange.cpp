@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <iterator>
 #include <map>
 #include <optional>
@@ -928,13 +929,20 @@ std::optional<LexiconContent> readInTwo(std::string_view text, const SignsSplit&
   second += "]}";
   StreamReader secondReader(split.firstSign);
   bool secondRead = false;
-  std::thread other(
-      [&] { secondRead = Json::sax_parse(second.begin(), second.end(), &secondReader); });
+  std::exception_ptr secondFailure;  // what the other thread threw, thrown again here
+  std::jthread other([&] {           // joined on the way out, whatever happens on this thread
+    try {
+      secondRead = Json::sax_parse(second.begin(), second.end(), &secondReader);
+    } catch (...) {
+      secondFailure = std::current_exception();
+    }
+  });
   std::string first(text.substr(0, split.cutFrom));
   first.append(text.substr(split.cutTo));
   StreamReader firstReader;
   const bool firstRead = Json::sax_parse(first.begin(), first.end(), &firstReader);
   other.join();
+  if (secondFailure) std::rethrow_exception(secondFailure);
   if (!firstRead || !secondRead) return std::nullopt;
   // The signs are the last list: the second half's problems follow everything else.
   LexiconContent content = firstReader.finish(problems);
