@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <thread>
+#include <unordered_map>
 
 #include "database_resolver.hpp"
 #include "document_checks.hpp"
@@ -32,6 +33,13 @@ std::string entryPath(std::string_view list, const std::vector<std::size_t>& ori
 }
 
 using SignKey = std::pair<std::string, std::string>;  // gloss, language
+struct SignKeyHash {
+  std::size_t operator()(const SignKey& key) const {
+    const std::size_t gloss = std::hash<std::string>()(key.first);
+    return gloss ^ (std::hash<std::string>()(key.second) + 0x9e3779b97f4a7c15ULL + (gloss << 6) +
+                    (gloss >> 2));
+  }
+};
 
 // The page cache an import may grow to (KiB). The default (2 MiB) is far smaller than the indexes
 // a large import writes at random places (posture locations, completion texts): once it is full,
@@ -322,27 +330,29 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     // Signs: key (gloss, language), the language must be known, links must point at signs that
     // exist in the lexicon or in the content.
     plan.signs.assign(content.signs.size(), 0);
-    std::map<SignKey, std::size_t> signIndex;
+    std::unordered_map<SignKey, std::size_t, SignKeyHash> signIndex;
+    signIndex.reserve(content.signs.size());
     for (std::size_t i = 0; i < content.signs.size(); ++i) {
       const SignEntry& sign = content.signs[i];
-      const std::string path = entryPath("signs", origins.signs, i);
-      if (sign.gloss.empty()) addProblem(problems, path + ".sign.gloss: must not be empty");
+      // The path is made only for a problem (most imports have none).
+      auto path = [&] { return entryPath("signs", origins.signs, i); };
+      if (sign.gloss.empty()) addProblem(problems, path() + ".sign.gloss: must not be empty");
       if (!isLanguageCode(sign.language)) {
-        addProblem(problems, path + ".sign.language: " + inQuotes(sign.language) +
+        addProblem(problems, path() + ".sign.language: " + inQuotes(sign.language) +
                                  " is not an ISO 639-3 code");
       } else if (languages.count(sign.language) == 0) {
         if (store::languageExists(db, sign.language)) {
           languages.insert(sign.language);
         } else {
-          addProblem(problems, path + ".sign.language: the sign language " +
+          addProblem(problems, path() + ".sign.language: the sign language " +
                                    inQuotes(sign.language) +
                                    " is neither in the lexicon nor in signLanguages");
         }
       }
       const SignKey key{sign.gloss, sign.language};
       if (const auto [it, inserted] = signIndex.emplace(key, i); !inserted) {
-        addProblem(problems, path + ".sign.gloss: " + inQuotes(sign.gloss) + " (" + sign.language +
-                                 ") is already defined at " +
+        addProblem(problems, path() + ".sign.gloss: " + inQuotes(sign.gloss) + " (" +
+                                 sign.language + ") is already defined at " +
                                  entryPath("signs", origins.signs, it->second));
         continue;
       }
@@ -351,7 +361,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
           plan.signs[i] = *id;
         } else {
           addProblem(problems,
-                     path + ".sign.gloss: " + inQuotes(sign.gloss) + " (" + sign.language +
+                     path() + ".sign.gloss: " + inQuotes(sign.gloss) + " (" + sign.language +
                          ") already exists in the lexicon (import with replace to replace it)");
         }
       }
