@@ -546,11 +546,13 @@ struct CandidateBatch::Impl {
       }
       link = &p.next;
     }
-    if (*link == kNone) {
-      *link = pending.size();
+    std::size_t index = *link;
+    if (index == kNone) {
+      // `link` may point into `pending`, which push_back can move: it is not read after that.
+      index = *link = pending.size();
       pending.push_back({&it->first, c.text, kindName, language, c.source, c.system});
     }
-    Pending& p = pending[*link];
+    Pending& p = pending[index];
     ++p.entries;
     p.entryXor ^= id;
     p.weightSum += c.weight;
