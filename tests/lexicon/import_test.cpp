@@ -47,6 +47,12 @@ std::vector<std::string> rowsOf(const std::filesystem::path& path, const char* s
 
 // `count` signs with keywords (some in capitals, so their folded form differs), a related word,
 // notations (a SignWriting one with symbol keys for search) and links to earlier signs.
+// A lexicon file at `path` holding kBase, closed again.
+void createBaseLexicon(const std::filesystem::path& path) {
+  Lexicon lexicon = createLexicon(path);
+  ASSERT_TRUE(lexicon.importText(kBase));
+}
+
 std::vector<SignEntry> manySigns(int count) {
   std::vector<SignEntry> signs;
   for (int i = 0; i < count; ++i) {
@@ -138,10 +144,7 @@ TEST(LexiconImport, ALargeImportWritesWhatAddingEachSignWrites) {
 TEST(LexiconImport, ALargeImportWithALateErrorChangesNothing) {
   TempDir dir;
   const auto path = dir / "lexicon.sqlite";
-  {
-    Lexicon lexicon = createLexicon(path);
-    ASSERT_TRUE(lexicon.importText(kBase));
-  }
+  ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
   const std::uint64_t before = checksum(path);
   LexiconContent content;
   content.signs = manySigns(3000);
@@ -169,10 +172,7 @@ TEST(LexiconImport, ALargeImportWithALateErrorChangesNothing) {
 TEST(LexiconImport, ALargeImportWhoseDocumentsAloneAreWrongChangesNothing) {
   TempDir dir;
   const auto path = dir / "lexicon.sqlite";
-  {
-    Lexicon lexicon = createLexicon(path);
-    ASSERT_TRUE(lexicon.importText(kBase));
-  }
+  ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
   const std::uint64_t before = checksum(path);
   LexiconContent content;
   content.signs = manySigns(3000);
@@ -210,10 +210,7 @@ TEST(LexiconImport, ALargeImportWhoseDocumentsAloneAreWrongChangesNothing) {
 TEST(LexiconImport, AFailureWhileWritingRollsBackEveryRow) {
   TempDir dir;
   const auto path = dir / "lexicon.sqlite";
-  {
-    Lexicon lexicon = createLexicon(path);
-    ASSERT_TRUE(lexicon.importText(kBase));
-  }
+  ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
   const std::uint64_t before = checksum(path);
   {
     auto lexicon = Lexicon::open(path);
@@ -239,10 +236,7 @@ TEST(LexiconImport, ALargeImportWhoseCheckingConnectionFailsChangesNothing) {
   TempDir dir;
   const auto path = dir / "lexicon.sqlite";
   const auto moved = dir / "moved.sqlite";
-  {
-    Lexicon lexicon = createLexicon(path);
-    ASSERT_TRUE(lexicon.importText(kBase));
-  }
+  ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
   const std::uint64_t before = checksum(path);
   {
     auto lexicon = Lexicon::open(path);
