@@ -74,6 +74,13 @@ std::vector<SignEntry> manySigns(int count) {
   return signs;
 }
 
+// A signwright.lexicon/1 document of manySigns(count).
+Json manySignsDocument(int count) {
+  LexiconContent content;
+  content.signs = manySigns(count);
+  return writeLexiconDocument(content);
+}
+
 // 2,000 signs write 10,667 autocomplete candidates: the import also rebuilds the autocomplete
 // indexes instead of updating them row by row.
 TEST(LexiconImport, ALargeImportWritesWhatAddingEachSignWrites) {
@@ -146,9 +153,7 @@ TEST(LexiconImport, ALargeImportWithALateErrorChangesNothing) {
   const auto path = dir / "lexicon.sqlite";
   ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
   const std::uint64_t before = checksum(path);
-  LexiconContent content;
-  content.signs = manySigns(3000);
-  Json document = writeLexiconDocument(content);
+  Json document = manySignsDocument(3000);
   document["signs"][1500]["keywords"][1]["weight"] = 1.5;
   document["signs"][2999]["parts"][0]["use"]["posture"] = "nowhere";
   {
@@ -174,9 +179,7 @@ TEST(LexiconImport, ALargeImportWhoseDocumentsAloneAreWrongChangesNothing) {
   const auto path = dir / "lexicon.sqlite";
   ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
   const std::uint64_t before = checksum(path);
-  LexiconContent content;
-  content.signs = manySigns(3000);
-  Json document = writeLexiconDocument(content);
+  Json document = manySignsDocument(3000);
   const Json first10 = document["signs"][10]["parts"][0]["use"]["posture"];
   const Json first2999 = document["signs"][2999]["parts"][0]["use"]["posture"];
   document["signs"][10]["parts"][0]["use"]["posture"] = "elsewhere";
@@ -302,9 +305,7 @@ TEST(LexiconImport, ReplacedAndNewSignsInOneImport) {
 // origins and the problems (in document order) are those of one parser; a document it cannot
 // split plainly, or whose second half does not parse, is read by one parser.
 TEST(LexiconImport, ALargeDocumentIsReadInTwoHalvesAsInOne) {
-  LexiconContent content;
-  content.signs = manySigns(5000);
-  Json base = writeLexiconDocument(content);
+  Json base = manySignsDocument(5000);
   base["signs"][100]["keywords"][0] = Json{{"word", "w"}, {"weight", 2}};
   base["signs"][3000] = 17;                                                  // not an object
   base["signs"][4999]["keywords"][0] = Json{{"word", "v"}, {"weight", -1}};  // the last entry
