@@ -11,12 +11,63 @@ void addProblem(std::string& problems, const std::string& line) {
   problems += line;
 }
 
+void addProblems(std::string& problems, std::string_view prefix, std::string_view lines) {
+  while (!lines.empty()) {
+    const std::size_t end = std::min(lines.find('\n'), lines.size());
+    addProblem(problems, std::string(prefix) + std::string(lines.substr(0, end)));
+    lines.remove_prefix(std::min(end + 1, lines.size()));
+  }
+}
+
 std::string foldText(std::string_view text) {
   std::string folded(text);
   for (char& c : folded) {
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
   }
   return folded;
+}
+
+namespace {
+
+bool equalFolded(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  auto fold = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (fold(a[i]) != fold(b[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string signListsProblem(const SignEntry& entry) {
+  std::string problems;
+  const auto& notations = entry.notations;
+  for (std::size_t i = 0; i < notations.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (notations[k].system == notations[i].system) {
+        addProblem(problems, "notations[" + std::to_string(i) + "]: a second code in \"" +
+                                 notations[i].system + "\"");
+        break;
+      }
+    }
+  }
+  const auto& words = entry.words;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const SignWord& w = words[i];
+    const std::string where = "words[" + std::to_string(i) + "]: ";
+    if (w.word.empty()) addProblem(problems, where + "the word must not be empty");
+    if (!(w.weight > 0.0 && w.weight <= 1.0))
+      addProblem(problems, where + "the weight must be in (0, 1]");
+    for (std::size_t k = 0; k < i; ++k) {
+      if (words[k].relation == w.relation && equalFolded(words[k].word, w.word)) {
+        addProblem(problems, where + "\"" + w.word + "\" is listed twice as " +
+                                 std::string(wordRelationName(w.relation)));
+        break;
+      }
+    }
+  }
+  return problems;
 }
 
 bool isNotationSystem(std::string_view system) {

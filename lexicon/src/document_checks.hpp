@@ -9,15 +9,23 @@
 #include <nlohmann/json.hpp>
 
 #include "signwright/kernel/posture.hpp"
+#include "signwright/lexicon/entries.hpp"
 
 namespace signwright::lexicon {
 
 // Appends one line (or several) to a multi-line problem list.
 void addProblem(std::string& problems, const std::string& line);
+// Appends each line of `lines` after `prefix`.
+void addProblems(std::string& problems, std::string_view prefix, std::string_view lines);
 
 // The form of a word that search and autocomplete compare: ASCII letters in lower case, other
 // characters (HamNoSys symbols, accented letters) as they are.
 std::string foldText(std::string_view text);
+
+// What the lexicon requires of a sign's lists beyond their types, one line per problem (empty when
+// none): a code per notation system, each word once per relation (as search compares words), a
+// word not empty, weights in (0, 1].
+std::string signListsProblem(const SignEntry& entry);
 
 // A notation system id: a lower-case ASCII word, digits and '-' allowed after the first letter.
 bool isNotationSystem(std::string_view system);

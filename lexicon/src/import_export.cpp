@@ -349,6 +349,9 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
                                    " is neither in the lexicon nor in signLanguages");
         }
       }
+      if (const std::string lists = signListsProblem(sign); !lists.empty()) {
+        addProblems(problems, path() + ".", lists);
+      }
       const SignKey key{sign.gloss, sign.language};
       if (const auto [it, inserted] = signIndex.emplace(key, i); !inserted) {
         addProblem(problems, path() + ".sign.gloss: " + inQuotes(sign.gloss) + " (" +
@@ -424,6 +427,13 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       // New signs many rows per statement; a replaced sign keeps what autocomplete learnt for it,
       // row by row.
       store::SignBulkWriter writer(db, documents.candidates());
+      // The full-text rows first, while the other thread prepares the rest.
+      std::vector<const SignEntry*> added;
+      added.reserve(content.signs.size());
+      for (std::size_t i = 0; i < content.signs.size(); ++i) {
+        if (plan.signs[i] == 0) added.push_back(&content.signs[i]);
+      }
+      writer.writeSearchRows(added);
       for (std::size_t i = 0; i < content.signs.size(); ++i) {
         if (const std::int64_t id = plan.signs[i]; id != 0) {
           store::replace(db, id, content.signs[i]);

@@ -150,6 +150,11 @@ Status checkSign(Lexicon::Impl& impl, const SignEntry& entry) {
       !valid) {
     return valid;
   }
+  if (const std::string problems = signListsProblem(entry); !problems.empty()) {
+    std::string message;
+    addProblems(message, "sign " + inQuotes(entry.gloss) + ": ", problems);
+    return Error{message};
+  }
   if (!isLanguageCode(entry.language)) {
     return Error{"sign " + inQuotes(entry.gloss) + ": \"" + entry.language +
                  "\" is not an ISO 639-3 code"};

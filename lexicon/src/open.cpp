@@ -184,7 +184,7 @@ Result<int> verifySchema(const fs::path& path, int headerVersion, bool integrity
           db.prepare("SELECT name FROM sqlite_schema WHERE type IN ('table', 'view')");
       while (list.step()) tables.insert(list.text(0));
       std::string missing;
-      for (std::string_view table : requiredTables()) {
+      for (std::string_view table : requiredTables(version)) {
         if (tables.count(table) == 0) missing += (missing.empty() ? "" : ", ") + std::string(table);
       }
       if (!missing.empty()) {

@@ -261,27 +261,49 @@ CREATE INDEX completion_by_first_two ON completion (substr(folded, 1, 2),
                                                     weight_sum / entries + uses DESC);
 )sql";
 
+// A sign's notations and words move into its row, as JSON arrays in the order the entry gives
+// them: notations [[system, code], ...] by system, words [[relation, word, weight], ...] by
+// position. An import wrote five rows in two more tables for each sign of the benchmark.
+constexpr std::string_view kVersion5 = R"sql(
+ALTER TABLE sign ADD COLUMN notations TEXT NOT NULL DEFAULT '[]';
+ALTER TABLE sign ADD COLUMN words TEXT NOT NULL DEFAULT '[]';
+UPDATE sign SET
+  notations = (SELECT json_group_array(json_array(system, code))
+               FROM (SELECT system, code FROM sign_notation WHERE sign_id = sign.id
+                     ORDER BY system)),
+  words = (SELECT json_group_array(json_array(relation, word, weight))
+           FROM (SELECT relation, word, weight FROM sign_word WHERE sign_id = sign.id
+                 ORDER BY position));
+DROP TABLE sign_notation;
+DROP TABLE sign_word;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "entries, notations, words, links, full-text search, autocomplete by weight", kVersion1},
     {2, "autocomplete learns from choices; posture counts per location combination", kVersion2},
     {3, "CHECK constraints without IN lists of more than two values (faster inserts)", kVersion3},
     {4, "one autocomplete candidate per distinct text, counting the entries that carry it",
      kVersion4},
+    {5, "a sign's notations and words in its own row", kVersion5},
 };
 
-constexpr std::string_view kRequiredTables[] = {
-    "sign_language", "hand_configuration", "hand_configuration_notation",
-    "posture",       "facial_signal",      "gesture",
-    "sign",          "sign_notation",      "sign_word",
-    "sign_link",     "sign_search",        "completion"};
+constexpr RequiredTable kRequiredTables[] = {
+    {"sign_language"}, {"hand_configuration"}, {"hand_configuration_notation"},
+    {"posture"},       {"facial_signal"},      {"gesture"},
+    {"sign"},          {"sign_notation", 4},   {"sign_word", 4},
+    {"sign_link"},     {"sign_search"},        {"completion"}};
 
 }  // namespace
 
 std::span<const Migration> migrations() {
   return kMigrations;
 }
-std::span<const std::string_view> requiredTables() {
-  return kRequiredTables;
+std::vector<std::string_view> requiredTables(int version) {
+  std::vector<std::string_view> tables;
+  for (const RequiredTable& table : kRequiredTables) {
+    if (version <= table.untilVersion) tables.push_back(table.name);
+  }
+  return tables;
 }
 
 }  // namespace signwright::lexicon

@@ -4,8 +4,14 @@
 
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace signwright::lexicon {
+
+struct RequiredTable {
+  std::string_view name;
+  int untilVersion = 1 << 30;  // the last version that has it
+};
 
 struct Migration {
   int toVersion = 0;
@@ -16,7 +22,8 @@ struct Migration {
 // Migrations in order; migrations()[i].toVersion == i + 1.
 std::span<const Migration> migrations();
 
-// Tables every version from 1 on has: an existing file without them is not a lexicon.
-std::span<const std::string_view> requiredTables();
+// The tables a file of this version has (every version has most of them): an existing file
+// without them is not a lexicon.
+std::vector<std::string_view> requiredTables(int version);
 
 }  // namespace signwright::lexicon

@@ -108,8 +108,9 @@ Result<std::vector<SearchHit>> Lexicon::search(std::string_view query,
         ORDER BY bm25(sign_search, 10.0, 4.0, 1.0, 4.0) LIMIT ?4)
       SELECT s.id, s.gloss, s.language, h.relevance, s.uses,
         CASE WHEN lower(s.gloss) IN (SELECT value FROM json_each(?2)) THEN 1.0 ELSE
-          coalesce((SELECT max(w.weight) FROM sign_word w
-                    WHERE w.sign_id = s.id AND w.folded IN (SELECT value FROM json_each(?2))), 0.0) END
+          coalesce((SELECT max(json_extract(w.value, '$[2]')) FROM json_each(s.words) w
+                    WHERE lower(json_extract(w.value, '$[1]')) IN (SELECT value FROM json_each(?2))),
+                   0.0) END
       FROM hits h JOIN sign s ON s.id = h.id)sql");
     select.bind(1, words.match).bind(2, Json(words.folded).dump()).bind(3, options.language);
     select.bind(4, kSearchPool);

@@ -1,6 +1,7 @@
 #include "store_writes.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <limits>
 #include <tuple>
 #include <unordered_map>
@@ -59,6 +60,82 @@ HandConfiguration anglesFromText(const std::string& text) {
 
 Review reviewFrom(const std::string& text) {
   return parseReview(text).value_or(Review::Approximation);
+}
+
+// ---- A sign's notations and words, JSON arrays in its row ----
+
+void appendJsonString(std::string& out, std::string_view text) {
+  out += '"';
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += kHex[(c >> 4) & 0xf];
+      out += kHex[c & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  out += '"';
+}
+
+// [[system, code], ...] by system.
+std::string notationsColumn(const std::vector<Notation>& notations) {
+  std::vector<const Notation*> order;
+  order.reserve(notations.size());
+  for (const Notation& n : notations) order.push_back(&n);
+  std::sort(order.begin(), order.end(),
+            [](const Notation* a, const Notation* b) { return a->system < b->system; });
+  std::string text = "[";
+  for (const Notation* n : order) {
+    if (text.size() > 1) text += ',';
+    text += '[';
+    appendJsonString(text, n->system);
+    text += ',';
+    appendJsonString(text, n->code);
+    text += ']';
+  }
+  return text + "]";
+}
+
+// [[relation, word, weight], ...] in the entry's order; a weight as the shortest text that reads
+// back as the same double.
+std::string wordsColumn(const std::vector<SignWord>& words) {
+  std::string text = "[";
+  for (const SignWord& w : words) {
+    if (text.size() > 1) text += ',';
+    text += "[\"";
+    text += wordRelationName(w.relation);
+    text += "\",";
+    appendJsonString(text, w.word);
+    char number[32];
+    const auto written = std::to_chars(number, number + sizeof number, w.weight);
+    text += ',';
+    text.append(number, written.ptr);
+    text += ']';
+  }
+  return text + "]";
+}
+
+std::vector<Notation> notationsFromColumn(const std::string& text) {
+  std::vector<Notation> notations;
+  for (const Json& pair : Json::parse(text))
+    notations.push_back({pair.at(0).get<std::string>(), pair.at(1).get<std::string>()});
+  return notations;
+}
+
+std::vector<SignWord> wordsFromColumn(const std::string& text) {
+  std::vector<SignWord> words;
+  for (const Json& triple : Json::parse(text)) {
+    words.push_back(
+        {triple.at(1).get<std::string>(),
+         parseWordRelation(triple.at(0).get<std::string>()).value_or(WordRelation::Related),
+         triple.at(2).get<double>()});
+  }
+  return words;
 }
 
 // One autocomplete text of an entry: its gloss or name, a keyword or a notation code. The views
@@ -131,21 +208,16 @@ std::vector<Notation> readNotations(sql::Database& db, const char* sql, std::int
 
 SignEntry storedSignCandidates(sql::Database& db, std::int64_t id) {
   SignEntry entry;
-  sql::Statement& sign = db.cached("SELECT gloss, language FROM sign WHERE id = ?1");
+  sql::Statement& sign =
+      db.cached("SELECT gloss, language, notations, words FROM sign WHERE id = ?1");
   sign.bind(1, id);
   if (sign.step()) {
     entry.gloss = sign.text(0);
     entry.language = sign.text(1);
+    entry.notations = notationsFromColumn(sign.text(2));
+    entry.words = wordsFromColumn(sign.text(3));
   }
   sign.reset();
-  sql::Statement& words = db.cached(
-      "SELECT word, weight FROM sign_word WHERE sign_id = ?1 AND relation = 'keyword' ORDER BY "
-      "position");
-  words.bind(1, id);
-  while (words.step()) entry.words.push_back({words.text(0), WordRelation::Keyword, words.real(1)});
-  words.reset();
-  entry.notations =
-      readNotations(db, "SELECT system, code FROM sign_notation WHERE sign_id = ?1", id);
   return entry;
 }
 
@@ -172,20 +244,6 @@ class RowStatements {
  public:
   explicit RowStatements(sql::Database& db) : db_(db) {}
 
-  void notation(std::int64_t id, const Notation& n) {
-    sql::Statement& insert =
-        db_.cached("INSERT INTO sign_notation (sign_id, system, code) VALUES (?1, ?2, ?3)");
-    insert.bind(1, id).bind(2, n.system).bind(3, n.code);
-    insert.run();
-  }
-  void word(std::int64_t id, const SignWord& w, const std::string& folded, int position) {
-    sql::Statement& insert = db_.cached(
-        "INSERT INTO sign_word (sign_id, relation, folded, word, weight, position) VALUES (?1, ?2, "
-        "?3, ?4, ?5, ?6)");
-    insert.bind(1, id).bind(2, wordRelationName(w.relation)).bind(3, folded).bind(4, w.word);
-    insert.bind(5, w.weight).bind(6, position);
-    insert.run();
-  }
   void search(std::int64_t id, const std::string& gloss, const std::string& keywords,
               const std::string& related, const std::string& notations) {
     sql::Statement& insert = db_.cached(
@@ -295,28 +353,27 @@ void bindFacial(sql::Statement& statement, const FacialSignalEntry& entry) {
 
 // ---- Signs ----
 
-// The full-text columns and folded words of a sign (all of PreparedSign but the document).
-PreparedSign searchRows(const SignEntry& entry) {
-  PreparedSign prepared;
-  prepared.folded.reserve(entry.words.size());
+// The full-text columns of a sign besides its gloss.
+struct SearchTexts {
+  std::string keywords, related, notations;
+};
+
+SearchTexts searchTexts(const SignEntry& entry) {
+  SearchTexts texts;
   for (const SignWord& w : entry.words) {
-    prepared.folded.push_back(foldText(w.word));
-    std::string& text = w.relation == WordRelation::Keyword ? prepared.keywords : prepared.related;
+    std::string& text = w.relation == WordRelation::Keyword ? texts.keywords : texts.related;
     if (!text.empty()) text += ' ';
     text += w.word;
   }
-  prepared.notations = notationSearchText(entry.notations);
-  return prepared;
+  texts.notations = notationSearchText(entry.notations);
+  return texts;
 }
 
-// A sign's rows besides its own, one statement each: notations, words, the full-text row and the
-// autocomplete candidates (SignBulkWriter writes the same rows, many per statement).
+// A sign's rows besides its own, one statement each: the full-text row and the autocomplete
+// candidates (SignBulkWriter writes the same rows, many per statement).
 void writeSignDetails(RowStatements& rows, std::int64_t id, const SignEntry& entry) {
-  for (const Notation& n : entry.notations) rows.notation(id, n);
-  const PreparedSign prepared = searchRows(entry);
-  for (std::size_t k = 0; k < entry.words.size(); ++k)
-    rows.word(id, entry.words[k], prepared.folded[k], static_cast<int>(k));
-  rows.search(id, entry.gloss, prepared.keywords, prepared.related, prepared.notations);
+  const SearchTexts texts = searchTexts(entry);
+  rows.search(id, entry.gloss, texts.keywords, texts.related, texts.notations);
   forEachCandidate(
       entry, [&](const Candidate& c) { rows.candidate(EntryKind::Sign, id, entry.language, c); });
 }
@@ -326,16 +383,13 @@ void bindSign(sql::Statement& statement, const SignEntry& entry) {
   statement.bind(4, entry.info.description)
       .bind(5, reviewName(entry.info.review))
       .bind(6, entry.info.source);
+  statement.bind(7, notationsColumn(entry.notations)).bind(8, wordsColumn(entry.words));
 }
 
 void dropSignDetails(sql::Database& db, std::int64_t id) {
-  for (const char* sql :
-       {"DELETE FROM sign_notation WHERE sign_id = ?1", "DELETE FROM sign_word WHERE sign_id = ?1",
-        "DELETE FROM sign_search WHERE rowid = ?1"}) {
-    sql::Statement& statement = db.cached(sql);
-    statement.bind(1, id);
-    statement.run();
-  }
+  sql::Statement& statement = db.cached("DELETE FROM sign_search WHERE rowid = ?1");
+  statement.bind(1, id);
+  statement.run();
 }
 
 std::vector<Notation> readNotations(sql::Database& db, const char* sql, std::int64_t id) {
@@ -488,8 +542,8 @@ void replace(sql::Database& db, std::int64_t id, const GestureEntry& entry) {
 
 std::int64_t insert(sql::Database& db, const SignEntry& entry) {
   sql::Statement& statement = db.cached(
-      "INSERT INTO sign (gloss, language, document, description, review, source) VALUES (?1, ?2, "
-      "?3, ?4, ?5, ?6)");
+      "INSERT INTO sign (gloss, language, document, description, review, source, notations, "
+      "words) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   bindSign(statement, entry);
   statement.run();
   const std::int64_t id = db.lastInsertId();
@@ -501,11 +555,10 @@ std::int64_t insert(sql::Database& db, const SignEntry& entry) {
 void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
   const SignEntry stored = storedSignCandidates(db, id);  // added before removed, as for hands
   sql::Statement& statement = db.cached(
-      "UPDATE sign SET (gloss, language, document, description, review, source) = (?1, ?2, ?3, ?4, "
-      "?5, ?6) "
-      "WHERE id = ?7");
+      "UPDATE sign SET (gloss, language, document, description, review, source, notations, words) "
+      "= (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) WHERE id = ?9");
   bindSign(statement, entry);
-  statement.bind(7, id);
+  statement.bind(9, id);
   statement.run();
   dropSignDetails(db, id);
   RowStatements rows(db);
@@ -516,8 +569,10 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
 // ---- Many new signs ----
 
 PreparedSign prepareSign(const SignEntry& entry) {
-  PreparedSign prepared = searchRows(entry);
+  PreparedSign prepared;
   prepared.document = entry.document.dump();
+  prepared.notationsColumn = notationsColumn(entry.notations);
+  prepared.wordsColumn = wordsColumn(entry.words);
   return prepared;
 }
 
@@ -604,52 +659,43 @@ void CandidateBatch::write(sql::Database& db) {
   impl_->byFolded.clear();
 }
 
-// Rows of many signs, written many rows per statement (but for the full-text index). The notations
-// and words refer to their sign through a foreign key, so their statements write the waiting signs
-// first. Text of the entries and of their prepared rows is bound without a copy (bindRef): both
-// outlive the statements (see finish()).
+// Rows of many signs, written many rows per statement (but for the full-text index). Text of the
+// entries and of their prepared rows is bound without a copy (bindRef): both outlive the
+// statements (see finish()).
 struct SignBulkWriter::Batches {
   explicit Batches(sql::Database& db)
       : rows(db),
         signs(db, "sign",
-              {"id", "gloss", "language", "document", "description", "review", "source"},
-              kRowsPerStatement),
-        notations(db, "sign_notation", {"sign_id", "system", "code"}, kRowsPerStatement, &signs),
-        words(db, "sign_word", {"sign_id", "relation", "folded", "word", "weight", "position"},
-              kRowsPerStatement, &signs) {}
+              {"id", "gloss", "language", "document", "description", "review", "source",
+               "notations", "words"},
+              kRowsPerStatement) {}
 
   // Enough to make the cost of a statement small against its rows' (one statement per row wrote a
   // completion row in about twice the time); more only makes longer statements.
   static constexpr int kRowsPerStatement = 64;
 
-  // The full-text rows are written last, one statement per row. A statement of many rows into a
-  // table with a foreign key takes a savepoint, and at every savepoint FTS5 writes the terms it
-  // holds as a new segment: written in between, the full-text index came out in a segment per 64
-  // signs, which cost merging while writing and made searches slower afterwards. (A statement of
-  // many rows into the full-text table itself always takes a savepoint.)
+  // The full-text rows are written all before or all after the others, one statement per row. A
+  // statement of many rows (into a table with a foreign key or a unique index) takes a savepoint,
+  // and at every savepoint FTS5 writes the terms it holds as a new segment: written in between,
+  // the full-text index came out in a segment per 64 signs, which cost merging while writing and
+  // made searches slower afterwards. (A statement of many rows into the full-text table itself
+  // always takes a savepoint.)
   void flush(bool withCandidates) {
     signs.flush();
-    notations.flush();
-    words.flush();
     if (withCandidates) candidates->write(rows.database());
-    for (const SearchRow& row : searches) {
-      rows.search(row.id, *row.gloss, row.prepared->keywords, row.prepared->related,
-                  row.prepared->notations);
-    }
+    for (const auto& [id, entry] : searches) search(id, *entry);
     searches.clear();
   }
-
-  struct SearchRow {
-    std::int64_t id;
-    const std::string* gloss;
-    const PreparedSign* prepared;
-  };
+  void search(std::int64_t id, const SignEntry& entry) {
+    const SearchTexts texts = searchTexts(entry);
+    rows.search(id, entry.gloss, texts.keywords, texts.related, texts.notations);
+  }
 
   RowStatements rows;
-  sql::BatchInsert signs, notations, words;
-  std::vector<SearchRow> searches;
-  CandidateBatch* candidates = nullptr;  // written with the rows
-  CandidateBatch own;                    // ... when the writer gathers them itself
+  sql::BatchInsert signs;
+  std::vector<std::pair<std::int64_t, const SignEntry*>> searches;  // written at the end
+  CandidateBatch* candidates = nullptr;                             // written with the rows
+  CandidateBatch own;  // ... when the writer gathers them itself
 };
 
 SignBulkWriter::SignBulkWriter(sql::Database& db, CandidateBatch* gathered) : db_(db) {
@@ -674,19 +720,24 @@ std::int64_t SignBulkWriter::insert(const SignEntry& entry, const PreparedSign& 
   b.signs.row().bind(0, id).bindRef(1, entry.gloss).bindRef(2, entry.language);
   b.signs.bindRef(3, prepared.document).bindRef(4, entry.info.description);
   b.signs.bindRef(5, reviewName(entry.info.review)).bindRef(6, entry.info.source);
-  for (const Notation& n : entry.notations)
-    b.notations.row().bind(0, id).bindRef(1, n.system).bindRef(2, n.code);
-  for (std::size_t k = 0; k < entry.words.size(); ++k) {
-    const SignWord& w = entry.words[k];
-    b.words.row()
-        .bind(0, id)
-        .bindRef(1, wordRelationName(w.relation))
-        .bindRef(2, prepared.folded[k]);
-    b.words.bindRef(3, w.word).bind(4, w.weight).bind(5, static_cast<std::int64_t>(k));
+  b.signs.bindRef(7, prepared.notationsColumn).bindRef(8, prepared.wordsColumn);
+  if (searchesWritten_ > 0) {
+    --searchesWritten_;
+  } else {
+    b.searches.emplace_back(id, &entry);
   }
-  b.searches.push_back({id, &entry.gloss, &prepared});
   if (!gathered_) b.own.add(entry, id);
   return id;
+}
+
+void SignBulkWriter::writeSearchRows(const std::vector<const SignEntry*>& entries) {
+  if (nextId_ == 0) return;
+  const auto first = nextId_ + static_cast<std::int64_t>(searchesWritten_);
+  const auto count = static_cast<std::int64_t>(entries.size());
+  if (count > std::numeric_limits<std::int64_t>::max() - first) return;  // the ids run out
+  for (std::int64_t k = 0; k < count; ++k)
+    batches_->search(first + k, *entries[static_cast<std::size_t>(k)]);
+  searchesWritten_ += entries.size();
 }
 
 void SignBulkWriter::finish() {
@@ -815,8 +866,8 @@ std::optional<GestureEntry> readGesture(sql::Database& db, std::int64_t id) {
 
 std::optional<SignEntry> readSign(sql::Database& db, std::int64_t id) {
   sql::Statement& select = db.cached(
-      "SELECT gloss, language, document, description, review, source, uses FROM sign WHERE id = "
-      "?1");
+      "SELECT gloss, language, document, description, review, source, uses, notations, words FROM "
+      "sign WHERE id = ?1");
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
   SignEntry entry;
@@ -826,18 +877,9 @@ std::optional<SignEntry> readSign(sql::Database& db, std::int64_t id) {
   entry.document = Json::parse(select.text(2));
   entry.info = {select.text(3), reviewFrom(select.text(4)), select.text(5)};
   entry.uses = select.integer(6);
+  entry.notations = notationsFromColumn(select.text(7));
+  entry.words = wordsFromColumn(select.text(8));
   select.reset();
-  entry.notations = readNotations(
-      db, "SELECT system, code FROM sign_notation WHERE sign_id = ?1 ORDER BY system", id);
-  sql::Statement& words = db.cached(
-      "SELECT word, relation, weight FROM sign_word WHERE sign_id = ?1 ORDER BY position");
-  words.bind(1, id);
-  while (words.step()) {
-    entry.words.push_back({words.text(0),
-                           parseWordRelation(words.text(1)).value_or(WordRelation::Related),
-                           words.real(2)});
-  }
-  words.reset();
   sql::Statement& links = db.cached(
       "SELECT s.gloss, s.language, l.relation FROM sign_link l JOIN sign s ON s.id = l.target_id "
       "WHERE l.sign_id = ?1 ORDER BY l.position");

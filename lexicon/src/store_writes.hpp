@@ -32,8 +32,7 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry);
 // What the rows of a new sign need besides the entry, made beforehand (on any thread).
 struct PreparedSign {
   std::string document;                      // entry.document.dump()
-  std::string keywords, related, notations;  // its full-text columns besides the gloss
-  std::vector<std::string> folded;           // each word as search compares it
+  std::string notationsColumn, wordsColumn;  // its notations and words as the sign row holds them
 };
 PreparedSign prepareSign(const SignEntry& entry);
 
@@ -72,13 +71,19 @@ class SignBulkWriter {
   SignBulkWriter(const SignBulkWriter&) = delete;
   SignBulkWriter& operator=(const SignBulkWriter&) = delete;
   std::int64_t insert(const SignEntry& entry, const PreparedSign& prepared);  // the new id
+  // Writes the full-text rows of the signs insert() will be given next, in that order, before
+  // any of their other rows (insert() then writes none of theirs): they need only the entries'
+  // texts, so they can be written while what the other rows need is still being made. Does
+  // nothing when the ids would run out (insert() then writes them as usual).
+  void writeSearchRows(const std::vector<const SignEntry*>& entries);
   void finish();
 
  private:
   struct Batches;
   sql::Database& db_;
   std::unique_ptr<Batches> batches_;
-  std::int64_t nextId_ = 0;  // 0: the ids ran out, insert row by row
+  std::int64_t nextId_ = 0;          // 0: the ids ran out, insert row by row
+  std::size_t searchesWritten_ = 0;  // of the signs insert() is given next
   bool gathered_ = false;
 };
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -111,10 +112,8 @@ TEST(LexiconImport, ALargeImportWritesWhatAddingEachSignWrites) {
   }
   // Row for row, with the files closed.
   for (const char* sql : {
-           "SELECT id, gloss, language, document, description, review, source, uses FROM sign "
-           "ORDER BY id",
-           "SELECT * FROM sign_notation ORDER BY sign_id, system",
-           "SELECT * FROM sign_word ORDER BY sign_id, position",
+           "SELECT id, gloss, language, document, description, review, source, uses, notations, "
+           "words FROM sign ORDER BY id",
            "SELECT * FROM sign_link ORDER BY sign_id, position",
            "SELECT rowid, gloss, keywords, related, notations FROM sign_search ORDER BY rowid",
            "SELECT folded, text, source, system, entry_kind, language, entries, entry_xor, "
@@ -208,9 +207,43 @@ TEST(LexiconImport, ALargeImportWhoseDocumentsAloneAreWrongChangesNothing) {
   EXPECT_NE(checksum(path), before);
 }
 
-// A failure while the rows are written (here a CHECK constraint: content built in code is not read
-// by the document reader, which would have refused the weight) rolls back the rows written so far.
+// A failure while the rows are written (here a trigger the file was given refuses one sign)
+// rolls back the rows written so far.
 TEST(LexiconImport, AFailureWhileWritingRollsBackEveryRow) {
+  TempDir dir;
+  const auto path = dir / "lexicon.sqlite";
+  ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
+    const int made = sqlite3_exec(db,
+                                  "CREATE TRIGGER refuse_one AFTER INSERT ON sign WHEN new.gloss = "
+                                  "'MANY-2000' BEGIN SELECT RAISE(ABORT, 'refused by the test'); "
+                                  "END",
+                                  nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    ASSERT_EQ(made, SQLITE_OK);
+  }
+  const std::uint64_t before = checksum(path);
+  {
+    auto lexicon = Lexicon::open(path);
+    ASSERT_TRUE(lexicon);
+    LexiconContent content;
+    content.signs = manySigns(3000);
+    const auto report = lexicon->importContent(content);
+    ASSERT_FALSE(report);
+    EXPECT_NE(report.error().message.find("refused by the test"), std::string::npos)
+        << report.error().message;
+    EXPECT_EQ(lexicon->stats()->signs, 0);
+    EXPECT_TRUE(lexicon->complete("word1")->empty());
+    EXPECT_TRUE(lexicon->search("word1")->empty());
+  }
+  EXPECT_EQ(checksum(path), before) << "the file is byte for byte as it was";
+}
+
+// Content built in code is not read by the document reader: its lists are checked before anything
+// is written, every problem with its path.
+TEST(LexiconImport, ContentWithWrongListsIsRefusedWithEveryProblem) {
   TempDir dir;
   const auto path = dir / "lexicon.sqlite";
   ASSERT_NO_FATAL_FAILURE(createBaseLexicon(path));
@@ -220,14 +253,26 @@ TEST(LexiconImport, AFailureWhileWritingRollsBackEveryRow) {
     ASSERT_TRUE(lexicon);
     LexiconContent content;
     content.signs = manySigns(3000);
-    content.signs[2000].words[0].weight = 2.0;
+    content.signs[20].words[0].weight = 2.0;
+    content.signs[2000].notations.push_back(content.signs[2000].notations.front());
+    SignWord again = content.signs[2999].words.front();
+    again.word =
+        std::string(1, static_cast<char>(std::toupper(again.word[0]))) + again.word.substr(1);
+    content.signs[2999].words.push_back(again);
     const auto report = lexicon->importContent(content);
     ASSERT_FALSE(report);
-    EXPECT_NE(report.error().message.find("CHECK constraint failed"), std::string::npos)
-        << report.error().message;
+    const std::string& message = report.error().message;
+    EXPECT_NE(message.find("signs[20].words[0]: the weight must be in (0, 1]"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("signs[2000].notations[1]: a second code in"), std::string::npos)
+        << message;
+    EXPECT_NE(
+        message.find("signs[2999].words[" + std::to_string(content.signs[2999].words.size() - 1) +
+                     "]: \"" + again.word + "\" is listed twice as " +
+                     std::string(wordRelationName(again.relation))),
+        std::string::npos)
+        << message;
     EXPECT_EQ(lexicon->stats()->signs, 0);
-    EXPECT_TRUE(lexicon->complete("word1")->empty());
-    EXPECT_TRUE(lexicon->search("word1")->empty());
   }
   EXPECT_EQ(checksum(path), before) << "the file is byte for byte as it was";
 }

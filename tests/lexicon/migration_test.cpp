@@ -121,6 +121,38 @@ TEST_F(LexiconMigration, CandidatesOfSeveralSignsBecomeOneThatCountsThem) {
   EXPECT_NEAR(keyword()->weight, 0.4, 1e-12);
 }
 
+// Version 5 moves a sign's notations and words into its row: in order, with their relations and
+// weights, notations by system; a sign without any has empty lists.
+TEST_F(LexiconMigration, NotationsAndWordsMoveIntoTheSignRow) {
+  buildFromSql(path_, R"sql(
+    INSERT INTO sign_notation (sign_id, system, code) VALUES (1, 'hamnosys', 'X'),
+      (1, 'signwriting', 'M518x529S14c20481x471');
+  )sql");
+  auto lexicon = Lexicon::open(path_);
+  ASSERT_TRUE(lexicon) << lexicon.error().message;
+  auto easy = *lexicon->sign("EASY", "ase");
+  ASSERT_TRUE(easy);
+  EXPECT_EQ(easy->words, (std::vector<SignWord>{{"easy", WordRelation::Keyword, 1.0},
+                                                {"simple", WordRelation::Keyword, 0.8},
+                                                {"hard", WordRelation::Antonym, 0.7}}));
+  EXPECT_EQ(easy->notations,
+            (std::vector<Notation>{
+                {"hamnosys", "X"}, {"signwriting", "M518x529S14c20481x471"}, {"stokoe", "B B"}}));
+  auto hard = *lexicon->sign("HARD", "ase");
+  ASSERT_TRUE(hard);
+  EXPECT_EQ(hard->words, (std::vector<SignWord>{{"hard", WordRelation::Keyword, 1.0}}));
+  EXPECT_TRUE(hard->notations.empty());
+  // Search weighs a match through a word by the word's weight, read from the row.
+  const auto hits = *lexicon->search("simple");
+  ASSERT_EQ(hits.size(), 1u);
+  const auto hardHits = *lexicon->search("hard");
+  ASSERT_EQ(hardHits.size(), 2u);
+  EXPECT_EQ(hardHits[0].gloss, "HARD") << "the gloss itself counts fully";
+  // Removing a sign takes its candidates from its row's lists.
+  ASSERT_TRUE(lexicon->remove(EntryKind::Sign, easy->id));
+  EXPECT_TRUE(lexicon->complete("simp")->empty());
+}
+
 TEST_F(LexiconMigration, MigratedSchemaIsTheSchemaOfANewLexicon) {
   ASSERT_TRUE(Lexicon::open(path_));
   const auto fresh = dir_ / "fresh.sqlite";

@@ -275,6 +275,43 @@ TEST_F(LexiconStore, SignMustFlattenWithTheNamesItUses) {
   EXPECT_EQ(lexicon_->stats()->signs, 0);
 }
 
+// A sign's notations and words are stored in its row: what tables once refused is refused before
+// anything is written, for a new sign and for an update.
+TEST_F(LexiconStore, SignListsAreCheckedBeforeTheyAreStored) {
+  SignEntry twice = sampleSign("TWICE");
+  twice.notations = {{"stokoe", "B"}, {"stokoe", "5"}};
+  twice.words = {{"again", WordRelation::Keyword, 1.0},
+                 {"Again", WordRelation::Keyword, 0.5},
+                 {"again", WordRelation::Synonym, 0.5},
+                 {"heavy", WordRelation::Related, 1.5}};
+  const auto added = lexicon_->add(twice);
+  ASSERT_FALSE(added);
+  const std::string& message = added.error().message;
+  EXPECT_NE(message.find("sign \"TWICE\": notations[1]: a second code in \"stokoe\""),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("sign \"TWICE\": words[1]: \"Again\" is listed twice as keyword"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(message.find("words[2]"), std::string::npos) << "a synonym may be a keyword too";
+  EXPECT_NE(message.find("sign \"TWICE\": words[3]: the weight must be in (0, 1]"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(lexicon_->stats()->signs, 0);
+
+  SignEntry fine = sampleSign("FINE");
+  fine.words = {{"fine", WordRelation::Keyword, 1.0}};
+  const auto id = lexicon_->add(fine);
+  ASSERT_TRUE(id) << id.error().message;
+  fine.id = *id;
+  fine.words.push_back({"", WordRelation::Keyword, 0.5});
+  const Status updated = lexicon_->update(fine);
+  ASSERT_FALSE(updated);
+  EXPECT_NE(updated.error().message.find("words[1]: the word must not be empty"), std::string::npos)
+      << updated.error().message;
+  EXPECT_EQ((*lexicon_->sign(*id))->words.size(), 1u) << "the stored sign is as it was";
+}
+
 TEST_F(LexiconStore, StatsCountEveryKind) {
   ASSERT_TRUE(lexicon_->add(sampleSign("EASY")));
   const Stats stats = *lexicon_->stats();
