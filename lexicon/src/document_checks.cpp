@@ -1,6 +1,7 @@
 #include "document_checks.hpp"
 
 #include "signwright/kernel/number_format.hpp"
+#include "signwright/kernel/plugin/notation_system.hpp"
 
 namespace signwright::lexicon {
 
@@ -42,12 +43,23 @@ bool equalFolded(std::string_view a, std::string_view b) {
 
 std::string signListsProblem(const SignEntry& entry) {
   std::string problems;
+  // The places are named only for a problem (most signs have none).
+  auto at = [](const char* list, std::size_t i) {
+    return std::string(list) + "[" + std::to_string(i) + "]: ";
+  };
+  // The lists are stored as JSON, which holds only well-formed UTF-8.
+  auto utf8 = [&](const char* list, std::size_t i, std::string_view text) {
+    if (plugin::firstInvalidUtf8(text))
+      addProblem(problems, at(list, i) + "\"" + std::string(text) + "\" is not valid UTF-8");
+  };
   const auto& notations = entry.notations;
   for (std::size_t i = 0; i < notations.size(); ++i) {
+    utf8("notations", i, notations[i].system);
+    utf8("notations", i, notations[i].code);
     for (std::size_t k = 0; k < i; ++k) {
       if (notations[k].system == notations[i].system) {
-        addProblem(problems, "notations[" + std::to_string(i) + "]: a second code in \"" +
-                                 notations[i].system + "\"");
+        addProblem(problems,
+                   at("notations", i) + "a second code in \"" + notations[i].system + "\"");
         break;
       }
     }
@@ -55,13 +67,13 @@ std::string signListsProblem(const SignEntry& entry) {
   const auto& words = entry.words;
   for (std::size_t i = 0; i < words.size(); ++i) {
     const SignWord& w = words[i];
-    const std::string where = "words[" + std::to_string(i) + "]: ";
-    if (w.word.empty()) addProblem(problems, where + "the word must not be empty");
+    if (w.word.empty()) addProblem(problems, at("words", i) + "the word must not be empty");
+    utf8("words", i, w.word);
     if (!(w.weight > 0.0 && w.weight <= 1.0))
-      addProblem(problems, where + "the weight must be in (0, 1]");
+      addProblem(problems, at("words", i) + "the weight must be in (0, 1]");
     for (std::size_t k = 0; k < i; ++k) {
       if (words[k].relation == w.relation && equalFolded(words[k].word, w.word)) {
-        addProblem(problems, where + "\"" + w.word + "\" is listed twice as " +
+        addProblem(problems, at("words", i) + "\"" + w.word + "\" is listed twice as " +
                                  std::string(wordRelationName(w.relation)));
         break;
       }

@@ -24,7 +24,7 @@ std::string foldText(std::string_view text);
 
 // What the lexicon requires of a sign's lists beyond their types, one line per problem (empty when
 // none): a code per notation system, each word once per relation (as search compares words), a
-// word not empty, weights in (0, 1].
+// word not empty, weights in (0, 1], well-formed UTF-8.
 std::string signListsProblem(const SignEntry& entry);
 
 // A notation system id: a lower-case ASCII word, digits and '-' allowed after the first letter.

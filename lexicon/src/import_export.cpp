@@ -455,6 +455,9 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       }
       store::writeLinks(db, signIds[i], content.signs[i].links, targets);
     }
+    // The indexes are built while the other thread may still be checking documents (an import
+    // they fail builds them in vain, but a good one need not wait for the checks first).
+    deferred.rebuild();
     const std::string found = documents.finish();
     // Nothing below reads the content.
     std::jthread disposer;
@@ -464,7 +467,6 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       disposer = std::jthread([gone = std::move(gone), prepared = documents.releasePrepared()] {});
     }
     if (!found.empty()) return Error{found};  // the transaction rolls back: nothing changed
-    deferred.rebuild();
     transaction.commit();
     return report;
   } catch (const sql::SqliteError& error) {

@@ -283,7 +283,8 @@ TEST_F(LexiconStore, SignListsAreCheckedBeforeTheyAreStored) {
   twice.words = {{"again", WordRelation::Keyword, 1.0},
                  {"Again", WordRelation::Keyword, 0.5},
                  {"again", WordRelation::Synonym, 0.5},
-                 {"heavy", WordRelation::Related, 1.5}};
+                 {"heavy", WordRelation::Related, 1.5},
+                 {"caf\xc3", WordRelation::Keyword, 0.5}};
   const auto added = lexicon_->add(twice);
   ASSERT_FALSE(added);
   const std::string& message = added.error().message;
@@ -295,6 +296,9 @@ TEST_F(LexiconStore, SignListsAreCheckedBeforeTheyAreStored) {
       << message;
   EXPECT_EQ(message.find("words[2]"), std::string::npos) << "a synonym may be a keyword too";
   EXPECT_NE(message.find("sign \"TWICE\": words[3]: the weight must be in (0, 1]"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("sign \"TWICE\": words[4]: \"caf\xc3\" is not valid UTF-8"),
             std::string::npos)
       << message;
   EXPECT_EQ(lexicon_->stats()->signs, 0);
