@@ -211,13 +211,16 @@ SignEntry storedSignCandidates(sql::Database& db, std::int64_t id) {
   sql::Statement& sign =
       db.cached("SELECT gloss, language, notations, words FROM sign WHERE id = ?1");
   sign.bind(1, id);
+  std::string notations = "[]", words = "[]";
   if (sign.step()) {
     entry.gloss = sign.text(0);
     entry.language = sign.text(1);
-    entry.notations = notationsFromColumn(sign.text(2));
-    entry.words = wordsFromColumn(sign.text(3));
+    notations = sign.text(2);
+    words = sign.text(3);
   }
-  sign.reset();
+  sign.reset();  // before the lists are read, which may throw (see readSign)
+  entry.notations = notationsFromColumn(notations);
+  entry.words = wordsFromColumn(words);
   return entry;
 }
 
@@ -874,12 +877,16 @@ std::optional<SignEntry> readSign(sql::Database& db, std::int64_t id) {
   entry.id = id;
   entry.gloss = select.text(0);
   entry.language = select.text(1);
-  entry.document = Json::parse(select.text(2));
+  const std::string document = select.text(2);
   entry.info = {select.text(3), reviewFrom(select.text(4)), select.text(5)};
   entry.uses = select.integer(6);
-  entry.notations = notationsFromColumn(select.text(7));
-  entry.words = wordsFromColumn(select.text(8));
+  const std::string notations = select.text(7), words = select.text(8);
+  // Reset before the JSON is read, which may throw: a statement left stepping would keep its
+  // read transaction open.
   select.reset();
+  entry.document = Json::parse(document);
+  entry.notations = notationsFromColumn(notations);
+  entry.words = wordsFromColumn(words);
   sql::Statement& links = db.cached(
       "SELECT s.gloss, s.language, l.relation FROM sign_link l JOIN sign s ON s.id = l.target_id "
       "WHERE l.sign_id = ?1 ORDER BY l.position");

@@ -316,6 +316,39 @@ TEST_F(LexiconStore, SignListsAreCheckedBeforeTheyAreStored) {
   EXPECT_EQ((*lexicon_->sign(*id))->words.size(), 1u) << "the stored sign is as it was";
 }
 
+// A stored sign whose JSON does not read back (changed behind the lexicon's back) is an error,
+// and reading it leaves no read transaction open: what another connection writes afterwards is
+// seen.
+TEST_F(LexiconStore, ASignThatDoesNotReadBackIsAnErrorAndHoldsNothingOpen) {
+  const auto id = lexicon_->add(sampleSign("EASY"));
+  ASSERT_TRUE(id) << id.error().message;
+  auto write = [&](const char* sql) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open_v2(path_.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
+    sqlite3_busy_timeout(db, 5000);
+    const int done = sqlite3_exec(db, sql, nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    ASSERT_EQ(done, SQLITE_OK) << sql;
+  };
+  for (const char* column : {"document", "words", "notations"}) {
+    SCOPED_TRACE(column);
+    ASSERT_NO_FATAL_FAILURE(
+        write((std::string("UPDATE sign SET ") + column + " = '[not json' WHERE gloss = 'EASY'")
+                  .c_str()));
+    const auto read = lexicon_->sign(*id);
+    ASSERT_FALSE(read);
+    EXPECT_NE(read.error().message.find("does not read back"), std::string::npos)
+        << read.error().message;
+    const std::int64_t languages = lexicon_->stats()->signLanguages;
+    ASSERT_NO_FATAL_FAILURE(write(("INSERT INTO sign_language (code, name) VALUES ('" +
+                                   std::string(1, column[0]) + "zz', '')")
+                                      .c_str()));
+    EXPECT_EQ(lexicon_->stats()->signLanguages, languages + 1);
+    ASSERT_NO_FATAL_FAILURE(write(
+        "UPDATE sign SET document = '{}', words = '[]', notations = '[]' WHERE gloss = 'EASY'"));
+  }
+}
+
 TEST_F(LexiconStore, StatsCountEveryKind) {
   ASSERT_TRUE(lexicon_->add(sampleSign("EASY")));
   const Stats stats = *lexicon_->stats();
