@@ -76,6 +76,19 @@ struct OpenFlags {
   bool create = false;
 };
 
+// Resets a statement when it goes out of scope, also when reading its row throws: a statement
+// left stepping keeps its read transaction open (the connection would go on seeing that snapshot).
+class ResetOnExit {
+ public:
+  explicit ResetOnExit(Statement& statement) : statement_(statement) {}
+  ~ResetOnExit() { statement_.reset(); }
+  ResetOnExit(const ResetOnExit&) = delete;
+  ResetOnExit& operator=(const ResetOnExit&) = delete;
+
+ private:
+  Statement& statement_;
+};
+
 class Database {
  public:
   Database() = default;

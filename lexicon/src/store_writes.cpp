@@ -210,17 +210,14 @@ SignEntry storedSignCandidates(sql::Database& db, std::int64_t id) {
   SignEntry entry;
   sql::Statement& sign =
       db.cached("SELECT gloss, language, notations, words FROM sign WHERE id = ?1");
+  const sql::ResetOnExit reset(sign);
   sign.bind(1, id);
-  std::string notations = "[]", words = "[]";
   if (sign.step()) {
     entry.gloss = sign.text(0);
     entry.language = sign.text(1);
-    notations = sign.text(2);
-    words = sign.text(3);
+    entry.notations = notationsFromColumn(sign.text(2));
+    entry.words = wordsFromColumn(sign.text(3));
   }
-  sign.reset();  // before the lists are read, which may throw (see readSign)
-  entry.notations = notationsFromColumn(notations);
-  entry.words = wordsFromColumn(words);
   return entry;
 }
 
@@ -786,6 +783,7 @@ std::optional<HandConfigurationEntry> readHandConfiguration(sql::Database& db, s
   sql::Statement& select = db.cached(
       "SELECT name, angles, icon, description, review, source FROM hand_configuration WHERE id = "
       "?1");
+  const sql::ResetOnExit reset(select);
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
   HandConfigurationEntry entry;
@@ -806,6 +804,7 @@ std::optional<PostureEntry> readPosture(sql::Database& db, std::int64_t id) {
   sql::Statement& select = db.cached(
       "SELECT name, document, location_key, description, review, source FROM posture WHERE id = "
       "?1");
+  const sql::ResetOnExit reset(select);
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
   PostureEntry entry;
@@ -832,6 +831,7 @@ std::optional<FacialSignalEntry> readFacialSignal(sql::Database& db, std::int64_
       "SELECT name, expression, degree, r_eye_id, l_eye_id, mouth_id, head, description, review, "
       "source "
       "FROM facial_signal WHERE id = ?1");
+  const sql::ResetOnExit reset(select);
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
   FacialSignalEntry entry;
@@ -856,6 +856,7 @@ std::optional<FacialSignalEntry> readFacialSignal(sql::Database& db, std::int64_
 std::optional<GestureEntry> readGesture(sql::Database& db, std::int64_t id) {
   sql::Statement& select =
       db.cached("SELECT name, document, description, review, source FROM gesture WHERE id = ?1");
+  const sql::ResetOnExit reset(select);
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
   GestureEntry entry;
@@ -871,22 +872,19 @@ std::optional<SignEntry> readSign(sql::Database& db, std::int64_t id) {
   sql::Statement& select = db.cached(
       "SELECT gloss, language, document, description, review, source, uses, notations, words FROM "
       "sign WHERE id = ?1");
+  const sql::ResetOnExit reset(select);  // also when the stored JSON does not read back
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
   SignEntry entry;
   entry.id = id;
   entry.gloss = select.text(0);
   entry.language = select.text(1);
-  const std::string document = select.text(2);
+  entry.document = Json::parse(select.text(2));
   entry.info = {select.text(3), reviewFrom(select.text(4)), select.text(5)};
   entry.uses = select.integer(6);
-  const std::string notations = select.text(7), words = select.text(8);
-  // Reset before the JSON is read, which may throw: a statement left stepping would keep its
-  // read transaction open.
+  entry.notations = notationsFromColumn(select.text(7));
+  entry.words = wordsFromColumn(select.text(8));
   select.reset();
-  entry.document = Json::parse(document);
-  entry.notations = notationsFromColumn(notations);
-  entry.words = wordsFromColumn(words);
   sql::Statement& links = db.cached(
       "SELECT s.gloss, s.language, l.relation FROM sign_link l JOIN sign s ON s.id = l.target_id "
       "WHERE l.sign_id = ?1 ORDER BY l.position");

@@ -1,4 +1,8 @@
 // Create, read, update and delete of every kind of entry, on real database files.
+#include <functional>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -316,36 +320,55 @@ TEST_F(LexiconStore, SignListsAreCheckedBeforeTheyAreStored) {
   EXPECT_EQ((*lexicon_->sign(*id))->words.size(), 1u) << "the stored sign is as it was";
 }
 
-// A stored sign whose JSON does not read back (changed behind the lexicon's back) is an error,
+// An entry whose stored JSON does not read back (changed behind the lexicon's back) is an error,
 // and reading it leaves no read transaction open: what another connection writes afterwards is
 // seen.
-TEST_F(LexiconStore, ASignThatDoesNotReadBackIsAnErrorAndHoldsNothingOpen) {
+TEST_F(LexiconStore, AnEntryThatDoesNotReadBackIsAnErrorAndHoldsNothingOpen) {
   const auto id = lexicon_->add(sampleSign("EASY"));
   ASSERT_TRUE(id) << id.error().message;
-  auto write = [&](const char* sql) {
+  auto write = [&](const std::string& sql) {
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open_v2(path_.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
     sqlite3_busy_timeout(db, 5000);
-    const int done = sqlite3_exec(db, sql, nullptr, nullptr, nullptr);
+    const int done = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
     sqlite3_close(db);
     ASSERT_EQ(done, SQLITE_OK) << sql;
   };
-  for (const char* column : {"document", "words", "notations"}) {
-    SCOPED_TRACE(column);
-    ASSERT_NO_FATAL_FAILURE(
-        write((std::string("UPDATE sign SET ") + column + " = '[not json' WHERE gloss = 'EASY'")
-                  .c_str()));
-    const auto read = lexicon_->sign(*id);
+  std::string words26 = "\"x\"";
+  for (int i = 1; i < 26; ++i) words26 += ",\"x\"";
+  struct Case {
+    std::string corrupt;
+    std::function<Status()> read;
+  };
+  auto status = [](const auto& result) -> Status {
+    if (!result) return result.error();
+    return {};
+  };
+  const std::vector<Case> cases = {
+      {"UPDATE sign SET document = '[not json' WHERE gloss = 'EASY'",
+       [&] { return status(lexicon_->sign(*id)); }},
+      {"UPDATE sign SET words = '[not json' WHERE gloss = 'EASY'",
+       [&] { return status(lexicon_->sign(*id)); }},
+      {"UPDATE sign SET notations = '[not json' WHERE gloss = 'EASY'",
+       [&] { return status(lexicon_->sign(*id)); }},
+      {"UPDATE posture SET document = '[not json' WHERE name = 'chest'",
+       [&] { return status(lexicon_->posture("chest")); }},
+      // (the angles must be a JSON array of 26: words instead of numbers)
+      {"UPDATE hand_configuration SET angles = '[" + words26 + "]' WHERE name = 'B'",
+       [&] { return status(lexicon_->handConfiguration("B")); }},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    SCOPED_TRACE(cases[k].corrupt);
+    ASSERT_NO_FATAL_FAILURE(write(cases[k].corrupt));
+    const Status read = cases[k].read();
     ASSERT_FALSE(read);
     EXPECT_NE(read.error().message.find("does not read back"), std::string::npos)
         << read.error().message;
     const std::int64_t languages = lexicon_->stats()->signLanguages;
-    ASSERT_NO_FATAL_FAILURE(write(("INSERT INTO sign_language (code, name) VALUES ('" +
-                                   std::string(1, column[0]) + "zz', '')")
-                                      .c_str()));
-    EXPECT_EQ(lexicon_->stats()->signLanguages, languages + 1);
-    ASSERT_NO_FATAL_FAILURE(write(
-        "UPDATE sign SET document = '{}', words = '[]', notations = '[]' WHERE gloss = 'EASY'"));
+    const std::string code = std::string("zz") + static_cast<char>('a' + k);
+    ASSERT_NO_FATAL_FAILURE(
+        write("INSERT INTO sign_language (code, name) VALUES ('" + code + "', '')"));
+    EXPECT_EQ(lexicon_->stats()->signLanguages, languages + 1) << "a new snapshot";
   }
 }
 
