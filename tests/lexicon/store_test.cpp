@@ -292,19 +292,14 @@ TEST_F(LexiconStore, SignListsAreCheckedBeforeTheyAreStored) {
   const auto added = lexicon_->add(twice);
   ASSERT_FALSE(added);
   const std::string& message = added.error().message;
-  EXPECT_NE(message.find("sign \"TWICE\": notations[1]: a second code in \"stokoe\""),
-            std::string::npos)
-      << message;
-  EXPECT_NE(message.find("sign \"TWICE\": words[1]: \"Again\" is listed twice as keyword"),
-            std::string::npos)
-      << message;
+  for (const char* expected : {"sign \"TWICE\": notations[1]: a second code in \"stokoe\"",
+                               "sign \"TWICE\": words[1]: \"Again\" is listed twice as keyword",
+                               "sign \"TWICE\": words[3]: the weight must be in (0, 1]",
+                               "sign \"TWICE\": words[4]: \"caf\xc3\" is not valid UTF-8"}) {
+    EXPECT_NE(message.find(expected), std::string::npos) << "missing: " << expected << "\n"
+                                                         << message;
+  }
   EXPECT_EQ(message.find("words[2]"), std::string::npos) << "a synonym may be a keyword too";
-  EXPECT_NE(message.find("sign \"TWICE\": words[3]: the weight must be in (0, 1]"),
-            std::string::npos)
-      << message;
-  EXPECT_NE(message.find("sign \"TWICE\": words[4]: \"caf\xc3\" is not valid UTF-8"),
-            std::string::npos)
-      << message;
   EXPECT_EQ(lexicon_->stats()->signs, 0);
 
   SignEntry fine = sampleSign("FINE");
