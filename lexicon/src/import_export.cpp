@@ -126,7 +126,7 @@ std::int64_t newCandidates(const LexiconContent& content) {
 
 // The gesture and sign documents of an import: every name they use must resolve (in the content
 // first, then in the lexicon) and every sign must flatten under the Movement-Hold rules; and what
-// the rows of each new sign need (its stored document, full-text columns, folded words) with the
+// the row of each new sign needs (its stored document, its notations and words as JSON) with the
 // autocomplete candidates of all of them. A large import does this on a thread of its own with
 // a read-only connection while the import's connection writes: its snapshot is the lexicon as it
 // was when the import took the write lock, which is what the checks must see (the content itself

@@ -63,6 +63,9 @@ Review reviewFrom(const std::string& text) {
 }
 
 // ---- A sign's notations and words, JSON arrays in its row ----
+// Written by hand, read with nlohmann: building the same arrays as nlohmann values and dumping
+// them gave the same text in 0.12-0.22 s per 100,000 signs against 0.03-0.06 s, on the import
+// thread that prepares the rows.
 
 void appendJsonString(std::string& out, std::string_view text) {
   out += '"';
