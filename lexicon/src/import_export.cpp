@@ -12,6 +12,7 @@
 
 #include "database_resolver.hpp"
 #include "document_checks.hpp"
+#include "interchange_internal.hpp"
 #include "signwright/lexicon/lexicon.hpp"
 #include "store_internal.hpp"
 #include "store_writes.hpp"
@@ -136,10 +137,16 @@ std::int64_t newCandidates(const LexiconContent& content) {
 class DocumentWork {
  public:
   // `replaced[i]` is the id sign i replaces (0: a new sign); new signs get ids from `firstId` on
-  // (0: none, their candidates are not gathered).
+  // (0: none, their candidates are not gathered). `signTexts`, when given, holds the text each
+  // sign was read from.
   DocumentWork(sql::Database& db, const std::filesystem::path& path, const LexiconContent& content,
-               const std::vector<std::int64_t>& replaced, std::int64_t firstId)
-      : content_(content), replaced_(replaced), firstId_(firstId), prepared_(content.signs.size()) {
+               const std::vector<std::int64_t>& replaced, std::int64_t firstId,
+               const std::vector<std::string_view>* signTexts)
+      : content_(content),
+        replaced_(replaced),
+        firstId_(firstId),
+        signTexts_(signTexts),
+        prepared_(content.signs.size()) {
     if (content.gestures.size() + content.signs.size() < kThreadFrom) {
       run(db);
       return;
@@ -206,7 +213,11 @@ class DocumentWork {
     std::int64_t nextId = firstId_;
     for (std::size_t i = 0; i < content_.signs.size(); ++i) {
       if (stop_.load(std::memory_order_relaxed)) return;
-      prepared_[i] = store::prepareSign(content_.signs[i]);
+      // The document as written (without white space) costs less than dumping it.
+      std::optional<std::string> document;
+      if (signTexts_ != nullptr && !(*signTexts_)[i].empty())
+        document = signDocumentText((*signTexts_)[i]);
+      prepared_[i] = store::prepareSign(content_.signs[i], std::move(document));
       if (replaced_[i] == 0 && nextId != 0) {  // the ids the writer gives, while they last
         candidates_.add(content_.signs[i], nextId);
         nextId = nextId < std::numeric_limits<std::int64_t>::max() ? nextId + 1 : 0;
@@ -237,6 +248,7 @@ class DocumentWork {
   const LexiconContent& content_;
   const std::vector<std::int64_t>& replaced_;
   std::int64_t firstId_;
+  const std::vector<std::string_view>* signTexts_;
   std::vector<store::PreparedSign> prepared_;
   store::CandidateBatch candidates_;
   std::atomic<std::size_t> made_{0};
@@ -286,9 +298,11 @@ void planList(sql::Database& db, EntryKind kind, const std::vector<Entry>& entri
 // `disposable`, when given, is `content` itself, which the caller drops afterwards: it is freed on
 // another thread while the import builds its indexes and commits (freeing the documents of
 // 100,000 signs took about as long as committing them).
+// `signTexts`, when given, holds the text of each sign of `content`.
 Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& content,
                                const ImportOptions& options, std::string problems,
-                               LexiconContent* disposable = nullptr) {
+                               LexiconContent* disposable = nullptr,
+                               const std::vector<std::string_view>* signTexts = nullptr) {
   if (impl.readOnly) return Error{impl.path.string() + ": opened read-only"};
   try {
     sql::Database& db = impl.db;
@@ -390,7 +404,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     }
     // Gesture and sign documents (checked meanwhile when there are many).
     const std::int64_t firstSignId = store::nextSignId(db);
-    DocumentWork documents(db, impl.path, content, plan.signs, firstSignId);
+    DocumentWork documents(db, impl.path, content, plan.signs, firstSignId, signTexts);
     if (!problems.empty()) {
       if (const std::string found = documents.finish(); !found.empty()) addProblem(problems, found);
       return Error{problems};  // the transaction rolls back: nothing changed
@@ -489,9 +503,12 @@ Result<ImportReport> Lexicon::importDocument(const Json& document, const ImportO
 
 Result<ImportReport> Lexicon::importText(std::string_view text, const ImportOptions& options) {
   std::string problems;
-  auto content = readLexiconText(text, problems);
+  std::vector<std::string_view> signTexts;
+  auto content = readLexiconText(text, problems, &signTexts);
   if (!content) return content.error();
-  return runImport(*impl_, *content, options, std::move(problems), &*content);
+  const bool texts = signTexts.size() == content->signs.size();
+  return runImport(*impl_, *content, options, std::move(problems), &*content,
+                   texts ? &signTexts : nullptr);
 }
 
 Result<LexiconContent> Lexicon::exportContent(const ExportOptions& options) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -14,6 +15,8 @@
 
 #include "base64.hpp"
 #include "document_checks.hpp"
+#include "interchange_internal.hpp"
+#include "json_reader.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/posture_json.hpp"
@@ -336,11 +339,15 @@ std::optional<FacialSignalEntry> readFacialSignal(const Json& value, const std::
   return entry;
 }
 
+// The members of an entry that are the lexicon's, not its document's.
+constexpr std::string_view kGestureMetadata[] = {"note", "source", "approximation"};
+constexpr std::string_view kSignMetadata[] = {
+    "notations", "keywords", "related", "relatedSigns", "note", "source", "approximation", "id"};
+
 // Splits an entry into the lexicon's metadata (read by `reader`) and the document the kernel reads
 // (everything else). With `owned` (the entry itself, from a document the caller gave up), the
 // document's values are moved out of the entry instead of copied; the metadata stays.
-Json documentPart(const Json& value, Json* owned,
-                  std::initializer_list<std::string_view> metadata) {
+Json documentPart(const Json& value, Json* owned, std::span<const std::string_view> metadata) {
   auto isMetadata = [&](std::string_view key) {
     return std::find(metadata.begin(), metadata.end(), key) != metadata.end();
   };
@@ -370,7 +377,7 @@ std::optional<GestureEntry> readGestureEntry(const Json& value, Json* owned,
   EntryReader reader(value, path, problems);
   GestureEntry entry;
   entry.info = reader.info();
-  entry.document = documentPart(value, owned, {"note", "source", "approximation"});
+  entry.document = documentPart(value, owned, kGestureMetadata);
   if (auto name = gestureDocumentName(entry.document, path, problems.sink())) entry.name = *name;
   if (entry.name.empty()) return std::nullopt;
   return entry;
@@ -384,9 +391,7 @@ std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std
   }
   EntryReader reader(value, path, problems);
   SignEntry entry;
-  entry.document = documentPart(value, owned,
-                                {"notations", "keywords", "related", "relatedSigns", "note",
-                                 "source", "approximation", "id"});
+  entry.document = documentPart(value, owned, kSignMetadata);
   if (auto identity = signDocumentIdentity(entry.document, path, problems.sink())) {
     entry.gloss = identity->first;
     entry.language = identity->second;
@@ -699,6 +704,11 @@ class StreamReader {
   // `firstSign` of the whole document. The document's own fields are not checked.
   explicit StreamReader(std::size_t firstSign) : part_(true), firstSign_(firstSign) {}
 
+  // Follows where `cursor` is in the text, to keep the text of every sign entry (signTexts()).
+  void follow(const json::Cursor* cursor) { cursor_ = cursor; }
+  // The text of each sign in the content finish() gives (empty unless followed).
+  std::vector<std::string_view> takeSignTexts() { return std::move(signTexts_); }
+
   bool null() { return value(Json(nullptr)); }
   bool boolean(bool b) { return value(Json(b)); }
   bool number_integer(number_integer_t n) { return value(Json(n)); }
@@ -754,6 +764,7 @@ class StreamReader {
     // entry, a field's value or a list that is not an array is built as one value.
     const bool ownLevel = depth_ == 0 || !rootType_.empty() || (depth_ == 1 && list_ && !object);
     if (builder_.building() || !ownLevel) {
+      if (cursor_ != nullptr && !builder_.building() && inList()) entryStart_ = cursor_->token;
       builder_.start(object);
       return true;
     }
@@ -765,7 +776,10 @@ class StreamReader {
 
   bool end() {
     if (builder_.building()) {
-      if (auto done = builder_.end()) complete(std::move(*done));
+      if (auto done = builder_.end()) {
+        if (cursor_ != nullptr && inList()) entryEnd_ = cursor_->token + 1;
+        complete(std::move(*done));
+      }
       return true;
     }
     --depth_;
@@ -788,7 +802,15 @@ class StreamReader {
   void complete(Json&& value) {
     if (inList()) {
       Problems problems(listProblems_[*list_]);
+      const std::size_t signs = content_.signs.size();
       readEntry(*list_, value, &value, entries_[*list_]++, problems, content_);
+      if (cursor_ != nullptr && content_.signs.size() > signs) {
+        signTexts_.push_back(
+            entryStart_ != nullptr
+                ? std::string_view(entryStart_, static_cast<std::size_t>(entryEnd_ - entryStart_))
+                : std::string_view());
+      }
+      entryStart_ = nullptr;
     } else if (list_) {
       Problems(listProblems_[*list_])
           .add(std::string(kLists[*list_]), "expected an array, not " + typeName(value));
@@ -804,6 +826,7 @@ class StreamReader {
     });
     listProblems_[list].clear();
     entries_[list] = withSigns(list) ? firstSign_ : 0;
+    if (withSigns(list)) signTexts_.clear();
   }
 
   ValueBuilder builder_;
@@ -819,6 +842,10 @@ class StreamReader {
   std::string error_;
   bool part_ = false;
   std::size_t firstSign_ = 0;
+  const json::Cursor* cursor_ = nullptr;
+  const char* entryStart_ = nullptr;  // the entry being built, when followed
+  const char* entryEnd_ = nullptr;
+  std::vector<std::string_view> signTexts_;
 
   static bool withSigns(std::size_t list) { return kLists[list] == "signs"; }
 };
@@ -919,48 +946,160 @@ namespace {
 // Documents of at least this many signs are read by two parsers at once, each half of the signs.
 constexpr std::size_t kSplitFromSigns = 4096;
 
-// Reads the two halves of a document's signs at once: this thread the document without the
-// second half, another thread the second half. Nothing when either part does not parse (the
-// caller then reads the whole document, which reports the syntax error where it is).
+// Reads the two halves of a document's signs at once, both in place: this thread the document
+// without the second half, another thread the second half. Nothing when either part does not
+// read (the caller then reads the whole document).
 std::optional<LexiconContent> readInTwo(std::string_view text, const SignsSplit& split,
-                                        std::string& problems) {
-  std::string second = "{\"signs\":[";
-  second.append(text.substr(split.cutFrom + 1, split.cutTo - split.cutFrom - 1));
-  second += "]}";
+                                        std::string& problems,
+                                        std::vector<std::string_view>* signTexts) {
   StreamReader secondReader(split.firstSign);
+  json::Reader<StreamReader> secondParser(text, secondReader);
+  if (signTexts != nullptr) secondReader.follow(&secondParser.cursor());
   bool secondRead = false;
   std::exception_ptr secondFailure;  // what the other thread threw, thrown again here
   std::jthread other([&] {           // joined on the way out, whatever happens on this thread
     try {
-      secondRead = Json::sax_parse(second.begin(), second.end(), &secondReader);
+      std::string key = "signs";
+      secondReader.start_object(static_cast<std::size_t>(-1));
+      secondReader.key(key);
+      secondReader.start_array(static_cast<std::size_t>(-1));
+      secondRead = secondParser.elements(split.cutFrom + 1, split.cutTo);  // with end_array
+      secondReader.end_object();
     } catch (...) {
       secondFailure = std::current_exception();
     }
   });
-  std::string first(text.substr(0, split.cutFrom));
-  first.append(text.substr(split.cutTo));
   StreamReader firstReader;
-  const bool firstRead = Json::sax_parse(first.begin(), first.end(), &firstReader);
+  json::Reader<StreamReader> firstParser(text, firstReader);
+  if (signTexts != nullptr) firstReader.follow(&firstParser.cursor());
+  firstParser.skip(split.cutFrom, split.cutTo);
+  const bool firstRead = firstParser.document();
   other.join();
   if (secondFailure) std::rethrow_exception(secondFailure);
   if (!firstRead || !secondRead) return std::nullopt;
   // The signs are the last list: the second half's problems follow everything else.
   LexiconContent content = firstReader.finish(problems);
   content.append(secondReader.finish(problems));
+  if (signTexts != nullptr) {
+    *signTexts = firstReader.takeSignTexts();
+    std::vector<std::string_view> second = secondReader.takeSignTexts();
+    signTexts->insert(signTexts->end(), second.begin(), second.end());
+  }
   return content;
+}
+
+// Copies the JSON value at p (in text that is valid JSON) to `out` without its white space, or only
+// finds its end; returns where it ends.
+template <bool kCopy>
+const char* copyValue(const char* p, const char* end, std::string& out) {
+  auto stops = [](char c) {
+    return c == '"' || c == '{' || c == '}' || c == '[' || c == ']' || c == ',' || c == ':' ||
+           c == ' ' || c == '\n' || c == '\r' || c == '\t';
+  };
+  int depth = 0;
+  do {
+    if (p == end) return p;
+    const char c = *p;
+    const char* from = p;
+    if (c == '"') {
+      ++p;
+      while (p != end && *p != '"') p += *p == '\\' && end - p > 1 ? 2 : 1;
+      if (p != end) ++p;
+    } else if (c == ' ' || c == '\n' || c == '\r' || c == '\t') {
+      ++p;
+      continue;
+    } else if (stops(c)) {
+      depth += c == '{' || c == '[' ? 1 : c == '}' || c == ']' ? -1 : 0;
+      ++p;
+    } else {  // a number or a literal
+      while (p != end && !stops(*p)) ++p;
+    }
+    if constexpr (kCopy) out.append(from, p);
+  } while (depth > 0);
+  return p;
 }
 
 }  // namespace
 
-Result<LexiconContent> readLexiconText(std::string_view text, std::string& problems) {
-  if (const auto split = findSignsSplit(text, kSplitFromSigns)) {
-    if (auto content = readInTwo(text, *split, problems)) return std::move(*content);
+std::optional<std::string> signDocumentText(std::string_view entry) {
+  const char* p = entry.data();
+  const char* const end = p + entry.size();
+  auto space = [&] {
+    while (p != end && (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t')) ++p;
+  };
+  space();
+  if (p == end || *p != '{') return std::nullopt;
+  ++p;
+  std::string document;
+  document.reserve(entry.size());
+  document += '{';
+  std::vector<std::string_view> keys;
+  space();
+  if (p != end && *p == '}') return document + '}';
+  std::string ignored;
+  while (true) {
+    space();
+    if (p == end || *p != '"') return std::nullopt;
+    const char* const keyStart = ++p;
+    while (p != end && *p != '"') {
+      if (*p == '\\') return std::nullopt;  // a key written with an escape: not compared here
+      ++p;
+    }
+    if (p == end) return std::nullopt;
+    const std::string_view key(keyStart, static_cast<std::size_t>(p - keyStart));
+    ++p;
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) return std::nullopt;  // twice
+    keys.push_back(key);
+    space();
+    if (p == end || *p != ':') return std::nullopt;
+    ++p;
+    space();
+    if (std::find(std::begin(kSignMetadata), std::end(kSignMetadata), key) !=
+        std::end(kSignMetadata)) {
+      p = copyValue<false>(p, end, ignored);
+    } else {
+      if (document.size() > 1) document += ',';
+      document += '"';
+      document.append(key);
+      document += "\":";
+      p = copyValue<true>(p, end, document);
+    }
+    space();
+    if (p == end) return std::nullopt;
+    if (*p == '}') break;
+    if (*p != ',') return std::nullopt;
+    ++p;
   }
+  document += '}';
+  return document;
+}
+
+Result<LexiconContent> readLexiconText(std::string_view text, std::string& problems,
+                                       std::vector<std::string_view>* signTexts) {
+  if (signTexts != nullptr) signTexts->clear();
+  if (const auto split = findSignsSplit(text, kSplitFromSigns)) {
+    if (auto content = readInTwo(text, *split, problems, signTexts)) return std::move(*content);
+  }
+  {
+    StreamReader reader;
+    json::Reader<StreamReader> parser(text, reader);
+    if (signTexts != nullptr) reader.follow(&parser.cursor());
+    if (parser.document()) {
+      LexiconContent content = reader.finish(problems);
+      if (signTexts != nullptr) *signTexts = reader.takeSignTexts();
+      return content;
+    }
+  }
+  // Not JSON (or not to the fast reader): nlohmann's parser says where.
   StreamReader reader;
   if (!Json::sax_parse(text.begin(), text.end(), &reader)) {
     return Error{"(document): not valid JSON: " + reader.error()};
   }
   return reader.finish(problems);
+}
+
+Result<LexiconContent> readLexiconText(std::string_view text, std::string& problems) {
+  return readLexiconText(text, problems, nullptr);
 }
 
 Result<LexiconContent> parseLexiconDocument(std::string_view text) {

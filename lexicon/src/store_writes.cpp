@@ -571,9 +571,9 @@ void replace(sql::Database& db, std::int64_t id, const SignEntry& entry) {
 
 // ---- Many new signs ----
 
-PreparedSign prepareSign(const SignEntry& entry) {
+PreparedSign prepareSign(const SignEntry& entry, std::optional<std::string> document) {
   PreparedSign prepared;
-  prepared.document = entry.document.dump();
+  prepared.document = document ? std::move(*document) : entry.document.dump();
   prepared.notationsColumn = notationsColumn(entry.notations);
   prepared.wordsColumn = wordsColumn(entry.words);
   return prepared;

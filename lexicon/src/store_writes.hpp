@@ -31,10 +31,12 @@ void replace(sql::Database& db, std::int64_t id, const GestureEntry& entry);
 void replace(sql::Database& db, std::int64_t id, const SignEntry& entry);
 // What the rows of a new sign need besides the entry, made beforehand (on any thread).
 struct PreparedSign {
-  std::string document;                      // entry.document.dump()
+  std::string document;                      // entry.document as JSON text
   std::string notationsColumn, wordsColumn;  // its notations and words as the sign row holds them
 };
-PreparedSign prepareSign(const SignEntry& entry);
+// `document`, when given, is entry.document written already (signDocumentText()), else it is
+// dumped.
+PreparedSign prepareSign(const SignEntry& entry, std::optional<std::string> document = {});
 
 // The autocomplete candidates of many new signs gathered per distinct text (on any thread), then
 // written at once. The entries must stay as they are until write().

@@ -8,7 +8,9 @@ signwright_add_test(lexicon_tests
   SOURCES ${lexicon_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/lexicon_test_support.cpp
   LIBS signwright_lexicon SQLite::SQLite3
   LABELS unit)
-target_include_directories(lexicon_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# json_reader_test.cpp tests a header of the library itself.
+target_include_directories(lexicon_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/lexicon/src)
 target_compile_definitions(lexicon_tests PRIVATE
   SIGNWRIGHT_LEXICON_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   SIGNWRIGHT_LEXICON_DATA="${PROJECT_SOURCE_DIR}/lexicon/data"

@@ -403,6 +403,42 @@ TEST(LexiconImport, ALargeDocumentIsReadInTwoHalvesAsInOne) {
   EXPECT_NE(refused.error().message.find(expected), std::string::npos) << refused.error().message;
 }
 
+// An import of text stores each sign's document as the text wrote it, without its white space:
+// what it stores reads back as the document the entry holds.
+TEST(LexiconImport, TheStoredDocumentOfASignIsItsTextWithoutWhiteSpace) {
+  TempDir dir;
+  const auto path = dir / "lexicon.sqlite";
+  createBaseLexicon(path);
+  const Json document = manySignsDocument(5000);  // read in two halves
+  std::string text = document.dump(2);
+  const std::size_t gloss = text.find("\"MANY-7\"");
+  ASSERT_NE(gloss, std::string::npos);
+  text.replace(gloss, 8, "\"MANY-\\u0037\"");  // the same gloss, written with an escape
+  {
+    auto lexicon = Lexicon::open(path);
+    ASSERT_TRUE(lexicon);
+    const auto report = lexicon->importText(text);
+    ASSERT_TRUE(report) << report.error().message;
+    EXPECT_EQ(report->added.signs, 5000);
+    const auto exported = lexicon->exportContent();
+    ASSERT_TRUE(exported);
+    std::string problems;
+    const LexiconContent expected = readLexiconDocument(document, problems);
+    ASSERT_EQ(exported->signs.size(), expected.signs.size());
+    for (std::size_t i = 0; i < expected.signs.size(); ++i) {
+      ASSERT_EQ(exported->signs[i].document, expected.signs[i].document) << i;
+    }
+  }
+  EXPECT_EQ(rowsOf(path,
+                   "SELECT count(*) FROM sign WHERE instr(document, char(10)) > 0 OR "
+                   "instr(document, ' \"') > 0"),
+            std::vector<std::string>{"0|"});
+  EXPECT_EQ(rowsOf(path,
+                   "SELECT gloss, instr(document, '\"MANY-\\u0037\"') > 0 FROM sign "
+                   "WHERE gloss = 'MANY-7'"),
+            std::vector<std::string>{"MANY-7|1|"});
+}
+
 TEST(LexiconImport, TheTextReaderReadsAsTheDocumentReader) {
   const std::vector<std::string> documents = {
       kBase,
