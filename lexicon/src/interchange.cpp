@@ -776,10 +776,7 @@ class StreamReader {
 
   bool end() {
     if (builder_.building()) {
-      if (auto done = builder_.end()) {
-        if (cursor_ != nullptr && inList()) entryEnd_ = cursor_->token + 1;
-        complete(std::move(*done));
-      }
+      if (auto done = builder_.end()) complete(std::move(*done));
       return true;
     }
     --depth_;
@@ -805,9 +802,11 @@ class StreamReader {
       const std::size_t signs = content_.signs.size();
       readEntry(*list_, value, &value, entries_[*list_]++, problems, content_);
       if (cursor_ != nullptr && content_.signs.size() > signs) {
+        // An entry that is an object ends at the bracket the cursor is at.
         signTexts_.push_back(
             entryStart_ != nullptr
-                ? std::string_view(entryStart_, static_cast<std::size_t>(entryEnd_ - entryStart_))
+                ? std::string_view(entryStart_,
+                                   static_cast<std::size_t>(cursor_->token + 1 - entryStart_))
                 : std::string_view());
       }
       entryStart_ = nullptr;
@@ -844,7 +843,6 @@ class StreamReader {
   std::size_t firstSign_ = 0;
   const json::Cursor* cursor_ = nullptr;
   const char* entryStart_ = nullptr;  // the entry being built, when followed
-  const char* entryEnd_ = nullptr;
   std::vector<std::string_view> signTexts_;
 
   static bool withSigns(std::size_t list) { return kLists[list] == "signs"; }
