@@ -129,28 +129,21 @@ std::int64_t newCandidates(const LexiconContent& content) {
 // first, then in the lexicon) and every sign must flatten under the Movement-Hold rules; and what
 // the row of each new sign needs (its stored document, its notations and words as JSON) with the
 // autocomplete candidates of all of them. A large import does this on a thread of its own with
-// a read-only connection while the import's connection writes: its snapshot is the lexicon as it
-// was when the import took the write lock, which is what the checks must see (the content itself
-// comes from the overlay), and nothing else can change it before the import commits. The writer
-// takes each text when it needs it, waiting if it came too soon; problems are collected and
-// reported after the writes, which the import then rolls back.
+// a read-only connection while the import's connection plans and writes: its snapshot is the
+// lexicon as it was when the import took the write lock, which is what the checks must see (the
+// content itself comes from the overlay), and nothing else can change it before the import
+// commits. The thread prepares the rows first (they need nothing from the plan), then gathers the
+// candidates once the plan says which signs are new, then checks. The writer takes each text when
+// it needs it, waiting if it came too soon; problems are collected and reported after the writes,
+// which the import then rolls back.
 class DocumentWork {
  public:
-  // `replaced[i]` is the id sign i replaces (0: a new sign); new signs get ids from `firstId` on
-  // (0: none, their candidates are not gathered). `signTexts`, when given, holds the text each
-  // sign was read from.
-  DocumentWork(sql::Database& db, const std::filesystem::path& path, const LexiconContent& content,
-               const std::vector<std::int64_t>& replaced, std::int64_t firstId,
+  // Starts at once when the import is large (after the import took the write lock); planned()
+  // must follow. `signTexts`, when given, holds the text each sign was read from.
+  DocumentWork(const std::filesystem::path& path, const LexiconContent& content,
                const std::vector<std::string_view>* signTexts)
-      : content_(content),
-        replaced_(replaced),
-        firstId_(firstId),
-        signTexts_(signTexts),
-        prepared_(content.signs.size()) {
-    if (content.gestures.size() + content.signs.size() < kThreadFrom) {
-      run(db);
-      return;
-    }
+      : content_(content), signTexts_(signTexts), prepared_(content.signs.size()) {
+    if (content.gestures.size() + content.signs.size() < kThreadFrom) return;
     thread_ = std::thread([this, path] {
       try {
         sql::Database reader = sql::Database::open(path.string(), {.readOnly = true});
@@ -162,25 +155,36 @@ class DocumentWork {
         failed_.store(true, std::memory_order_release);
         made_.store(prepared_.size(), std::memory_order_release);
         made_.notify_all();
+        gathered_.store(true, std::memory_order_release);
+        gathered_.notify_all();
       }
     });
   }
   ~DocumentWork() {
     stop_.store(true, std::memory_order_relaxed);
+    planned(nullptr, 0);  // a thread still waiting for the plan goes on, to stop
     if (thread_.joinable()) thread_.join();
   }
   DocumentWork(const DocumentWork&) = delete;
   DocumentWork& operator=(const DocumentWork&) = delete;
 
+  // The plan, once: `replaced[i]` is the id sign i replaces (0: a new sign; it must live as long
+  // as this); new signs get ids from `firstId` on (0: none, their candidates are not gathered).
+  // A small import does all its work here, on the import's connection.
+  void planned(sql::Database& db, const std::vector<std::int64_t>& replaced, std::int64_t firstId) {
+    planned(&replaced, firstId);
+    if (!thread_.joinable()) run(db);
+  }
+
   // What the rows of sign `i` need; valid while this lives.
   const store::PreparedSign& prepared(std::size_t i) {
-    waitFor(i + 1);
+    waitFor(made_, i + 1);
     return prepared_[i];
   }
   // Where the candidates of every new sign are gathered (null when they are not): complete after
-  // waitForAll().
+  // waitForCandidates().
   store::CandidateBatch* candidates() { return firstId_ == 0 ? nullptr : &candidates_; }
-  void waitForAll() { waitFor(prepared_.size()); }
+  void waitForCandidates() { waitFor(gathered_, true); }
   // The prepared rows, to be freed elsewhere (after finish()).
   std::vector<store::PreparedSign> releasePrepared() { return std::move(prepared_); }
   // Waits for the checks; the problems they found (empty when none). Rethrows what stopped them.
@@ -198,11 +202,20 @@ class DocumentWork {
   // The writer is told about new texts in steps of this many (each telling may wake it).
   static constexpr std::size_t kPublishEvery = 64;
 
-  void waitFor(std::size_t count) {
-    std::size_t made = made_.load(std::memory_order_acquire);
-    while (made < count) {
-      made_.wait(made, std::memory_order_acquire);
-      made = made_.load(std::memory_order_acquire);
+  void planned(const std::vector<std::int64_t>* replaced, std::int64_t firstId) {
+    if (plan_.load(std::memory_order_acquire)) return;
+    replaced_ = replaced;
+    firstId_ = firstId;
+    plan_.store(true, std::memory_order_release);
+    plan_.notify_all();
+  }
+
+  template <typename T>
+  void waitFor(std::atomic<T>& value, T enough) {
+    T now = value.load(std::memory_order_acquire);
+    while (now < enough) {
+      value.wait(now, std::memory_order_acquire);
+      now = value.load(std::memory_order_acquire);
     }
     // failure_ is read only once failed_ says it was written (it may be while the checks run).
     if (failed_.load(std::memory_order_acquire)) std::rethrow_exception(failure_);
@@ -210,7 +223,6 @@ class DocumentWork {
 
   // First what the writer waits for, then the checks, which it does not.
   void run(sql::Database& db) {
-    std::int64_t nextId = firstId_;
     for (std::size_t i = 0; i < content_.signs.size(); ++i) {
       if (stop_.load(std::memory_order_relaxed)) return;
       // The document as written (without white space) costs less than dumping it.
@@ -218,15 +230,21 @@ class DocumentWork {
       if (signTexts_ != nullptr && !(*signTexts_)[i].empty())
         document = signDocumentText((*signTexts_)[i]);
       prepared_[i] = store::prepareSign(content_.signs[i], std::move(document));
-      if (replaced_[i] == 0 && nextId != 0) {  // the ids the writer gives, while they last
-        candidates_.add(content_.signs[i], nextId);
-        nextId = nextId < std::numeric_limits<std::int64_t>::max() ? nextId + 1 : 0;
-      }
       if ((i + 1) % kPublishEvery == 0 || i + 1 == content_.signs.size()) {
         made_.store(i + 1, std::memory_order_release);
         made_.notify_all();
       }
     }
+    plan_.wait(false, std::memory_order_acquire);
+    if (stop_.load(std::memory_order_relaxed) || replaced_ == nullptr) return;
+    std::int64_t nextId = firstId_;
+    for (std::size_t i = 0; i < content_.signs.size() && nextId != 0; ++i) {
+      if ((*replaced_)[i] != 0) continue;
+      candidates_.add(content_.signs[i], nextId);  // the ids the writer gives, while they last
+      nextId = nextId < std::numeric_limits<std::int64_t>::max() ? nextId + 1 : 0;
+    }
+    gathered_.store(true, std::memory_order_release);
+    gathered_.notify_all();
     const auto& origins = content_.origins;
     const DatabaseResolver resolver(db, &content_, true);
     for (std::size_t i = 0; i < content_.signs.size(); ++i) {
@@ -246,12 +264,14 @@ class DocumentWork {
   }
 
   const LexiconContent& content_;
-  const std::vector<std::int64_t>& replaced_;
-  std::int64_t firstId_;
   const std::vector<std::string_view>* signTexts_;
+  const std::vector<std::int64_t>* replaced_ = nullptr;  // set by the plan
+  std::int64_t firstId_ = 0;
+  std::atomic<bool> plan_{false};
   std::vector<store::PreparedSign> prepared_;
   store::CandidateBatch candidates_;
   std::atomic<std::size_t> made_{0};
+  std::atomic<bool> gathered_{false};
   std::atomic<bool> stop_{false};
   std::exception_ptr failure_;
   std::atomic<bool> failed_{false};
@@ -309,6 +329,8 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     const ImportCache cache(db);
     // The write lock is taken first, so nothing changes between the checks and the writes.
     sql::Transaction transaction(db);
+    // A large import's documents are prepared on another thread while this one plans.
+    DocumentWork documents(impl.path, content, signTexts);
     const auto& origins = content.origins;
     Plan plan;
 
@@ -404,7 +426,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     }
     // Gesture and sign documents (checked meanwhile when there are many).
     const std::int64_t firstSignId = store::nextSignId(db);
-    DocumentWork documents(db, impl.path, content, plan.signs, firstSignId, signTexts);
+    documents.planned(db, plan.signs, firstSignId);
     if (!problems.empty()) {
       if (const std::string found = documents.finish(); !found.empty()) addProblem(problems, found);
       return Error{problems};  // the transaction rolls back: nothing changed
@@ -458,7 +480,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
           ++report.added.signs;
         }
       }
-      documents.waitForAll();
+      documents.waitForCandidates();
       writer.finish();
     }
     for (std::size_t i = 0; i < content.signs.size(); ++i) {
