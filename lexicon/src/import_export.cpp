@@ -243,6 +243,7 @@ class DocumentWork {
       candidates_.add(content_.signs[i], nextId);  // the ids the writer gives, while they last
       nextId = nextId < std::numeric_limits<std::int64_t>::max() ? nextId + 1 : 0;
     }
+    candidates_.sort();
     gathered_.store(true, std::memory_order_release);
     gathered_.notify_all();
     const auto& origins = content_.origins;

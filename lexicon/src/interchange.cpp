@@ -706,6 +706,12 @@ class StreamReader {
 
   // Follows where `cursor` is in the text, to keep the text of every sign entry (signTexts()).
   void follow(const json::Cursor* cursor) { cursor_ = cursor; }
+  // Room for this many signs (for a reader that knows how many come).
+  void reserveSigns(std::size_t count) {
+    content_.signs.reserve(count);
+    content_.origins.signs.reserve(count);
+    if (cursor_ != nullptr) signTexts_.reserve(count);
+  }
   // The text of each sign in the content finish() gives (empty unless followed).
   std::vector<std::string_view> takeSignTexts() { return std::move(signTexts_); }
 
@@ -856,6 +862,7 @@ struct SignsSplit {
   std::size_t cutFrom = 0;    // the comma before the second half's first entry
   std::size_t cutTo = 0;      // the array's closing bracket
   std::size_t firstSign = 0;  // the index of the second half's first entry
+  std::size_t signs = 0;      // the array's entries
 };
 
 std::optional<SignsSplit> findSignsSplit(std::string_view text, std::size_t minimumSigns) {
@@ -906,7 +913,7 @@ std::optional<SignsSplit> findSignsSplit(std::string_view text, std::size_t mini
   if (depth != 0 || !sawSigns || close == 0 || commas.size() + 1 < minimumSigns)
     return std::nullopt;
   const std::size_t half = (commas.size() + 1) / 2;
-  return SignsSplit{commas[half - 1], close, half};
+  return SignsSplit{commas[half - 1], close, half, commas.size() + 1};
 }
 
 }  // namespace
@@ -953,6 +960,7 @@ std::optional<LexiconContent> readInTwo(std::string_view text, const SignsSplit&
   StreamReader secondReader(split.firstSign);
   json::Reader<StreamReader> secondParser(text, secondReader);
   if (signTexts != nullptr) secondReader.follow(&secondParser.cursor());
+  secondReader.reserveSigns(split.signs - split.firstSign);
   bool secondRead = false;
   std::exception_ptr secondFailure;  // what the other thread threw, thrown again here
   std::jthread other([&] {           // joined on the way out, whatever happens on this thread
@@ -970,6 +978,7 @@ std::optional<LexiconContent> readInTwo(std::string_view text, const SignsSplit&
   StreamReader firstReader;
   json::Reader<StreamReader> firstParser(text, firstReader);
   if (signTexts != nullptr) firstReader.follow(&firstParser.cursor());
+  firstReader.reserveSigns(split.signs);  // the second half's are appended to them
   firstParser.skip(split.cutFrom, split.cutTo);
   const bool firstRead = firstParser.document();
   other.join();

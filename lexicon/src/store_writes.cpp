@@ -618,6 +618,7 @@ struct CandidateBatch::Impl {
 
   std::vector<Pending> pending;
   std::unordered_map<std::string, std::size_t> byFolded;
+  std::vector<const Pending*> order;  // pending in the order of the unique index, when sorted
 };
 
 CandidateBatch::CandidateBatch() : impl_(std::make_unique<Impl>()) {}
@@ -626,8 +627,21 @@ CandidateBatch::CandidateBatch(CandidateBatch&&) noexcept = default;
 CandidateBatch& CandidateBatch::operator=(CandidateBatch&&) noexcept = default;
 
 void CandidateBatch::add(const SignEntry& entry, std::int64_t id) {
+  impl_->order.clear();
   forEachCandidate(entry,
                    [&](const Candidate& c) { impl_->add(EntryKind::Sign, id, entry.language, c); });
+}
+
+void CandidateBatch::sort() {
+  auto& order = impl_->order;
+  order.clear();
+  order.reserve(impl_->pending.size());
+  for (const Impl::Pending& p : impl_->pending) order.push_back(&p);
+  auto key = [](const Impl::Pending* p) {
+    return std::tie(*p->folded, p->kind, p->language, p->source, p->system);
+  };
+  std::sort(order.begin(), order.end(),
+            [&](const Impl::Pending* a, const Impl::Pending* b) { return key(a) < key(b); });
 }
 
 // Written in the order of the unique index, many rows per statement, each adding to a candidate
@@ -635,14 +649,7 @@ void CandidateBatch::add(const SignEntry& entry, std::int64_t id) {
 void CandidateBatch::write(sql::Database& db) {
   auto& pending = impl_->pending;
   if (pending.empty()) return;
-  std::vector<const Impl::Pending*> order;
-  order.reserve(pending.size());
-  for (const Impl::Pending& p : pending) order.push_back(&p);
-  auto key = [](const Impl::Pending* p) {
-    return std::tie(*p->folded, p->kind, p->language, p->source, p->system);
-  };
-  std::sort(order.begin(), order.end(),
-            [&](const Impl::Pending* a, const Impl::Pending* b) { return key(a) < key(b); });
+  if (impl_->order.size() != pending.size()) sort();
   sql::BatchInsert candidates(
       db, "completion",
       {"folded", "text", "source", "system", "entry_kind", "language", "entries", "entry_xor",
@@ -652,7 +659,7 @@ void CandidateBatch::write(sql::Database& db) {
           ") DO UPDATE SET entries = entries + excluded.entries, entry_xor = (entry_xor | "
           "excluded.entry_xor) - (entry_xor & excluded.entry_xor), weight_sum = weight_sum + "
           "excluded.weight_sum");
-  for (const Impl::Pending* p : order) {
+  for (const Impl::Pending* p : impl_->order) {
     candidates.row().bindRef(0, *p->folded).bindRef(1, p->text).bindRef(2, p->source);
     candidates.bindRef(3, p->system).bindRef(4, p->kind).bindRef(5, p->language);
     candidates.bind(6, p->entries).bind(7, p->entryXor).bind(8, p->weightSum);
@@ -660,6 +667,7 @@ void CandidateBatch::write(sql::Database& db) {
   candidates.flush();
   pending.clear();
   impl_->byFolded.clear();
+  impl_->order.clear();
 }
 
 // Rows of many signs, written many rows per statement (but for the full-text index). Text of the

@@ -47,6 +47,9 @@ class CandidateBatch {
   CandidateBatch(CandidateBatch&&) noexcept;
   CandidateBatch& operator=(CandidateBatch&&) noexcept;
   void add(const SignEntry& entry, std::int64_t id);  // every candidate of a new sign
+  // Puts what was added in the order write() writes it (write() does unless this came after the
+  // last add()); for the thread that gathers.
+  void sort();
   void write(sql::Database& db);
 
  private:
