@@ -1,6 +1,7 @@
 #include "signwright/lexicon/interchange.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <iterator>
@@ -63,16 +64,41 @@ class EntryReader {
  public:
   EntryReader(const Json& object, std::string path, Problems& problems)
       : object_(object), path_(std::move(path)), problems_(problems), before_(problems.count()) {}
+  // Item `index` of the list `parent` read at `key`: its path is made only for a problem (most
+  // items have none).
+  EntryReader(const Json& object, const EntryReader& parent, std::string_view key,
+              std::size_t index, Problems& problems)
+      : object_(object),
+        parent_(&parent),
+        key_(key),
+        index_(index),
+        problems_(problems),
+        before_(problems.count()) {}
 
-  const std::string& path() const { return path_; }
-  std::string at(std::string_view key) const { return path_ + "." + std::string(key); }
+  const std::string& path() const {
+    if (parent_ != nullptr && path_.empty()) path_ = parent_->itemAt(key_, index_);
+    return path_;
+  }
+  std::string at(std::string_view key) const { return path() + "." + std::string(key); }
+  std::string itemAt(std::string_view key, std::size_t index) const {
+    return at(key) + "[" + std::to_string(index) + "]";
+  }
   bool failed() const { return problems_.count() != before_; }
   Problems& problems() { return problems_; }
 
   const Json* find(std::string_view key) {
-    if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
-    const auto it = object_.find(std::string(key));
-    return it == object_.end() ? nullptr : &*it;
+    if (!known(key)) {
+      if (knownCount_ < known_.size()) {
+        known_[knownCount_++] = key;
+      } else {
+        moreKnown_.push_back(key);
+      }
+    }
+    if (!object_.is_object()) return nullptr;
+    for (const auto& [name, value] : object_.get_ref<const Json::object_t&>()) {
+      if (name == key) return &value;
+    }
+    return nullptr;
   }
 
   std::optional<std::string> string(std::string_view key, bool required, bool nonEmpty = true) {
@@ -149,7 +175,7 @@ class EntryReader {
   // output, ignored on input).
   void rejectUnknown(std::initializer_list<std::string_view> ignored = {}) {
     for (auto it = object_.begin(); it != object_.end(); ++it) {
-      if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
+      if (known(it.key())) continue;
       bool skip = false;
       for (std::string_view name : ignored) skip = skip || name == it.key();
       if (!skip) problems_.add(at(it.key()), "unknown field");
@@ -157,12 +183,24 @@ class EntryReader {
   }
 
  private:
+  bool known(std::string_view key) const {
+    for (std::size_t i = 0; i < knownCount_; ++i) {
+      if (known_[i] == key) return true;
+    }
+    return std::find(moreKnown_.begin(), moreKnown_.end(), key) != moreKnown_.end();
+  }
+
   const Json& object_;
-  std::string path_;
+  const EntryReader* parent_ = nullptr;  // with key_ and index_: where path_ comes from
+  std::string_view key_;
+  std::size_t index_ = 0;
+  mutable std::string path_;
   Problems& problems_;
   std::size_t before_;
-  // The keys asked for: string literals, few per entry (a vector is cheaper than a set here).
-  std::vector<std::string_view> known_;
+  // The keys asked for: string literals, few per entry (a list in place, no allocation).
+  std::array<std::string_view, 12> known_;
+  std::size_t knownCount_ = 0;
+  std::vector<std::string_view> moreKnown_;
 };
 
 std::vector<Notation> readNotations(EntryReader& reader) {
@@ -170,17 +208,18 @@ std::vector<Notation> readNotations(EntryReader& reader) {
   const Json* object = reader.object("notations");
   if (object == nullptr) return notations;
   for (auto it = object->begin(); it != object->end(); ++it) {
-    const std::string where = reader.at("notations") + "." + it.key();
+    auto where = [&] { return reader.at("notations") + "." + it.key(); };
     if (!isNotationSystem(it.key())) {
       reader.problems().add(
-          where, "a notation system is a lower-case word (stokoe, hamnosys, signwriting, ...)");
+          where(), "a notation system is a lower-case word (stokoe, hamnosys, signwriting, ...)");
       continue;
     }
-    if (!it.value().is_string() || it.value().get<std::string>().empty()) {
-      reader.problems().add(where, "expected the code as a non-empty string");
+    const std::string* code = it.value().get_ptr<const std::string*>();
+    if (code == nullptr || code->empty()) {
+      reader.problems().add(where(), "expected the code as a non-empty string");
       continue;
     }
-    notations.push_back({it.key(), it.value().get<std::string>()});
+    notations.push_back({it.key(), *code});
   }
   return notations;
 }
@@ -404,13 +443,13 @@ std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std
     if (list == nullptr) return;
     for (std::size_t i = 0; i < list->size(); ++i) {
       const Json& item = (*list)[i];
-      const std::string where = reader.at(key) + "[" + std::to_string(i) + "]";
+      auto where = [&] { return reader.itemAt(key, i); };
       SignWord word;
       word.relation = related ? WordRelation::Related : WordRelation::Keyword;
       if (item.is_string() && !related) {
         word.word = item.get<std::string>();
       } else if (item.is_object()) {
-        EntryReader wordReader(item, where, problems);
+        EntryReader wordReader(item, reader, key, i, problems);
         if (auto text = wordReader.string("word", true)) word.word = *text;
         if (auto weight = wordReader.number("weight", 0.0, 1.0, true)) word.weight = *weight;
         if (related) {
@@ -429,17 +468,17 @@ std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std
         wordReader.rejectUnknown();
         if (wordReader.failed()) continue;
       } else {
-        problems.add(where, related ? "expected {\"word\", \"relation\", \"weight\"}"
-                                    : "expected a word or {\"word\", \"weight\"}");
+        problems.add(where(), related ? "expected {\"word\", \"relation\", \"weight\"}"
+                                      : "expected a word or {\"word\", \"weight\"}");
         continue;
       }
       if (word.word.empty()) {
-        problems.add(where, "the word must not be empty");
+        problems.add(where(), "the word must not be empty");
         continue;
       }
       if (!seenWords.emplace(word.relation, foldText(word.word)).second) {
-        problems.add(where, "\"" + word.word + "\" is listed twice as " +
-                                std::string(wordRelationName(word.relation)));
+        problems.add(where(), "\"" + word.word + "\" is listed twice as " +
+                                  std::string(wordRelationName(word.relation)));
         continue;
       }
       entry.words.push_back(std::move(word));
@@ -698,6 +737,7 @@ class StreamReader {
   using number_float_t = Json::number_float_t;
   using string_t = Json::string_t;
   using binary_t = Json::binary_t;
+  static constexpr bool kNumberText = false;  // number_float's text is not read (json::Reader)
 
   StreamReader() = default;
   // A reader of part of a document's signs: `{"signs": [...]}` whose first entry is entry
@@ -877,11 +917,24 @@ std::optional<SignsSplit> findSignsSplit(std::string_view text, std::size_t mini
   std::string_view key;
   std::vector<std::size_t> commas;  // between the signs' entries
   std::size_t close = 0;
+  // The bytes the scan looks at, outside strings and inside them (the rest it passes over).
+  static constexpr auto kStructural = [] {
+    std::array<bool, 256> is{};
+    for (const char c : std::string_view("\"{}[],")) is[static_cast<unsigned char>(c)] = true;
+    return is;
+  }();
+  auto at = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   while (i < n && depth > 0) {
+    while (i < n && !kStructural[at(i)]) ++i;
+    if (i == n) break;
     const char c = text[i];
     if (c == '"') {
       const std::size_t start = ++i;
-      while (i < n && text[i] != '"') i += text[i] == '\\' ? 2 : 1;
+      while (true) {
+        while (i < n && text[i] != '"' && text[i] != '\\') ++i;
+        if (i >= n || text[i] == '"') break;
+        i += 2;  // an escape
+      }
       if (i >= n) return std::nullopt;
       if (depth == 1 && expectKey) {
         key = text.substr(start, i - start);

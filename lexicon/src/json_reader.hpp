@@ -8,6 +8,7 @@
 // parser, whose message names the place. (So a text this reader refused by mistake would still be
 // read, only slower; tests/lexicon/json_reader_test.cpp compares the two readers.)
 
+#include <array>
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
@@ -17,6 +18,17 @@
 #include <vector>
 
 namespace signwright::lexicon::json {
+
+// A handler that declares `static constexpr bool kNumberText = false` is given an empty text with
+// each double instead of the number as written (which nlohmann gives).
+template <typename Handler>
+constexpr bool wantsNumberText() {
+  if constexpr (requires { Handler::kNumberText; }) {
+    return Handler::kNumberText;
+  } else {
+    return true;
+  }
+}
 
 // Where the reader is: the first byte of the token it is telling the handler about ('{', '[', '}',
 // ']' for containers).
@@ -64,6 +76,13 @@ class Reader {
 
  private:
   static constexpr char kObject = 'o', kArray = 'a';
+
+  // The bytes a string may hold as they are: printable ASCII but for the quote and the backslash.
+  static constexpr auto kPlain = [] {
+    std::array<bool, 256> plain{};
+    for (int c = 0x20; c < 0x80; ++c) plain[static_cast<std::size_t>(c)] = c != '"' && c != '\\';
+    return plain;
+  }();
 
   static bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
   const char* space(const char* p) const {
@@ -224,6 +243,7 @@ class Reader {
     ++p;
     const char* run = p;
     while (true) {
+      while (p != end_ && kPlain[static_cast<unsigned char>(*p)]) ++p;  // most of a string
       if (p == end_) return false;
       const auto c = static_cast<unsigned char>(*p);
       if (c == '"') {
@@ -343,7 +363,7 @@ class Reader {
         error != std::errc() || end != q) {
       return false;
     }
-    number_.assign(start, q);
+    if constexpr (wantsNumberText<Handler>()) number_.assign(start, q);
     return handler_.number_float(value, number_);
   }
 
