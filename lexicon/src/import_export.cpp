@@ -239,6 +239,7 @@ class DocumentWork {
     if (stop_.load(std::memory_order_relaxed) || replaced_ == nullptr) return;
     std::int64_t nextId = firstId_;
     for (std::size_t i = 0; i < content_.signs.size() && nextId != 0; ++i) {
+      if (stop_.load(std::memory_order_relaxed)) return;
       if ((*replaced_)[i] != 0) continue;
       candidates_.add(content_.signs[i], nextId);  // the ids the writer gives, while they last
       nextId = nextId < std::numeric_limits<std::int64_t>::max() ? nextId + 1 : 0;
@@ -330,10 +331,10 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     const ImportCache cache(db);
     // The write lock is taken first, so nothing changes between the checks and the writes.
     sql::Transaction transaction(db);
+    Plan plan;  // before `documents`, whose thread reads it until it is joined
     // A large import's documents are prepared on another thread while this one plans.
     DocumentWork documents(impl.path, content, signTexts);
     const auto& origins = content.origins;
-    Plan plan;
 
     std::set<std::string> languages;
     {
