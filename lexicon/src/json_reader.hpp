@@ -1,8 +1,9 @@
 #pragma once
 // A strict JSON reader (RFC 8259) that tells a handler what it reads, with the events and values of
-// nlohmann::json::sax_parse: the same documents are accepted, the same strings, numbers and
-// structure come out. It is about four times faster on the lexicon's documents, reads a part of a
-// text in place (no copy), and tells where each container starts and ends in the text.
+// nlohmann::json::sax_parse: the same documents are accepted (but for a number too small for a
+// double, which nlohmann reads as 0), the same strings, numbers and structure come out. It is about
+// four times faster on the lexicon's documents, reads a part of a text in place (no copy), and
+// tells where each container starts and ends in the text.
 //
 // It does not say why a text is not JSON: on false the caller reads the text again with nlohmann's
 // parser, whose message names the place. (So a text this reader refused by mistake would still be
@@ -300,11 +301,7 @@ class Reader {
         run = p;
         continue;
       }
-      if (c < 0x20) return false;
-      if (c < 0x80) {
-        ++p;
-        continue;
-      }
+      if (c < 0x80) return false;  // a control character (the rest of ASCII is plain)
       const std::size_t length = utf8(p);
       if (length == 0) return false;
       p += length;
