@@ -130,10 +130,6 @@ void bitXorFinal(sqlite3_context* context) {
   sqlite3_result_int64(context, sum == nullptr ? 0 : *sum);
 }
 
-}  // namespace
-
-namespace {
-
 // SQLite counts every allocation it makes under one mutex for the whole process (for
 // sqlite3_memory_used() and heap limits, which Signwright does not use). An import's two
 // connections on two threads then contend for that mutex at every allocation: turned off, the
