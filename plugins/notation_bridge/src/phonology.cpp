@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "signwright/kernel/arm_ik.hpp"
@@ -311,10 +312,32 @@ Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
   const glm::vec3 leftStart =
       other ? locationPoint(other->location, Side::Left, other->contact) : glm::vec3(0.0f);
 
-  auto build = [&](glm::vec3 rightTarget, glm::vec3 leftTarget, float twist, const char* what) {
+  // The dominant hand's orientation a fraction of the way to its end orientation.
+  std::optional<HandPose> rightTurnedTo;
+  if (description.dominant.endFingerDirection || description.dominant.endPalmNormal) {
+    HandDescription turnedHand = description.dominant;
+    if (turnedHand.endFingerDirection) turnedHand.fingerDirection = turnedHand.endFingerDirection;
+    if (turnedHand.endPalmNormal) turnedHand.palmNormal = turnedHand.endPalmNormal;
+    rightTurnedTo = handPose(turnedHand, Side::Right, *dominantShape);
+  }
+  auto rightTurned = [&](float fraction) {
+    if (!rightTurnedTo || fraction <= 0.0f) return right;
+    if (fraction >= 1.0f) return *rightTurnedTo;
+    HandPose pose = right;
+    glm::vec3 finger = glm::mix(right.fingerDirection, rightTurnedTo->fingerDirection, fraction);
+    finger = glm::length(finger) < 1e-3f ? rightTurnedTo->fingerDirection : glm::normalize(finger);
+    glm::vec3 palm = glm::mix(right.palmNormal, rightTurnedTo->palmNormal, fraction);
+    if (glm::length(palm) < 1e-3f) palm = rightTurnedTo->palmNormal;
+    pose.fingerDirection = finger;
+    pose.palmNormal = perpendicularTo(finger, glm::normalize(palm));
+    return pose;
+  };
+
+  auto build = [&](glm::vec3 rightTarget, glm::vec3 leftTarget, float twist, const char* what,
+                   float turn = 0.0f) {
     Posture posture = Posture::neutral();
     if (right.shape) applyHandConfiguration(posture, Side::Right, right.shape->angles);
-    placeArm(posture, right, rightTarget, notes, what);
+    placeArm(posture, rightTurned(turn), rightTarget, notes, what);
     if (left) {
       if (left->shape) applyHandConfiguration(posture, Side::Left, left->shape->angles);
       placeArm(posture, *left, leftTarget, notes, what);
@@ -334,14 +357,23 @@ Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
   glm::vec3 rightAt = rightStart;
   glm::vec3 leftAt = leftStart;
   Posture previous = start;
-  for (std::size_t m = 0; m < description.movements.size(); ++m) {
-    const Movement& movement = description.movements[m];
+  // An end orientation without a movement: the hand turns in place.
+  std::vector<Movement> movements = description.movements;
+  if (rightTurnedTo && movements.empty()) {
+    Movement turn;
+    turn.kind = MovementKind::Straight;
+    turn.size = 0.0f;
+    movements.push_back(turn);
+  }
+  for (std::size_t m = 0; m < movements.size(); ++m) {
+    const Movement& movement = movements[m];
     const glm::vec3 direction = glm::normalize(movement.direction);
     const glm::vec3 mirrored = description.symmetric ? mirrorX(direction) : glm::vec3(0.0f);
+    const float turn = static_cast<float>(m + 1) / static_cast<float>(movements.size());
     Json keyframes = Json::array();
     double time = 0.0;
     auto key = [&](glm::vec3 rightTarget, glm::vec3 leftTarget, float twist, double duration) {
-      Posture posture = build(rightTarget, leftTarget, twist, "movement");
+      Posture posture = build(rightTarget, leftTarget, twist, "movement", turn);
       if (samePosture(posture, previous)) return;  // nothing would move
       time += duration;
       keyframes.push_back({{"time", time}, {"posture", postureJson(posture)}});
@@ -480,7 +512,9 @@ Json handJson(const HandDescription& hand) {
           {"fingerDirection", vectorJson(hand.fingerDirection)},
           {"palmNormal", vectorJson(hand.palmNormal)},
           {"location", std::string(locationName(hand.location))},
-          {"contact", hand.contact}};
+          {"contact", hand.contact},
+          {"endFingerDirection", vectorJson(hand.endFingerDirection)},
+          {"endPalmNormal", vectorJson(hand.endPalmNormal)}};
 }
 }  // namespace
 

@@ -169,6 +169,22 @@ void readActions(const std::vector<Action>& actions, SignDescription& descriptio
           description.movements.push_back(movement);
         }
         break;
+      case ActionKind::Replace:
+        // A new orientation is where the dominant hand turns to; a new hand shape is not seeded.
+        if (action.orientation) {
+          const Orientation& to = action.orientation->dominant;
+          const auto finger =
+              notation::directionVector(directionSuffix(to.extendedFinger, "hamextfinger"));
+          const glm::vec3 fromFinger =
+              description.dominant.fingerDirection.value_or(glm::vec3(0, 1, 0));
+          if (finger) description.dominant.endFingerDirection = finger;
+          if (to.palm) {
+            description.dominant.endPalmNormal =
+                palmVector(directionSuffix(to.palm, "hampalm"), finger.value_or(fromFinger));
+          }
+        }
+        if (action.handShape) description.notes.push_back("the change of hand shape is not seeded");
+        break;
       case ActionKind::Repetition:
         if (!description.movements.empty()) description.movements.back().repetitions = 2;
         break;
@@ -203,12 +219,18 @@ char32_t symbolOfLocation(BodyLocation location) {
 Result<SignDescription> describe(std::string_view text, const notation::HandShapeCatalog& catalog) {
   std::vector<Token> tokens;
   std::size_t size = text.size();
+  std::vector<std::string> notes;
   if (looksLikeXml(text)) {
     SigmlDocument document;
     if (auto error = parseSigml(text, document)) {
       return Error{"offset " + std::to_string(error->offset) + ": " + error->reason};
     }
     tokens = document.signs.front().manual;
+    // A document of several signs (a compound, a phrase) seeds its first.
+    if (document.signs.size() > 1) {
+      notes.push_back("only the first of " + std::to_string(document.signs.size()) +
+                      " signs is seeded");
+    }
   } else if (auto error = tokenize(text, tokens)) {
     return Error{"offset " + std::to_string(error->offset) + ": " + error->reason};
   }
@@ -219,6 +241,7 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
   SignDescription description;
   description.system = "hamnosys";
   description.text = std::string(text);
+  description.notes = std::move(notes);
   std::optional<Location> dominantLocation;
   if (sign.location) dominantLocation = sign.location->dominant;
   description.dominant = readHand(sign.handShape.dominant, sign.orientation.dominant,

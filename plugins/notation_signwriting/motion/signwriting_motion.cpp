@@ -1,5 +1,6 @@
 #include <array>
 #include <cmath>
+#include <variant>
 
 #include <glm/geometric.hpp>
 
@@ -53,12 +54,34 @@ bool isHead(SymbolKey key) {
 bool isTouch(SymbolKey key) {
   return key.base >= 0x205 && key.base <= 0x20e;
 }
+// Straight arrows (ISWA 2010, as the Unicode Sutton SignWriting block names the bases): in the
+// wall plane single (22a small .. 22d largest) and double (22f); in the floor plane single (265 ..
+// 268) and double (26a). Their rotation gives the direction.
 bool isWallArrow(SymbolKey key) {
-  return key.base >= 0x22a && key.base <= 0x254;
+  return (key.base >= 0x22a && key.base <= 0x22d) || key.base == 0x22f;
 }
 bool isFloorArrow(SymbolKey key) {
-  return key.base >= 0x288 && key.base <= 0x2a5;
+  return (key.base >= 0x265 && key.base <= 0x268) || key.base == 0x26a;
 }
+// Diagonal arrows: the wall-plane direction of their rotation, and away from the signer (255 ..
+// 258) or toward the signer (259 .. 25c) at the same time.
+int diagonalDepth(SymbolKey key) {
+  if (key.base >= 0x255 && key.base <= 0x258) return 1;
+  if (key.base >= 0x259 && key.base <= 0x25c) return -1;
+  return 0;
+}
+// Circles: arm circles in the wall plane (2e3 .. 2e6, turning about the forward axis) and in the
+// floor plane (2e7 .. 2ec, "hitting wall", turning about the vertical axis).
+bool isWallCircle(SymbolKey key) {
+  return key.base >= 0x2e3 && key.base <= 0x2e6;
+}
+bool isFloorCircle(SymbolKey key) {
+  return key.base >= 0x2e7 && key.base <= 0x2ec;
+}
+constexpr std::uint16_t kWallArrow = 0x22a;
+constexpr std::uint16_t kFloorArrow = 0x265;
+constexpr std::uint16_t kWallCircle = 0x2e3;
+constexpr std::uint16_t kFloorCircle = 0x2e7;
 
 // Direction of rotation r (0-7, counterclockwise as the signer sees it) in a plane: wall plane
 // from up, floor plane from away. +x is the signer's left.
@@ -97,9 +120,18 @@ void handOrientation(SymbolKey key, glm::vec3& palmNormal, glm::vec3& fingerDire
     if (facing == 2) palmNormal = {0, 0, 1};
   }
   if (facing == 1) {
-    // Side on: the palm faces the midline, a quarter turn from the fingers in their plane.
+    // Side on: the palm faces the midline (+x for the right hand), a quarter turn from the
+    // fingers in their plane; fingers pointing across the body leave it facing down (wall plane)
+    // or toward the signer (floor plane).
     const glm::vec3 normal = floor ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
-    palmNormal = glm::normalize(glm::cross(normal, fingerDirection)) * (leftHand ? -1.0f : 1.0f);
+    glm::vec3 side = glm::normalize(glm::cross(normal, fingerDirection));
+    const float midline = leftHand ? -1.0f : 1.0f;
+    if (std::abs(side.x) < 0.1f) {
+      side = floor ? glm::vec3(0, 0, -1) : glm::vec3(0, -1, 0);
+    } else if (side.x * midline < 0.0f) {
+      side = -side;
+    }
+    palmNormal = side;
   }
 }
 
@@ -124,18 +156,35 @@ SymbolKey handSymbol(SymbolKey shape, glm::vec3 palmNormal, glm::vec3 fingerDire
 }
 
 Result<SignDescription> describe(std::string_view text, const notation::HandShapeCatalog& catalog) {
-  Sign sign;
-  if (auto error = parseSign(text, sign)) {
-    return Error{"offset " + std::to_string(error->offset) + ": " + error->reason};
-  }
   SignDescription description;
   description.system = "signwriting";
   description.text = std::string(text);
+  Sign sign;
+  if (auto error = parseSign(text, sign)) {
+    // A sign text (a compound or a phrase, signs separated by spaces) seeds its first sign.
+    SignText signText;
+    std::vector<const Sign*> signs;
+    if (!parseText(text, signText)) {
+      for (const TextItem& item : signText.items) {
+        if (const Sign* s = std::get_if<Sign>(&item)) signs.push_back(s);
+      }
+    }
+    if (signs.empty()) {
+      return Error{"offset " + std::to_string(error->offset) + ": " + error->reason};
+    }
+    sign = *signs.front();
+    if (signs.size() > 1) {
+      description.notes.push_back("only the first of " + std::to_string(signs.size()) +
+                                  " signs is seeded");
+    }
+  }
   const SpatialSymbol* right = nullptr;
+  const SpatialSymbol* rightAgain = nullptr;  // the dominant hand drawn again: where it turns to
   const SpatialSymbol* left = nullptr;
   const SpatialSymbol* head = nullptr;
   for (const SpatialSymbol& symbol : sign.symbols) {
     if (isHand(symbol.key)) {
+      if (symbol.key.rotation < 8 && right && !rightAgain) rightAgain = &symbol;
       if (symbol.key.rotation < 8 && !right) right = &symbol;
       if (symbol.key.rotation >= 8 && !left) left = &symbol;
     } else if (isHead(symbol.key) && !head) {
@@ -170,6 +219,16 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
   };
   description.dominant = readHand(*right, Side::Right);
   if (left) description.nonDominant = readHand(*left, Side::Left);
+  if (rightAgain) {
+    glm::vec3 palm, finger;
+    handOrientation(rightAgain->key, palm, finger);
+    description.dominant.endPalmNormal = palm;
+    description.dominant.endFingerDirection = finger;
+    if (rightAgain->key.base != right->key.base) {
+      description.notes.push_back("the change of hand shape to " + keyText(rightAgain->key) +
+                                  " is not seeded");
+    }
+  }
   for (const SpatialSymbol& symbol : sign.symbols) {
     if (isTouch(symbol.key)) {
       description.dominant.contact = description.dominant.location != BodyLocation::Neutral;
@@ -177,6 +236,16 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
       Movement movement;
       movement.direction =
           turned(symbol.key.rotation % 8, isFloorArrow(symbol.key), symbol.key.rotation >= 8);
+      description.movements.push_back(movement);
+    } else if (const int depth = diagonalDepth(symbol.key)) {
+      Movement movement;
+      const glm::vec3 wall = turned(symbol.key.rotation % 8, false, symbol.key.rotation >= 8);
+      movement.direction = glm::normalize(wall + glm::vec3(0.0f, 0.0f, static_cast<float>(depth)));
+      description.movements.push_back(movement);
+    } else if (isWallCircle(symbol.key) || isFloorCircle(symbol.key)) {
+      Movement movement;
+      movement.kind = MovementKind::Circular;
+      movement.direction = isWallCircle(symbol.key) ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
       description.movements.push_back(movement);
     }
   }
@@ -214,11 +283,20 @@ Result<std::string> write(const SignDescription& description, Encoding encoding)
   }
   int arrowY = handAt.y + 2 * kHandHalf + 4;
   for (const Movement& movement : description.movements) {
+    if (movement.kind == MovementKind::Circular) {
+      // The plane the circle turns in: the floor plane for a vertical axis, else the wall plane.
+      const bool floor = std::abs(movement.direction.y) > std::abs(movement.direction.z);
+      const SymbolKey circle{floor ? kFloorCircle : kWallCircle, 0, 0};
+      sign.sequence.push_back(circle);
+      sign.symbols.push_back({circle, {handAt.x, static_cast<std::int16_t>(std::min(arrowY, 720))}});
+      arrowY += 20;
+      continue;
+    }
     if (movement.kind != MovementKind::Straight) continue;
     const bool floor = std::abs(movement.direction.z) > std::abs(movement.direction.y) &&
                        std::abs(movement.direction.z) > std::abs(movement.direction.x);
     const int rotation = nearestRotation(movement.direction, floor, false);
-    const SymbolKey arrow{static_cast<std::uint16_t>(floor ? 0x288 : 0x22a), 0,
+    const SymbolKey arrow{floor ? kFloorArrow : kWallArrow, 0,
                           static_cast<std::uint8_t>(rotation)};
     if (!isIswa2010(arrow)) continue;
     sign.sequence.push_back(arrow);
