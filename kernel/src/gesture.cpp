@@ -232,6 +232,8 @@ Result<Gesture> gestureFromJson(const Json& document, const GestureJsonOptions& 
         }
         gesture.keyframes.push_back({entry["time"].get<double>(), std::move(posture).value()});
       }
+    } else if (key == "note" || key == "source" || key == "approximation" || key == "id") {
+      gesture.metadata[key] = value;
     } else {
       appendProblem(problems, prefix + key + ": unknown field");
     }
@@ -287,6 +289,8 @@ Json gestureToJson(const Gesture& gesture, bool includeFormat) {
         {{"time", keyframe.time}, {"posture", postureToJson(keyframe.posture, options)}});
   }
   document["keyframes"] = std::move(keyframes);
+  for (auto it = gesture.metadata.begin(); it != gesture.metadata.end(); ++it)
+    document[it.key()] = it.value();
   return document;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 namespace signwright {
 
@@ -18,6 +19,24 @@ std::string formatFloat(float value) {
 
 double shortestDouble(float value) {
   return std::strtod(formatFloat(value).c_str(), nullptr);
+}
+
+namespace {
+
+// The float a double is stored as; beyond the float range an infinity (a plain cast would be
+// undefined there).
+float storedAsFloat(double value) {
+  constexpr double kLargest = std::numeric_limits<float>::max();
+  if (value > kLargest) return std::numeric_limits<float>::infinity();
+  if (value < -kLargest) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(value);  // NaN stays NaN
+}
+
+}  // namespace
+
+bool insideLimits(double value, double min, double max) {
+  const float stored = storedAsFloat(value);
+  return stored >= storedAsFloat(min) && stored <= storedAsFloat(max);
 }
 
 }  // namespace signwright

@@ -98,7 +98,7 @@ class Reader {
     const bool angle = info.unit == Unit::Degree;
     const double lo = (limitsOff && angle) ? -360.0 : info.min;
     const double hi = (limitsOff && angle) ? 360.0 : info.max;
-    if (!(number >= lo && number <= hi)) {
+    if (!insideLimits(number, lo, hi)) {
       problem(path, formatFloat(static_cast<float>(number)) + " is outside [" +
                         formatFloat(static_cast<float>(lo)) + ", " +
                         formatFloat(static_cast<float>(hi)) + "]");

@@ -33,7 +33,7 @@ PostureOverrides readOverrides(const Json& object, const std::string& path, std:
       }
       const DofInfo& info = dofInfo(*dof);
       const double value = it.value().get<double>();
-      if (!(value >= info.min && value <= info.max)) {
+      if (!insideLimits(value, info.min, info.max)) {
         appendProblem(problems, where + ": " + formatFloat(static_cast<float>(value)) +
                                     " is outside [" + formatFloat(info.min) + ", " +
                                     formatFloat(info.max) + "]");

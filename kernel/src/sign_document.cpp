@@ -15,8 +15,9 @@ constexpr SignPartKind kKinds[] = {
     SignPartKind::Hold, SignPartKind::Movement, SignPartKind::Part,  SignPartKind::Gesture,
     SignPartKind::Sign, SignPartKind::Insert,   SignPartKind::Modify};
 constexpr const char* kRoles[] = {"handShape", "orientation", "location", "movement", "nonManual"};
+// What a lexicon entry carries along besides the sign itself ('lexicon export' writes them).
 constexpr const char* kMetadataKeys[] = {"notations", "keywords",      "related", "relatedSigns",
-                                         "note",      "approximation", "id"};
+                                         "note",      "approximation", "id",      "source"};
 
 std::string seconds(double time) {
   return formatFloat(static_cast<float>(time)) + " s";

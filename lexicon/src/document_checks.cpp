@@ -122,7 +122,7 @@ std::optional<HandConfiguration> readHandAngles(const Json& hand, const std::str
       }
       const double angle = joint.value().get<double>();
       const DofInfo& info = dofInfo(*dof);
-      if (!(angle >= info.min && angle <= info.max)) {
+      if (!insideLimits(angle, info.min, info.max)) {
         addProblem(problems, where + ": " + formatFloat(static_cast<float>(angle)) +
                                  " is outside [" + formatFloat(info.min) + ", " +
                                  formatFloat(info.max) + "]");

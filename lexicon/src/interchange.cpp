@@ -127,8 +127,11 @@ class EntryReader {
       return std::nullopt;
     }
     const double number = value->get<double>();
-    const bool below = loOpen ? !(number > lo) : !(number >= lo);
-    if (below || !(number <= hi)) {
+    // A limit is compared as kernel/number_format.hpp says (as stored floats); an open lower
+    // limit excludes the number that is stored as that limit.
+    const bool inside = insideLimits(number, lo, hi) &&
+                        !(loOpen && static_cast<float>(number) == static_cast<float>(lo));
+    if (!inside) {
       problems_.add(at(key), formatFloat(static_cast<float>(number)) + " is outside " +
                                  (loOpen ? "(" : "[") + formatFloat(static_cast<float>(lo)) + ", " +
                                  formatFloat(static_cast<float>(hi)) + "]");
@@ -364,7 +367,7 @@ std::optional<FacialSignalEntry> readFacialSignal(const Json& value, const std::
         continue;
       }
       const double angle = it.value().get<double>();
-      if (!(angle >= info.min && angle <= info.max)) {
+      if (!insideLimits(angle, info.min, info.max)) {
         problems.add(where, formatFloat(static_cast<float>(angle)) + " is outside [" +
                                 formatFloat(info.min) + ", " + formatFloat(info.max) + "]");
         continue;
@@ -1197,7 +1200,9 @@ Json handConfigurationToJson(const HandConfigurationEntry& entry) {
 
 Json postureEntryToJson(const PostureEntry& entry) {
   PostureWriteOptions options;
-  options.includeFormat = false;
+  // With its format, an entry's posture taken out of an export is a posture document that every
+  // command reading postures accepts.
+  options.includeFormat = true;
   options.includeComputed = false;
   options.onlyNonDefault = true;
   Posture posture = entry.posture;

@@ -7,12 +7,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
 namespace signwright::test {
 
-CommandResult runSignwright(const std::vector<std::string>& args, const std::string& input) {
+CommandResult runSignwright(const std::vector<std::string>& args, const std::string& input,
+                            const Environment& environment) {
   // A command that refuses its input may exit before reading all of it: writing the rest must
   // fail with EPIPE instead of ending the test with SIGPIPE.
   ::signal(SIGPIPE, SIG_IGN);
@@ -27,6 +29,12 @@ CommandResult runSignwright(const std::vector<std::string>& args, const std::str
     dup2(errPipe[1], 2);
     for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], errPipe[0], errPipe[1]}) close(fd);
     ::signal(SIGPIPE, SIG_DFL);  // an ignored signal would stay ignored across exec
+    for (const auto& [name, value] : environment) {
+      if (value.empty())
+        ::unsetenv(name.c_str());
+      else
+        ::setenv(name.c_str(), value.c_str(), 1);
+    }
     std::vector<char*> argv;
     std::string exe = SIGNWRIGHT_EXECUTABLE;
     argv.push_back(exe.data());

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the real `signwright` executable for integration tests.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace signwright::test {
@@ -11,7 +12,11 @@ struct CommandResult {
   std::string err;
 };
 
+// Variables set (or, with an empty value, removed) in the command's environment only.
+using Environment = std::vector<std::pair<std::string, std::string>>;
+
 // Runs build/bin/signwright with `args`, feeding `input` on stdin (stdin is a pipe, never a tty).
-CommandResult runSignwright(const std::vector<std::string>& args, const std::string& input = "");
+CommandResult runSignwright(const std::vector<std::string>& args, const std::string& input = "",
+                            const Environment& environment = {});
 
 }  // namespace signwright::test

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "signwright/kernel/result.hpp"
+
 namespace signwright::cli {
 
 // Exit status of the command line (DESIGN.md): 0 done, 1 could not be done, 2 bad input or usage.
@@ -77,5 +79,29 @@ class Arguments {
 // Reads FILE, or standard input for "-". Returns nullopt and reports on failure (exit 1).
 std::optional<std::string> readInput(const CommandContext& ctx, const std::string& path);
 bool stdinIsTerminal();
+
+// An optional FILE|- argument, by one rule for every command that takes one: FILE when given;
+// otherwise standard input ("-", or no FILE at all). Standard input that is a terminal (with no
+// FILE) or that is empty or blank is no input: `text` is nullopt, and the command uses its
+// default (the neutral posture). `ok` is false, reported (exit 1), when FILE cannot be read.
+struct OptionalInput {
+  bool ok = true;
+  std::optional<std::string> text;
+  std::string source;  // "stdin" or the path, for messages
+};
+OptionalInput readOptionalInput(const CommandContext& ctx, const std::optional<std::string>& path);
+
+// Why a file cannot be written at `path` ("" when it looks writable): its folder is missing or
+// not writable, or the path is a folder. Checked before long work (a recording, a calibration),
+// so that the work is not done for nothing.
+std::string outputFileProblem(const std::string& path);
+
+// Writes `text` to `path` whole or not at all (a temporary file beside it, renamed into place).
+Status writeFileAtomically(const std::string& path, std::string_view text);
+
+// Saves work that could not be written where the user asked (`what` names it: "capture") to a
+// new file in the user's data folder (signwright/recovered/), else the temporary folder; answers
+// its path, or "" when nothing could be written anywhere.
+std::string saveRecoveryFile(std::string_view what, std::string_view text);
 
 }  // namespace signwright::cli

@@ -31,6 +31,10 @@ int runCalibrate(CommandContext& ctx) {
   const auto hold = positiveOption(ctx, args, "--hold", 3.0, exitCode);
   if (!hold) return exitCode;
   const std::string user = deviceUser(args);
+  if (const auto out = args.option("--out")) {
+    if (const std::string problem = outputFileProblem(*out); !problem.empty())
+      return ctx.fail(kExitBadInput, "--out " + problem);
+  }
   DeviceSession session = openDeviceSession(ctx);
   auto chosen = chooseDevice(ctx, args, session, exitCode);
   if (!chosen) return exitCode;
@@ -52,6 +56,8 @@ int runCalibrate(CommandContext& ctx) {
   plugin::InputDevice& device = *chosen->driver;
   if (Status opened = device.open(id, options); !opened)
     return ctx.fail(kExitFailed, "cannot open " + id + ": " + opened.error().message);
+  // The description belongs to the open device: keep its name for the report after close().
+  const std::string deviceName = device.device().name;
   std::vector<plugin::CalibrationPose> poses = device.calibrationPoses();
   const auto& bundled = devices::bundledCalibrationPoses();
   // The optional relaxed pose is recorded with --with-relaxed (and always for a simulated wearer,
@@ -129,9 +135,13 @@ int runCalibrate(CommandContext& ctx) {
     }
   }
   if (const auto out = args.option("--out")) {
-    std::ofstream file(*out, std::ios::trunc);
-    file << profile.dump(2) << '\n';
-    if (!file) return ctx.fail(kExitFailed, *out + ": cannot be written");
+    if (Status written = writeFileAtomically(*out, profile.dump(2) + '\n'); !written) {
+      const std::string recovered = saveRecoveryFile("calibration", profile.dump(2) + '\n');
+      return ctx.fail(kExitFailed, written.error().message +
+                                       (recovered.empty() ? std::string()
+                                                          : "; the calibration is saved in " +
+                                                                recovered));
+    }
   }
   for (const std::string& note : parsed->notes)
     ctx.err << "signwright: calibrate: " << note << '\n';
@@ -147,7 +157,7 @@ int runCalibrate(CommandContext& ctx) {
     ctx.out << summary.dump(2) << '\n';
   } else {
     ctx.out << "calibrated " << parsed->channels.size() << " channels of "
-            << chosen->driver->device().name << " for " << user;
+            << (deviceName.empty() ? id : deviceName) << " for " << user;
     if (lexicon) ctx.out << "; stored in " << lexicon->path().string();
     ctx.out << '\n';
   }

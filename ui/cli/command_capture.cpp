@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "device_session.hpp"
+#include "lexicon_access.hpp"
 #include "posture_input.hpp"
 #include "signwright/devices/capture_pipeline.hpp"
 #include "signwright/devices/capture_recording.hpp"
@@ -35,24 +36,16 @@ std::optional<std::string> readText(const std::string& path) {
   return text.str();
 }
 
-// The stored calibration of this user and glove, when there is a lexicon to look in. Quiet when
-// there is none: a glove works uncalibrated.
+// The stored calibration of this user and glove in the command's lexicon. A glove works
+// uncalibrated: when the lexicon cannot be opened the capture says why and goes on.
 std::optional<devices::CalibrationProfile> storedCalibration(const CommandContext& ctx,
                                                              const std::string& user,
                                                              const std::string& key,
                                                              std::string& source) {
-  fs::path path;
-  if (ctx.global.database) {
-    path = *ctx.global.database;
-  } else if (auto userLexicon = lexicon::userLexiconPath()) {
-    path = *userLexicon;
-  }
-  std::error_code ec;
-  if (path.empty() || !fs::exists(path, ec)) return std::nullopt;
-  auto opened = lexicon::Lexicon::open(path, {.readOnly = true});
+  int exitCode = kExitOk;
+  auto opened = openCommandLexicon(ctx, true, exitCode);
   if (!opened) {
-    ctx.err << "signwright: capture: " << opened.error().message
-            << " (capturing without a stored calibration)\n";
+    ctx.err << "signwright: capture: capturing without a stored calibration\n";
     return std::nullopt;
   }
   auto record = lexicon::loadCalibration(*opened, user, key);
@@ -102,6 +95,11 @@ int runCapture(CommandContext& ctx) {
   const auto saveAs = args.option("--save-as");
   if (saveAs && saveAs->empty()) return ctx.fail(kExitBadInput, "--save-as needs a name");
   const std::string user = deviceUser(args);
+  // The destination is checked before the recording, not after it.
+  if (const auto out = args.option("--out")) {
+    if (const std::string problem = outputFileProblem(*out); !problem.empty())
+      return ctx.fail(kExitBadInput, "--out " + problem);
+  }
 
   DeviceSession session = openDeviceSession(ctx);
   auto chosen = chooseDevice(ctx, args, session, exitCode);
@@ -197,17 +195,32 @@ int runCapture(CommandContext& ctx) {
     lexicon::HandConfigurationEntry entry;
     entry.name = name;
     entry.angles = *shape;
-    document = lexicon::handConfigurationToJson(entry);
+    // A lexicon document of one hand configuration, which 'lexicon import' reads.
+    document = Json{{"format", lexicon::kLexiconFormat},
+                    {"handConfigurations", Json::array({lexicon::handConfigurationToJson(entry)})}};
   }
 
+  // A recording is never lost: what cannot be written where it was asked to go is saved in a
+  // recovery file, and the command says where.
+  const std::string documentText = document.dump(2) + '\n';
+  auto recover = [&](const std::string& why) {
+    const std::string recovered = saveRecoveryFile("capture", documentText);
+    if (recovered.empty())
+      return ctx.fail(kExitFailed, why + "; the recording could not be saved anywhere else");
+    return ctx.fail(kExitFailed, why + "; the recording is saved in " + recovered);
+  };
+  bool writtenOut = false;
   if (const auto out = args.option("--out")) {
-    std::ofstream file(*out, std::ios::trunc);
-    file << document.dump(2) << '\n';
-    if (!file) return ctx.fail(kExitFailed, *out + ": cannot be written");
+    if (Status written = writeFileAtomically(*out, documentText); !written)
+      return recover(written.error().message);
+    writtenOut = true;
   }
   if (saveAs) {
     auto lexicon = openDeviceLexicon(ctx, false, exitCode);
-    if (!lexicon) return exitCode;
+    if (!lexicon) {
+      if (writtenOut) return exitCode;
+      return recover("--save-as " + name + ": the lexicon cannot be opened");
+    }
     lexicon::EntryInfo info;
     info.source = "captured with " + deviceName + " (" + chosen->entry.driver + ")";
     info.description =
@@ -228,7 +241,12 @@ int runCapture(CommandContext& ctx) {
       entry.info = info;
       added = lexicon->add(entry);
     }
-    if (!added) return ctx.fail(kExitFailed, "--save-as " + name + ": " + added.error().message);
+    if (!added) {
+      const std::string why = "--save-as " + name + ": " + added.error().message;
+      if (writtenOut)
+        return ctx.fail(kExitFailed, why + "; the recording is in " + *args.option("--out"));
+      return recover(why);
+    }
   }
 
   const double duration = recording.durationSeconds();

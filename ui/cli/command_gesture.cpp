@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "lexicon_access.hpp"
 #include "posture_input.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/kernel/gesture.hpp"
@@ -16,6 +17,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// The gesture document at `path` ("-": stdin); the names its keyframes use come from the
+// command's lexicon (lexicon_access.hpp), which is opened only when there are names.
 std::optional<Gesture> loadGesture(const CommandContext& ctx, const std::string& path,
                                    int& exitCode) {
   const auto text = readInput(ctx, path);
@@ -23,10 +26,13 @@ std::optional<Gesture> loadGesture(const CommandContext& ctx, const std::string&
     exitCode = kExitFailed;
     return std::nullopt;
   }
-  auto gesture = parseGesture(*text);
+  CommandLexiconResolver names(ctx);
+  GestureJsonOptions options;
+  options.resolver = &names;
+  auto gesture = parseGesture(*text, options);
   if (!gesture) {
     reportProblems(ctx, path == "-" ? "stdin" : path, gesture.error().message);
-    exitCode = kExitBadInput;
+    exitCode = names.failed() ? names.exitCode() : kExitBadInput;
     return std::nullopt;
   }
   return std::move(gesture).value();

@@ -51,14 +51,10 @@ int runInit(CommandContext& ctx) {
   if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
   if (!args.positionals().empty())
     return ctx.fail(kExitBadInput, "takes no arguments (the path is --db PATH)");
-  fs::path path;
-  if (ctx.global.database) {
-    path = *ctx.global.database;
-  } else {
-    auto user = userLexiconPath();
-    if (!user) return ctx.fail(kExitFailed, user.error().message);
-    path = *user;
-  }
+  int exitCode = kExitOk;
+  const auto location = commandLexiconLocation(ctx, exitCode);
+  if (!location) return exitCode;
+  const fs::path path = *location;
   std::error_code ec;
   if (fs::exists(path, ec)) {
     return ctx.fail(kExitFailed,

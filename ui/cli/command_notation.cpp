@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "lexicon_access.hpp"
 #include "signwright/kernel/plugin/notation_system.hpp"
 #include "signwright/kernel/posture_json.hpp"
 #include "signwright/plugin_host/plugin_registry.hpp"
@@ -53,15 +54,24 @@ std::string knownSystems(plugin::PluginRegistry& registry) {
   return names.empty() ? "none (no notation system plugin was found)" : names;
 }
 
-// The notation system plugin whose info().id is `system`, made with the lexicon of --db.
-std::optional<Loaded> loadSystem(CommandContext& ctx, const std::string& system, int& exit) {
+// Whether a subcommand needs the lexicon's hand configurations and names (transcribe, seed).
+enum class LexiconUse { None = 1, HandShapesAndNames };
+
+// The notation system plugin whose info().id is `system`, made with the command's lexicon (the
+// one rule of lexicon_access.hpp) when the subcommand needs one.
+std::optional<Loaded> loadSystem(CommandContext& ctx, const std::string& system, LexiconUse use,
+                                 int& exit) {
+  Json overrides = Json::object();
+  if (use == LexiconUse::HandShapesAndNames) {
+    const auto path = commandLexiconPath(ctx, exit);
+    if (!path) return std::nullopt;
+    overrides["lexicon"] = path->string();
+  }
   Loaded loaded;
   loaded.registry = std::make_unique<plugin::PluginRegistry>(
       plugin::pluginSearchPath(plugin::processSearchPathInputs(ctx.global.pluginDirectories)));
   loaded.registry->discover();
   loaded.registry->loadAll();
-  Json overrides = Json::object();
-  if (ctx.global.database) overrides["lexicon"] = *ctx.global.database;
   for (const std::string& id : loaded.registry->loaded(plugin::PluginKind::NotationSystem)) {
     auto shared = loaded.registry->instance<NotationSystem>(id);
     if (!shared || (*shared)->info().id != system) continue;
@@ -105,14 +115,15 @@ std::optional<std::string> textArgument(CommandContext& ctx, const Arguments& ar
 // Runs `body` with the loaded system after the common arguments were read.
 template <typename Body>
 int withSystem(CommandContext& ctx, std::vector<std::string> flags,
-               std::vector<std::string> options, Body body) {
+               std::vector<std::string> options, Body body,
+               LexiconUse use = LexiconUse::None) {
   options.push_back("--system");
   Arguments args(ctx.args, std::move(flags), std::move(options));
   if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
   const auto system = args.option("--system");
   if (!system) return ctx.fail(kExitBadInput, "--system stokoe|hamnosys|signwriting is required");
   int exit = kExitOk;
-  auto loaded = loadSystem(ctx, *system, exit);
+  auto loaded = loadSystem(ctx, *system, use, exit);
   if (!loaded) return exit;
   return body(args, *loaded->system);
 }
@@ -238,7 +249,7 @@ int runTranscribe(CommandContext& ctx) {
     if (!notation) return ctx.fail(kExitFailed, notation.error().message);
     ctx.out << *notation << '\n';
     return kExitOk;
-  });
+  }, LexiconUse::HandShapesAndNames);
 }
 
 int runSeed(CommandContext& ctx) {
@@ -257,7 +268,7 @@ int runSeed(CommandContext& ctx) {
                         (*sign)["language"] = *language;
                       ctx.out << sign->dump(2) << '\n';
                       return kExitOk;
-                    });
+                    }, LexiconUse::HandShapesAndNames);
 }
 
 int runSymbols(CommandContext& ctx) {
@@ -314,20 +325,9 @@ int runSearch(CommandContext& ctx) {
             return ctx.fail(kExitBadInput,
                             "'" + term + "' is not a symbol term (S14c20, S14c2, S14c, S14cu0)");
         }
-        std::filesystem::path path;
-        if (ctx.global.database) {
-          path = *ctx.global.database;
-        } else if (auto user = lexicon::userLexiconPath(); user && std::filesystem::exists(*user)) {
-          path = *user;
-        } else if (auto bundled = lexicon::bundledLexiconPath()) {
-          path = *bundled;
-        } else {
-          return ctx.fail(kExitFailed, "no lexicon to search (give one with --db)");
-        }
-        lexicon::OpenOptions options;
-        options.readOnly = true;
-        auto opened = lexicon::Lexicon::open(path, options);
-        if (!opened) return ctx.fail(kExitFailed, opened.error().message);
+        int exit = kExitOk;
+        auto opened = openCommandLexicon(ctx, true, exit);
+        if (!opened) return exit;
         auto content = opened->exportContent();
         if (!content) return ctx.fail(kExitFailed, content.error().message);
         std::size_t limit = 50;

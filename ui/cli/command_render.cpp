@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -86,6 +87,33 @@ std::optional<double> parseNumber(const std::string& text) {
   const double value = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
   return value;
+}
+
+// What `render` writes is PNG: one image to FILE.png, a sequence to a folder. The format follows
+// the name, so a name that asks for another one (learn.mp4, x.gif, x.jpg) is refused before any
+// work, with what to write instead ("" when the name is fine).
+std::string lowerExtension(const std::string& path) {
+  std::string extension = fs::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+std::string imageOutputProblem(const std::string& out) {
+  const std::string extension = lowerExtension(out);
+  if (extension == ".png") return "";
+  if (extension.empty())
+    return "--out " + out + ": the image's name must end in .png (render writes PNG images)";
+  return "--out " + out + ": render writes PNG images (FILE.png), and " + extension +
+         " is not one it can write (for a sequence of PNG frames: --fps N --out DIR/)";
+}
+
+std::string sequenceOutputProblem(const std::string& out) {
+  std::error_code ec;
+  if (fs::is_directory(out, ec) || out.back() == '/') return "";
+  const std::string extension = lowerExtension(out);
+  if (extension.empty()) return "";
+  return "--out " + out + ": --fps writes a folder of PNG frames (--out DIR/), and " + extension +
+         " is not a format render can write";
 }
 
 bool stderrIsTerminal() {
@@ -333,6 +361,8 @@ int runContactSheet(CommandContext& ctx, const Arguments& args, const std::strin
   }
   const auto out = args.option("--out");
   if (!out) return ctx.fail(kExitBadInput, "--out FILE.png is required");
+  if (const std::string problem = imageOutputProblem(*out); !problem.empty())
+    return ctx.fail(kExitBadInput, problem);
   int exitCode = kExitOk;
   auto lexicon = openLexicon(ctx, exitCode);
   if (!lexicon) return exitCode;
@@ -420,21 +450,18 @@ std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args,
     exitCode = ctx.fail(kExitBadInput, "give a FILE or --sign GLOSS, not both");
     return std::nullopt;
   }
-  std::optional<lexicon::Lexicon> lexicon;
-  std::unique_ptr<LexiconResolver> resolver;
-  auto needLexicon = [&]() -> bool {
-    if (resolver) return true;
-    lexicon = openLexicon(ctx, exitCode);
-    if (!lexicon) return false;
-    resolver = lexicon->resolver();
-    return true;
+  // Names in a sign or gesture come from the command's lexicon, opened when a name is asked for.
+  CommandLexiconResolver names(ctx);
+  // After a failed resolution: the lexicon's own failure, when that was the cause.
+  auto failedWith = [&](int code) {
+    exitCode = names.failed() ? names.exitCode() : code;
+    return false;
   };
   auto flatten = [&](const SignDocument& sign, const std::string& source) -> bool {
-    auto timeline = flattenSign(sign, resolver.get());
+    auto timeline = flattenSign(sign, &names);
     if (!timeline) {
       reportProblems(ctx, source, timeline.error().message);
-      exitCode = kExitBadInput;
-      return false;
+      return failedWith(kExitBadInput);
     }
     auto track = GestureTrack::build(timeline->toGesture());
     if (!track) {
@@ -447,7 +474,11 @@ std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args,
   };
 
   if (gloss) {
-    if (!needLexicon()) return std::nullopt;
+    lexicon::Lexicon* lexicon = names.lexicon();
+    if (lexicon == nullptr) {
+      exitCode = names.exitCode();
+      return std::nullopt;
+    }
     std::string language = args.option("--language").value_or("");
     if (language.empty()) {
       // The sign languages that have this gloss: it must be one.
@@ -474,7 +505,7 @@ std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args,
       }
       language = languages.front();
     }
-    auto document = resolver->sign(*gloss, language);
+    auto document = names.sign(*gloss, language);
     if (!document) {
       exitCode = ctx.fail(kExitBadInput,
                           "--sign: the lexicon has no sign '" + *gloss + "' in " + language);
@@ -489,29 +520,33 @@ std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args,
     exitCode = ctx.fail(kExitBadInput, "takes one posture, gesture or sign file (or -)");
     return std::nullopt;
   }
-  const std::string path = args.positionals().empty() ? "-" : args.positionals()[0];
-  if (path == "-" && args.positionals().empty() && stdinIsTerminal()) {
+  const std::optional<std::string> path =
+      args.positionals().empty() ? std::nullopt : std::optional(args.positionals()[0]);
+  const OptionalInput given = readOptionalInput(ctx, path);
+  if (!given.ok) {
+    exitCode = kExitFailed;
+    return std::nullopt;
+  }
+  if (!given.text) {
     input.posture = Posture::neutral();
     input.name = "neutral";
     return input;
   }
-  const auto text = readInput(ctx, path);
-  if (!text) {
-    exitCode = kExitFailed;
-    return std::nullopt;
-  }
-  const std::string source = path == "-" ? "stdin" : path;
+  const std::string& text = *given.text;
+  const std::string& source = given.source;
   input.name = source;
-  const Json document = Json::parse(*text, nullptr, false);
+  const Json document = Json::parse(text, nullptr, false);
   const std::string format =
       document.is_object() && document.contains("format") && document["format"].is_string()
           ? document["format"].get<std::string>()
           : "";
   if (format.rfind("signwright.gesture/", 0) == 0) {
-    auto gesture = parseGesture(*text);
+    GestureJsonOptions options;
+    options.resolver = &names;
+    auto gesture = parseGesture(text, options);
     if (!gesture) {
       reportProblems(ctx, source, gesture.error().message);
-      exitCode = kExitBadInput;
+      failedWith(kExitBadInput);
       return std::nullopt;
     }
     auto track = GestureTrack::build(*gesture);
@@ -524,18 +559,16 @@ std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args,
     return input;
   }
   if (format.rfind("signwright.sign/", 0) == 0) {
-    auto sign = parseSign(*text);
+    auto sign = parseSign(text);
     if (!sign) {
       reportProblems(ctx, source, sign.error().message);
       exitCode = kExitBadInput;
       return std::nullopt;
     }
-    // Names in the sign come from the lexicon; a sign with inline postures only needs none.
-    if (!flattenSign(*sign, nullptr) && !needLexicon()) return std::nullopt;
     if (!flatten(*sign, source)) return std::nullopt;
     return input;
   }
-  auto posture = parsePosture(*text);
+  auto posture = parsePosture(text);
   if (!posture) {
     reportProblems(ctx, source, posture.error().message);
     exitCode = kExitBadInput;
@@ -567,6 +600,11 @@ int runRender(CommandContext& ctx) {
     }
   }
   if (time && fps) return ctx.fail(kExitBadInput, "give --time or --fps, not both");
+  if (out->empty()) return ctx.fail(kExitBadInput, "--out needs a file or folder name");
+  if (const std::string problem = fps ? sequenceOutputProblem(*out) : imageOutputProblem(*out);
+      !problem.empty()) {
+    return ctx.fail(kExitBadInput, problem);
+  }
 
   int exitCode = kExitOk;
   auto input = loadInput(ctx, args, exitCode);

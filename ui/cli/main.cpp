@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "demo.hpp"
 #include "editor_launch.hpp"
+#include "lexicon_access.hpp"
 #include "signwright_version.hpp"
 
 namespace {
@@ -86,6 +87,12 @@ int main(int argc, char** argv) {
       return std::nullopt;
     };
     if (auto db = takeValue("--db")) {
+      // Checked here, once, so that the editor and every command refuse it alike.
+      if (const std::string problem = signwright::cli::databaseLocationProblem(*db);
+          !problem.empty()) {
+        std::cerr << "signwright: " << problem << '\n';
+        return signwright::cli::kExitBadInput;
+      }
       global.database = *db;
     } else if (auto dir = takeValue("--plugins")) {
       global.pluginDirectories.push_back(*dir);

@@ -17,19 +17,20 @@ void reportProblems(const CommandContext& ctx, const std::string& source,
 
 std::optional<Posture> loadPostureArgument(const CommandContext& ctx,
                                            const std::optional<std::string>& path, int& exitCode) {
-  std::string source = path.value_or("-");
-  if (!path && stdinIsTerminal()) {
-    ctx.err << "signwright: " << ctx.name << ": no posture given, using the neutral posture\n";
-    return Posture::neutral();
-  }
-  const auto text = readInput(ctx, source);
-  if (!text) {
+  const OptionalInput input = readOptionalInput(ctx, path);
+  if (!input.ok) {
     exitCode = kExitFailed;
     return std::nullopt;
   }
+  if (!input.text) {
+    ctx.err << "signwright: " << ctx.name << ": no posture given, using the neutral posture\n";
+    return Posture::neutral();
+  }
+  const std::string& source = input.source;
+  const auto& text = input.text;
   auto posture = parsePosture(*text);
   if (!posture) {
-    reportProblems(ctx, source == "-" ? "stdin" : source, posture.error().message);
+    reportProblems(ctx, source, posture.error().message);
     exitCode = kExitBadInput;
     return std::nullopt;
   }

@@ -112,7 +112,7 @@ class Reader {
                 double fallback = 0.0) {
     const auto value = number(parent, path, key);
     if (!value) return static_cast<float>(fallback);
-    if (*value < lo || *value > hi) {
+    if (!insideLimits(*value, lo, hi)) {
       problem(join(path, key),
               degrees(*value) + " is outside [" + degrees(lo) + ", " + degrees(hi) + "]");
       return static_cast<float>(fallback);

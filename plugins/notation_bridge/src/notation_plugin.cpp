@@ -7,7 +7,27 @@
 
 namespace signwright::notation {
 
-Result<HandShapeCatalog> loadCatalog(const std::string& path) {
+class NotationLexicon {
+ public:
+  NotationLexicon(lexicon::Lexicon lexicon, HandShapeCatalog catalog)
+      : lexicon_(std::move(lexicon)), catalog_(std::move(catalog)), names_(lexicon_.resolver()) {}
+  const HandShapeCatalog& catalog() const { return catalog_; }
+
+  // The sign's timed postures, its names resolved in this lexicon. One caller at a time: the
+  // lexicon's connection is not shared between threads.
+  Result<std::vector<TimedPosture>> signKeys(const nlohmann::ordered_json& sign) const {
+    std::lock_guard lock(mutex_);
+    return notation::signKeys(sign, names_.get());
+  }
+
+ private:
+  lexicon::Lexicon lexicon_;
+  HandShapeCatalog catalog_;
+  std::unique_ptr<LexiconResolver> names_;
+  mutable std::mutex mutex_;
+};
+
+Result<std::unique_ptr<NotationLexicon>> openNotationLexicon(const std::string& path) {
   std::filesystem::path file = path;
   if (file.empty()) {
     auto user = lexicon::userLexiconPath();
@@ -28,16 +48,27 @@ Result<HandShapeCatalog> loadCatalog(const std::string& path) {
   if (!opened) return Error{"lexicon " + file.string() + ": " + opened.error().message};
   auto content = opened->exportContent();
   if (!content) return Error{"lexicon " + file.string() + ": " + content.error().message};
-  return HandShapeCatalog(std::move(content->handConfigurations));
+  return std::make_unique<NotationLexicon>(std::move(opened).value(),
+                                           HandShapeCatalog(std::move(content->handConfigurations)));
+}
+
+MotionNotationSystem::MotionNotationSystem(std::string lexiconPath)
+    : lexiconPath_(std::move(lexiconPath)) {}
+MotionNotationSystem::~MotionNotationSystem() = default;
+
+Result<const NotationLexicon*> MotionNotationSystem::lexicon() const {
+  std::call_once(loaded_, [this] {
+    lexicon_ = std::make_unique<Result<std::unique_ptr<NotationLexicon>>>(
+        plugin::guarded("lexicon", [this]() { return openNotationLexicon(lexiconPath_); }));
+  });
+  if (!lexicon_->ok()) return lexicon_->error();
+  return lexicon_->value().get();
 }
 
 Result<const HandShapeCatalog*> MotionNotationSystem::catalog() const {
-  std::call_once(loaded_, [this] {
-    catalog_ = std::make_unique<Result<HandShapeCatalog>>(
-        plugin::guarded("lexicon", [this]() { return loadCatalog(lexiconPath_); }));
-  });
-  if (!catalog_->ok()) return catalog_->error();
-  return &catalog_->value();
+  auto opened = lexicon();
+  if (!opened) return opened.error();
+  return &(*opened)->catalog();
 }
 
 Result<std::string> MotionNotationSystem::doTranscribePosture(
@@ -52,11 +83,11 @@ Result<std::string> MotionNotationSystem::doTranscribePosture(
 Result<std::string> MotionNotationSystem::doTranscribeSign(
     const nlohmann::ordered_json& sign) const noexcept {
   return plugin::guarded("transcribe", [&]() -> Result<std::string> {
-    auto shapes = catalog();
-    if (!shapes) return shapes.error();
-    auto keys = signKeys(sign, nullptr);
+    auto opened = lexicon();
+    if (!opened) return opened.error();
+    auto keys = (*opened)->signKeys(sign);
     if (!keys) return keys.error();
-    return writeDescription(describeMotion(*keys, **shapes, systemId()));
+    return writeDescription(describeMotion(*keys, (*opened)->catalog(), systemId()));
   });
 }
 

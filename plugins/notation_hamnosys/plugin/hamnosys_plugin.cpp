@@ -39,7 +39,10 @@ Result<hns::XmlElement> elementFrom(const ordered_json& json, const std::string&
   hns::XmlElement element;
   element.name = json.at("element").get<std::string>();
   if (element.name.empty()) return Error{path + ".element: empty"};
-  for (const auto& [name, value] : json.value("attributes", ordered_json::object()).items()) {
+  // Held in a variable: a range-for over items() of the temporary that value() returns would
+  // iterate a destroyed object.
+  const ordered_json attributes = json.value("attributes", ordered_json::object());
+  for (const auto& [name, value] : attributes.items()) {
     element.attributes.emplace_back(name, value.get<std::string>());
   }
   const auto children = json.value("children", ordered_json::array());

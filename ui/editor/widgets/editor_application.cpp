@@ -182,7 +182,9 @@ int runEditor(int argc, char** argv) {
   QString language = options->language;
   if (language.isEmpty()) language = QSettings().value(QStringLiteral("language")).toString();
   if (language.isEmpty()) language = systemLanguage();
-  window.setLanguage(language);
+  // The language the settings hold stays as it is: a --language given for this run, or the
+  // system's language, is not stored.
+  window.setLanguage(language, MainWindow::LanguageChoice::ThisRunOnly);
   if (!options->panel.isEmpty()) window.showPanel(*parsePanel(options->panel));
   if (!options->open.isEmpty()) {
     if (Status opened = window.document().load(options->open); !opened) {

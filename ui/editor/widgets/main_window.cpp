@@ -19,6 +19,8 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -59,6 +61,17 @@
 namespace signwright::editor {
 
 namespace {
+
+// A panel's scroll area asks for the panel's own size, so the panel is shown whole whenever the
+// window has room for it, and scrolls only when it has not.
+class PanelScroller final : public QScrollArea {
+ public:
+  using QScrollArea::QScrollArea;
+  QSize sizeHint() const override {
+    if (widget() == nullptr) return QScrollArea::sizeHint();
+    return widget()->sizeHint() + QSize(verticalScrollBar()->sizeHint().width(), 0);
+  }
+};
 
 constexpr const char* kPanelNames[kPanelCount] = {"hand", "body",     "face", "gesture",
                                                   "sign", "location", "scene"};
@@ -166,7 +179,13 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
   for (QWidget* panel :
        std::initializer_list<QWidget*>{handPanel_, bodyPanel_, facialPanel_, gesturePanel_,
                                        signPanel_, locationPanel_, scenePanel_}) {
-    tabs_->addTab(panel, QString());
+    // Each panel scrolls when the window is smaller than the panel would like to be, so that the
+    // window keeps the size it is given (1280x800 screens included) instead of growing past it.
+    auto* scroller = new PanelScroller(tabs_);
+    scroller->setWidget(panel);
+    scroller->setWidgetResizable(true);
+    scroller->setFrameShape(QFrame::NoFrame);
+    tabs_->addTab(scroller, QString());
   }
   connect(handPanel_, &HandConfigurationPanel::message, this, &MainWindow::showMessage);
   connect(bodyPanel_, &BodyPosturePanel::message, this, &MainWindow::showMessage);
@@ -229,8 +248,9 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
   auto* splitter = new QSplitter(Qt::Vertical, this);
   splitter->addWidget(top);
   splitter->addWidget(tabs_);
-  splitter->setStretchFactor(0, 3);
-  splitter->setStretchFactor(1, 2);
+  // The views take the room the panels leave (they are drawn at any size).
+  splitter->setStretchFactor(0, 1);
+  splitter->setStretchFactor(1, 0);
   splitter->setChildrenCollapsible(false);
   auto* central = new QWidget(this);
   auto* centralLayout = new QVBoxLayout(central);
@@ -449,7 +469,7 @@ void MainWindow::showPanel(Panel panel) {
   tabs_->setCurrentIndex(static_cast<int>(panel));
 }
 
-bool MainWindow::setLanguage(const QString& code) {
+bool MainWindow::setLanguage(const QString& code, LanguageChoice choice) {
   if (!installLanguage(code)) return false;
   // The translators post LanguageChange; deliver it now so the window reads in the new language
   // as soon as it is chosen.
@@ -459,7 +479,7 @@ bool MainWindow::setLanguage(const QString& code) {
   language_ = code;
   english_->setChecked(code == QLatin1String("en"));
   german_->setChecked(code == QLatin1String("de"));
-  QSettings().setValue(QStringLiteral("language"), code);
+  if (choice == LanguageChoice::Remembered) QSettings().setValue(QStringLiteral("language"), code);
   return true;
 }
 

@@ -94,8 +94,11 @@ class MainWindow : public QMainWindow {
   Autosave& autosave() { return *autosave_; }
 
   void showPanel(Panel panel);
+  // Whether a language choice is kept in the settings for the next runs: the View menu's choice
+  // is; the language given on the command line (--language) is for this run only.
+  enum class LanguageChoice { Remembered = 1, ThisRunOnly };
   // Switches the interface language ("en", "de"); false when it is not available.
-  bool setLanguage(const QString& code);
+  bool setLanguage(const QString& code, LanguageChoice choice = LanguageChoice::Remembered);
   QString language() const { return language_; }
 
   // True once every view has presented a frame and every hand-shape icon is rendered (or there

@@ -30,6 +30,9 @@ struct Gesture {
   std::string name;
   Interpolation interpolation = Interpolation::Smooth;
   std::vector<Keyframe> keyframes;
+  // What a lexicon entry carries along (note, source, approximation, id), kept unchanged so that
+  // a gesture taken from `lexicon export` reads, plays and is written back with it.
+  nlohmann::ordered_json metadata = nlohmann::ordered_json::object();
 
   // A new gesture: two neutral postures at 0 s and 2 s.
   static Gesture makeDefault();

@@ -10,4 +10,11 @@ std::string formatFloat(float value);
 // The double nearest to that text, so JSON writers print it short ("0.1", not "0.10000000149").
 double shortestDouble(float value);
 
+// The one rule for comparing a number read from a document or an option against a limit of the
+// schema: the number is compared as the float it is stored as, the limits as the floats they are.
+// So a value written as the schema prints its own limit ("4.35") is inside that limit, although
+// the double 4.35 lies a little above the float 4.35f. NaN is outside; so is an infinity, unless
+// the limit is one.
+bool insideLimits(double value, double min, double max);
+
 }  // namespace signwright

@@ -13,14 +13,18 @@
 
 namespace signwright::notation {
 
-// The hand configurations of a lexicon. `path` empty: the user's lexicon when it exists, else the
-// bundled default lexicon. The lexicon is opened read only; nothing is written.
-Result<HandShapeCatalog> loadCatalog(const std::string& path);
+// A lexicon opened read only for a notation system: its hand configurations as a catalog, and
+// its names (postures, hand configurations, facial signals, gestures, signs) for the signs it
+// transcribes. `path` empty: the user's lexicon when it exists, else the bundled default lexicon.
+// Nothing is written.
+class NotationLexicon;
+Result<std::unique_ptr<NotationLexicon>> openNotationLexicon(const std::string& path);
 
 class MotionNotationSystem : public plugin::NotationSystem {
  public:
-  // `lexiconPath` as for loadCatalog; the catalog is read on first use.
-  explicit MotionNotationSystem(std::string lexiconPath) : lexiconPath_(std::move(lexiconPath)) {}
+  // `lexiconPath` as for openNotationLexicon; the lexicon is read on first use.
+  explicit MotionNotationSystem(std::string lexiconPath);
+  ~MotionNotationSystem() override;
 
  protected:
   // The text as a description (hand shape codes as the catalog knows them).
@@ -33,13 +37,14 @@ class MotionNotationSystem : public plugin::NotationSystem {
   Result<const HandShapeCatalog*> catalog() const;
 
  private:
+  Result<const NotationLexicon*> lexicon() const;
   Result<std::string> doTranscribePosture(const Posture& posture) const noexcept override;
   Result<std::string> doTranscribeSign(const nlohmann::ordered_json& sign) const noexcept override;
   Result<nlohmann::ordered_json> doSeed(std::string_view text) const noexcept override;
 
   std::string lexiconPath_;
   mutable std::once_flag loaded_;
-  mutable std::unique_ptr<Result<HandShapeCatalog>> catalog_;
+  mutable std::unique_ptr<Result<std::unique_ptr<NotationLexicon>>> lexicon_;
 };
 
 }  // namespace signwright::notation
