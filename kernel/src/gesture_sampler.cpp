@@ -73,6 +73,7 @@ bool GestureSampleJob::Run() const {
     std::copy_n(t.values(key), kDofCount, out.dofs.begin());
     out.fields = keyframe.posture.fields;
     out.constraintsOff = keyframe.posture.constraintsOff;
+    out.thumbContacts = keyframe.posture.thumbContacts;
     out.computed.valid = false;
     if (applyConstraints)
       solvePosture(out, constraintOptions ? *constraintOptions : HandConstraintOptions{});
@@ -113,6 +114,14 @@ bool GestureSampleJob::Run() const {
   const Keyframe& before = t.keyframe(k);
   out.fields = before.posture.fields;
   out.constraintsOff = before.posture.constraintsOff;
+  // A contact holds through an in-between when both keys declare it (a hold, a movement of the
+  // arm with one hand shape, or two shapes that share it); between shapes that do not share it the
+  // thumb moves freely.
+  const Keyframe& after = t.keyframe(k + 1);
+  for (std::size_t side = 0; side < 2; ++side) {
+    out.thumbContacts[side] = static_cast<ThumbContacts>(before.posture.thumbContacts[side] &
+                                                         after.posture.thumbContacts[side]);
+  }
   out.computed.valid = false;
   if (applyConstraints)
     solvePosture(out, constraintOptions ? *constraintOptions : HandConstraintOptions{});

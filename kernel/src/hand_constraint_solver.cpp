@@ -1,10 +1,13 @@
 #include "signwright/kernel/hand_constraint_solver.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <iterator>
 #include <cmath>
 #include <limits>
 
 #include "constraints/chain_projection.hpp"
+#include "constraints/hand_chain.hpp"
 #include "constraints/hand_solver_internal.hpp"
 
 namespace signwright {
@@ -422,12 +425,35 @@ void solveThumb(HandState& s) {
     return std::clamp(cmc / abductionRatio, s.lo[mcpAA], s.hi[mcpAA]);
   };
 
-  // cmcFE = ratio (mcpFE - offset): the nearest point of that line within both ranges.
+  // cmcFE >= ratio (mcpFE - offset) (or = with the equality form): the nearest point of that
+  // half-plane (line) within both ranges. When the box alone already satisfies the bound, that is
+  // the nearest point; otherwise the nearest point lies on the line.
   {
     double lo = s.lo[mcpFE], hi = s.hi[mcpFE];
     bool ignored = false;
     intersect(lo, hi, s.lo[cmcFE] / ratio + offset, s.hi[cmcFE] / ratio + offset, ignored);
     const double m0 = s.value(mcpFE), c0 = s.value(cmcFE);
+    const bool equality = t.cmcFlexionEquality;
+    const auto satisfies = [&](double m, double c) {
+      return equality ? near(c, ratio * (m - offset))
+                      : c >= ratio * (m - offset) - kFeasibilityTolerance;
+    };
+    const bool inRange =
+        within(m0, s.lo[mcpFE], s.hi[mcpFE]) && within(c0, s.lo[cmcFE], s.hi[cmcFE]);
+    const bool onLine = satisfies(m0, c0);
+    // The bound form: the value the active joint (or the box) gives, if the bound then holds.
+    bool boxed = false;
+    if (!equality && !(inRange && onLine)) {
+      double m = std::clamp(m0, s.lo[mcpFE], s.hi[mcpFE]);
+      double c = std::clamp(c0, s.lo[cmcFE], s.hi[cmcFE]);
+      if (s.isActive(mcpFE)) m = s.activeValue;
+      if (s.isActive(cmcFE)) c = s.activeValue;
+      if (satisfies(m, c)) {
+        s.set(mcpFE, m, s.staticCause(mcpFE));
+        s.set(cmcFE, c, s.staticCause(cmcFE));
+        boxed = true;
+      }
+    }
     double u = 0.0;
     if (s.isActive(mcpFE)) {
       u = s.activeValue;
@@ -438,10 +464,7 @@ void solveThumb(HandState& s) {
           (s.w[mcpFE] + ratio * ratio * s.w[cmcFE]);
     }
     u = std::clamp(u, lo, hi);
-    const bool inRange =
-        within(m0, s.lo[mcpFE], s.hi[mcpFE]) && within(c0, s.lo[cmcFE], s.hi[cmcFE]);
-    const bool onLine = near(c0, ratio * (m0 - offset));
-    if (!(inRange && onLine)) {
+    if (!boxed && !(inRange && onLine)) {
       const Cause why{ConstraintGroup::Thumb, t.cmcFlexionRule, t.cmcFlexionSource};
       const bool activeMoved = s.isActive(mcpFE) || s.isActive(cmcFE);
       s.set(mcpFE, u, onLine && !activeMoved ? s.staticCause(mcpFE) : why);
@@ -492,6 +515,182 @@ void solveThumb(HandState& s) {
   }
 }
 
+// ---- Thumb contacts of the hand's shape ----
+
+// A declared contact holds while the thumb tip is this close to the finger tips (metres); closer
+// contacts are left untouched (which keeps solve(solve(x)) == solve(x)), farther ones are restored
+// to within kContactGoal.
+constexpr double kContactTolerance = 0.0005;
+constexpr double kContactGoal = 0.0001;
+constexpr int kContactIterations = 40;
+constexpr std::string_view kContactSource = "handShape";
+constexpr std::string_view kContactRule[kFingerCount] = {
+    "thumb tip on the index tip (the hand shape's contact)",
+    "thumb tip on the middle tip (the hand shape's contact)",
+    "thumb tip on the ring tip (the hand shape's contact)",
+    "thumb tip on the pinky tip (the hand shape's contact)"};
+
+// The thumb joints the contact moves; the MCP abduction follows the CMC's (and the IP the MCP
+// abduction with the weak constraint), so the thumb solve keeps them consistent.
+constexpr ThumbDof kContactJoints[] = {ThumbDof::CmcFE, ThumbDof::CmcAA, ThumbDof::McpFE,
+                                       ThumbDof::IpFE, ThumbDof::CmcTwist};
+constexpr std::size_t kContactJointCount = std::size(kContactJoints);
+
+struct ContactProblem {
+  HandState& s;
+  std::span<const float> dofs;
+  Side side;
+  unsigned fingers;
+  DigitTips targets;
+
+  // Sum of squared distances from the thumb tip to each contacted finger tip, and the largest.
+  double error(double* largest = nullptr) const {
+    const glm::vec3 thumb = thumbTip(dofs, side);
+    double sum = 0.0, worst = 0.0;
+    for (std::size_t f = 0; f < kFingerCount; ++f) {
+      if (((fingers >> f) & 1u) == 0) continue;
+      const glm::vec3 d = thumb - targets.finger[f];
+      const double squared = static_cast<double>(d.x) * d.x + static_cast<double>(d.y) * d.y +
+                             static_cast<double>(d.z) * d.z;
+      sum += squared;
+      worst = std::max(worst, std::sqrt(squared));
+    }
+    if (largest != nullptr) *largest = worst;
+    return sum;
+  }
+  void residuals(double* r) const {
+    const glm::vec3 thumb = thumbTip(dofs, side);
+    std::size_t k = 0;
+    for (std::size_t f = 0; f < kFingerCount; ++f) {
+      if (((fingers >> f) & 1u) == 0) continue;
+      for (int c = 0; c < 3; ++c) r[k++] = static_cast<double>(thumb[c] - targets.finger[f][c]);
+    }
+  }
+  // Writes the contact joints and projects the thumb onto its constraints.
+  void apply(const double* p) {
+    for (std::size_t i = 0; i < kContactJointCount; ++i) {
+      const std::size_t j = thumbIndex(kContactJoints[i]);
+      s.x[j] = static_cast<float>(std::clamp(p[i], s.lo[j], s.hi[j]));
+    }
+    const int active = s.active;
+    s.active = -1;
+    solveThumb(s);
+    s.active = active;
+  }
+  void read(double* p) const {
+    for (std::size_t i = 0; i < kContactJointCount; ++i)
+      p[i] = s.value(thumbIndex(kContactJoints[i]));
+  }
+};
+
+// Solves (JtJ + lambda D) delta = -Jt r for the five contact joints (Gaussian elimination with
+// partial pivoting; the damping keeps the system positive definite).
+void solveNormal(double a[kContactJointCount][kContactJointCount], double* b) {
+  constexpr std::size_t n = kContactJointCount;
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < n; ++r) {
+      if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
+    }
+    for (std::size_t k = 0; k < n; ++k) std::swap(a[c][k], a[pivot][k]);
+    std::swap(b[c], b[pivot]);
+    if (a[c][c] == 0.0) continue;
+    for (std::size_t r = c + 1; r < n; ++r) {
+      const double f = a[r][c] / a[c][c];
+      for (std::size_t k = c; k < n; ++k) a[r][k] -= f * a[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (std::size_t c = n; c-- > 0;) {
+    double sum = b[c];
+    for (std::size_t k = c + 1; k < n; ++k) sum -= a[c][k] * b[k];
+    b[c] = a[c][c] == 0.0 ? 0.0 : sum / a[c][c];
+  }
+}
+
+// Moves the thumb along its natural configurations (the thumb group's rules and the static limits
+// stay satisfied after every step) until its tip is back on the contacted finger tips: a damped
+// Gauss-Newton (Levenberg-Marquardt) descent with a numerical Jacobian, each step projected by
+// the thumb solve. The fingers do not move.
+void keepThumbContacts(HandState& s, const HandSolveInput& input) {
+  const unsigned fingers = input.thumbContacts & kAllThumbContacts;
+  ContactProblem problem{s, input.dofs, input.side, fingers, digitTips(input.dofs, input.side, fingers)};
+  double largest = 0.0;
+  double error = problem.error(&largest);
+  if (largest <= kContactTolerance) return;
+
+  float before[kThumbDofCount];
+  std::copy_n(s.x, kThumbDofCount, before);
+  constexpr std::size_t kMaxResiduals = 3 * kFingerCount;
+  std::size_t residualCount = 0;
+  for (std::size_t f = 0; f < kFingerCount; ++f) residualCount += 3 * ((fingers >> f) & 1u);
+  double p[kContactJointCount];
+  problem.read(p);
+  double lambda = 1e-3;
+  constexpr double kStep = 0.05;  // degrees, for the numerical Jacobian
+  for (int iteration = 0; iteration < kContactIterations && largest > kContactGoal; ++iteration) {
+    double r[kMaxResiduals];
+    problem.residuals(r);
+    double jacobian[kMaxResiduals][kContactJointCount];
+    for (std::size_t i = 0; i < kContactJointCount; ++i) {
+      double q[kContactJointCount];
+      std::copy_n(p, kContactJointCount, q);
+      const std::size_t j = thumbIndex(kContactJoints[i]);
+      // Step inward at the upper end of the range so that the difference sees a real change.
+      const double h = q[i] + kStep > s.hi[j] ? -kStep : kStep;
+      q[i] += h;
+      problem.apply(q);
+      double rq[kMaxResiduals];
+      problem.residuals(rq);
+      for (std::size_t k = 0; k < residualCount; ++k) jacobian[k][i] = (rq[k] - r[k]) / h;
+    }
+    double normal[kContactJointCount][kContactJointCount] = {};
+    double gradient[kContactJointCount] = {};
+    for (std::size_t a = 0; a < kContactJointCount; ++a) {
+      for (std::size_t k = 0; k < residualCount; ++k) gradient[a] -= jacobian[k][a] * r[k];
+      for (std::size_t b = 0; b < kContactJointCount; ++b) {
+        for (std::size_t k = 0; k < residualCount; ++k)
+          normal[a][b] += jacobian[k][a] * jacobian[k][b];
+      }
+    }
+    bool improved = false;
+    for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
+      double a[kContactJointCount][kContactJointCount];
+      double delta[kContactJointCount];
+      for (std::size_t i = 0; i < kContactJointCount; ++i) {
+        for (std::size_t k = 0; k < kContactJointCount; ++k) a[i][k] = normal[i][k];
+        a[i][i] += lambda * (normal[i][i] + 1e-9);
+        delta[i] = gradient[i];
+      }
+      solveNormal(a, delta);
+      double q[kContactJointCount];
+      for (std::size_t i = 0; i < kContactJointCount; ++i) q[i] = p[i] + delta[i];
+      problem.apply(q);
+      double qLargest = 0.0;
+      const double qError = problem.error(&qLargest);
+      if (qError < error) {
+        problem.read(p);
+        error = qError;
+        largest = qLargest;
+        lambda = std::max(lambda / 4.0, 1e-9);
+        improved = true;
+      } else {
+        lambda *= 8.0;
+      }
+    }
+    problem.apply(p);
+    if (!improved) break;
+  }
+  const Cause why{ConstraintGroup::Thumb, kContactRule[std::countr_zero(fingers)], kContactSource};
+  for (std::size_t j = 0; j < kThumbDofCount; ++j) {
+    if (s.x[j] != before[j]) s.cause[j] = why;
+  }
+}
+
+bool thumbIsActive(const HandState& s) {
+  return s.active >= 0 && static_cast<std::size_t>(s.active) < kThumbDofCount;
+}
+
 }  // namespace
 
 bool runHandSolve(const HandSolveInput& input) {
@@ -521,6 +720,8 @@ bool runHandSolve(const HandSolveInput& input) {
     clampToBox(s, fingerIndex(finger, FingerDof::McpTwist));
   }
   solveThumb(s);
+  if ((input.thumbContacts & kAllThumbContacts) != 0 && !thumbIsActive(s))
+    keepThumbContacts(s, input);
 
   if (input.context != nullptr) {
     for (std::size_t j = 0; j < kHandDofCount; ++j) {
@@ -567,12 +768,12 @@ bool validHandSolve(const HandSolveInput& input) {
 
 bool HandConstraintSolver::Validate() const {
   return detail::validHandSolve(
-      {dofs, side, enabledGroups, active, weights, tables, options, context});
+      {dofs, side, enabledGroups, active, weights, tables, options, context, thumbContacts});
 }
 
 bool HandConstraintSolver::Run() const {
-  const detail::HandSolveInput input{dofs,    side,   enabledGroups, active,
-                                     weights, tables, options,       context};
+  const detail::HandSolveInput input{dofs,    side,    enabledGroups, active,       weights,
+                                     tables,  options, context,       thumbContacts};
   if (!detail::validHandSolve(input)) return false;
   return detail::runHandSolve(input);
 }
@@ -620,6 +821,7 @@ bool solvePosture(Posture& posture, const HandConstraintOptions& options, std::o
     job.active = active && index(*active) >= first && index(*active) < first + kHandDofCount
                      ? active
                      : std::nullopt;
+    job.thumbContacts = posture.thumbContacts[sideIndex(side)];
     job.Run();
   }
   if (posture.dofs != original) posture.computed.valid = false;

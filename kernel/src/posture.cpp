@@ -52,6 +52,7 @@ Posture mirrored(const Posture& posture) {
     std::swap(result.dofs[right + i], result.dofs[left + i]);
   }
   std::swap(result[Field::rHand_ID], result[Field::lHand_ID]);
+  std::swap(result.thumbContacts[0], result.thumbContacts[1]);
   std::swap(result[Field::head_rEyeID], result[Field::head_lEyeID]);
   // Reflection x -> -x keeps rotations about X and reverses those about Y and Z.
   result[Dof::center_x] = -posture[Dof::center_x];

@@ -1,11 +1,13 @@
 #include "signwright/kernel/posture_json.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "signwright/kernel/constraint_groups.hpp"
 #include "signwright/kernel/number_format.hpp"
+#include "signwright/kernel/posture_reference.hpp"
 
 namespace signwright {
 
@@ -98,7 +100,10 @@ class Reader {
     const bool angle = info.unit == Unit::Degree;
     const double lo = (limitsOff && angle) ? -360.0 : info.min;
     const double hi = (limitsOff && angle) ? 360.0 : info.max;
-    if (!(number >= lo && number <= hi)) {
+    // Compared as the float the posture stores, so that a value written at a limit (4.35, the
+    // shortest text of the float limit) reads back.
+    const auto stored = static_cast<float>(number);
+    if (!(stored >= static_cast<float>(lo) && stored <= static_cast<float>(hi))) {
       problem(path, formatFloat(static_cast<float>(number)) + " is outside [" +
                         formatFloat(static_cast<float>(lo)) + ", " +
                         formatFloat(static_cast<float>(hi)) + "]");
@@ -111,7 +116,10 @@ class Reader {
     const auto& nodes = documentNodes();
     for (auto it = object.begin(); it != object.end(); ++it) {
       const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
-      if (prefix.empty() && (it.key() == "format" || it.key() == "constraintsOff")) continue;
+      if (prefix.empty() &&
+          (it.key() == "format" || it.key() == "constraintsOff" || it.key() == "contacts")) {
+        continue;
+      }
       const auto found = nodes.find(path);
       if (found == nodes.end()) {
         problem(path, "unknown field");
@@ -190,6 +198,24 @@ class Reader {
     }
   }
 
+  void readContacts(const Json& document) {
+    const auto it = document.find("contacts");
+    if (it == document.end()) return;
+    if (!it->is_object()) {
+      problem("contacts", "expected an object of hands (rHand, lHand), found " + typeName(*it));
+      return;
+    }
+    for (auto hand = it->begin(); hand != it->end(); ++hand) {
+      const std::string path = options_.pathPrefix + "contacts." + hand.key();
+      if (hand.key() != "rHand" && hand.key() != "lHand") {
+        appendProblem(problems_, path + ": unknown hand (expected rHand or lHand)");
+        continue;
+      }
+      const Side side = hand.key() == "rHand" ? Side::Right : Side::Left;
+      posture_.thumbContacts[sideIndex(side)] = readThumbContacts(hand.value(), path, problems_);
+    }
+  }
+
  private:
   const PostureJsonOptions& options_;
   Posture& posture_;
@@ -215,6 +241,7 @@ Result<Posture> postureFromJson(const Json& document, const PostureJsonOptions& 
   }
   // constraintsOff first: it decides which ranges the angles are checked against.
   reader.readConstraintsOff(document);
+  reader.readContacts(document);
   reader.readObject("", document);
   if (!reader.problems().empty()) return Error{reader.problems()};
   return posture;
@@ -286,6 +313,14 @@ Json postureToJson(const Posture& posture, const PostureWriteOptions& options) {
     }
     document["constraintsOff"] = std::move(groups);
   }
+  if (posture.thumbContacts != std::array<ThumbContacts, 2>{}) {
+    Json contacts = Json::object();
+    for (Side side : {Side::Right, Side::Left}) {
+      const ThumbContacts bits = posture.thumbContacts[sideIndex(side)];
+      if (bits != 0) contacts[std::string(sidePrefix(side)) + "Hand"] = thumbContactsToJson(bits);
+    }
+    document["contacts"] = std::move(contacts);
+  }
   if (options.includeComputed && posture.computed.valid) {
     auto vec = [](glm::vec3 v) {
       return Json::array({shortestDouble(v.x), shortestDouble(v.y), shortestDouble(v.z)});
@@ -301,6 +336,71 @@ Json postureToJson(const Posture& posture, const PostureWriteOptions& options) {
     }
   }
   return document;
+}
+
+ThumbContacts readThumbContacts(const Json& list, const std::string& path, std::string& problems) {
+  if (!list.is_array()) {
+    appendProblem(problems, path + ": expected a list of contacts, found " + typeName(list));
+    return 0;
+  }
+  ThumbContacts contacts = 0;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const Json& entry = list[k];
+    const std::string at = path + "[" + std::to_string(k) + "]";
+    if (!entry.is_object()) {
+      appendProblem(problems, at + ": expected a contact object, found " + typeName(entry));
+      continue;
+    }
+    bool ok = true;
+    for (auto it = entry.begin(); it != entry.end(); ++it) {
+      if (it.key() != "thumb" && it.key() != "finger" && it.key() != "at") {
+        appendProblem(problems, at + "." + it.key() + ": unknown field (thumb, finger, at)");
+        ok = false;
+      }
+    }
+    for (const char* part : {"thumb", "at"}) {
+      const auto it = entry.find(part);
+      if (it != entry.end() && !(it->is_string() && it->get<std::string>() == "tip")) {
+        appendProblem(problems, at + "." + part + ": " + it->dump() +
+                                    " is not a part that can touch (only \"tip\")");
+        ok = false;
+      }
+    }
+    const auto finger = entry.find("finger");
+    std::optional<Digit> digit;
+    if (finger == entry.end()) {
+      appendProblem(problems, at + ".finger: missing (index, middle, ring or pinky)");
+      continue;
+    }
+    for (Digit d : {Digit::Index, Digit::Middle, Digit::Ring, Digit::Pinky}) {
+      if (finger->is_string() && finger->get<std::string>() == digitName(d)) digit = d;
+    }
+    if (!digit) {
+      appendProblem(problems,
+                    at + ".finger: " + finger->dump() + " is not index, middle, ring or pinky");
+      continue;
+    }
+    if ((contacts & thumbContactBit(*digit)) != 0) {
+      appendProblem(problems, at + ".finger: the thumb already touches the " +
+                                  std::string(digitName(*digit)) + " (each finger once)");
+      continue;
+    }
+    if (ok) contacts |= thumbContactBit(*digit);
+  }
+  return contacts;
+}
+
+Json thumbContactsToJson(ThumbContacts contacts) {
+  Json list = Json::array();
+  for (Digit d : {Digit::Index, Digit::Middle, Digit::Ring, Digit::Pinky}) {
+    if ((contacts & thumbContactBit(d)) == 0) continue;
+    Json entry = Json::object();
+    entry["thumb"] = "tip";
+    entry["finger"] = digitName(d);
+    entry["at"] = "tip";
+    list.push_back(std::move(entry));
+  }
+  return list;
 }
 
 }  // namespace signwright

@@ -162,6 +162,7 @@ Result<Posture> resolvePosture(const PostureSpec& spec, const LexiconResolver* r
     if (name.empty()) continue;
     if (auto shape = resolver->handConfiguration(name)) {
       applyHandConfiguration(posture, side, *shape);
+      posture.thumbContacts[sideIndex(side)] = resolver->handContacts(name);
     } else {
       appendProblem(problems, path + ".use." + std::string(sidePrefix(side)) +
                                   "HandShape: no hand configuration named \"" + name + "\"");

@@ -356,7 +356,7 @@ bool samePosture(const Posture& a, const Posture& b) {
   for (std::size_t d = 0; d < kDofCount; ++d) {
     if (std::abs(a.dofs[d] - b.dofs[d]) > 1e-3f) return false;
   }
-  return a.fields == b.fields;
+  return a.fields == b.fields && a.thumbContacts == b.thumbContacts;
 }
 
 std::vector<Segment> movementHoldSegments(const std::vector<TimelineKey>& keys) {

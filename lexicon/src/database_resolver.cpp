@@ -78,6 +78,21 @@ std::optional<HandConfiguration> DatabaseResolver::handConfiguration(std::string
   });
 }
 
+ThumbContacts DatabaseResolver::handContacts(std::string_view name) const {
+  const auto contacts =
+      cached(cache_, contacts_, std::string(name), [&]() -> std::optional<ThumbContacts> {
+        if (const auto it = overlayHands_.find(std::string(name)); it != overlayHands_.end()) {
+          return overlay_->handConfigurations[it->second].contacts;
+        }
+        const auto id = store::findId(db_, EntryKind::HandConfiguration, name);
+        if (!id) return std::nullopt;
+        auto entry = store::readHandConfiguration(db_, *id);
+        if (!entry) return std::nullopt;
+        return entry->contacts;
+      });
+  return contacts.value_or(0);
+}
+
 std::optional<PostureOverrides> DatabaseResolver::facialSignal(std::string_view name) const {
   return cached(cache_, facial_, std::string(name), [&]() -> std::optional<PostureOverrides> {
     if (const auto it = overlayFacial_.find(std::string(name)); it != overlayFacial_.end()) {

@@ -23,6 +23,7 @@ class DatabaseResolver final : public LexiconResolver {
 
   std::optional<Posture> posture(std::string_view name) const override;
   std::optional<HandConfiguration> handConfiguration(std::string_view name) const override;
+  ThumbContacts handContacts(std::string_view name) const override;
   std::optional<PostureOverrides> facialSignal(std::string_view name) const override;
   std::optional<Gesture> gesture(std::string_view name) const override;
   std::optional<SignDocument> sign(std::string_view gloss,
@@ -39,6 +40,7 @@ class DatabaseResolver final : public LexiconResolver {
       overlayGestures_, overlaySigns_;
   mutable Cache<Posture> postures_;
   mutable Cache<HandConfiguration> hands_;
+  mutable Cache<ThumbContacts> contacts_;
   mutable Cache<PostureOverrides> facial_;
   mutable Cache<Gesture> gestures_;
   mutable Cache<SignDocument> signs_;

@@ -122,7 +122,9 @@ std::optional<HandConfiguration> readHandAngles(const Json& hand, const std::str
       }
       const double angle = joint.value().get<double>();
       const DofInfo& info = dofInfo(*dof);
-      if (!(angle >= info.min && angle <= info.max)) {
+      // Compared as the stored float, so that an angle written at a limit (4.35) reads back.
+      const auto stored = static_cast<float>(angle);
+      if (!(stored >= info.min && stored <= info.max)) {
         addProblem(problems, where + ": " + formatFloat(static_cast<float>(angle)) +
                                  " is outside [" + formatFloat(info.min) + ", " +
                                  formatFloat(info.max) + "]");

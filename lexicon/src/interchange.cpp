@@ -252,6 +252,11 @@ std::optional<HandConfigurationEntry> readHandConfiguration(const Json& value,
   } else if (reader.find("hand") == nullptr) {
     problems.add(reader.at("hand"), "missing (the joint angles of a right hand)");
   }
+  if (const Json* contacts = reader.find("contacts")) {
+    std::string found;
+    entry.contacts = readThumbContacts(*contacts, reader.at("contacts"), found);
+    if (!found.empty()) problems.addLines(found);
+  }
   entry.notations = readNotations(reader);
   if (auto icon = reader.string("icon", false)) {
     auto bytes = base64Decode(*icon);
@@ -1189,6 +1194,7 @@ Json handAnglesToJson(const HandConfiguration& angles) {
 
 Json handConfigurationToJson(const HandConfigurationEntry& entry) {
   Json object{{"name", entry.name}, {"hand", handAnglesToJson(entry.angles)}};
+  if (entry.contacts != 0) object["contacts"] = thumbContactsToJson(entry.contacts);
   if (!entry.notations.empty()) object["notations"] = notationsToJson(entry.notations);
   if (!entry.icon.empty()) object["icon"] = base64Encode(entry.icon);
   writeInfo(object, entry.info);

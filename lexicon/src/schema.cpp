@@ -278,6 +278,13 @@ DROP TABLE sign_notation;
 DROP TABLE sign_word;
 )sql";
 
+// A hand configuration's thumb contacts: bit (finger - 1) for each finger tip the thumb tip
+// touches (index 1, middle 2, ring 4, pinky 8), as the kernel's ThumbContacts.
+constexpr std::string_view kVersion6 = R"sql(
+ALTER TABLE hand_configuration ADD COLUMN contacts INTEGER NOT NULL DEFAULT 0
+  CHECK (contacts BETWEEN 0 AND 15);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "entries, notations, words, links, full-text search, autocomplete by weight", kVersion1},
     {2, "autocomplete learns from choices; posture counts per location combination", kVersion2},
@@ -285,6 +292,7 @@ constexpr Migration kMigrations[] = {
     {4, "one autocomplete candidate per distinct text, counting the entries that carry it",
      kVersion4},
     {5, "a sign's notations and words in its own row", kVersion5},
+    {6, "a hand configuration's thumb contacts", kVersion6},
 };
 
 constexpr RequiredTable kRequiredTables[] = {

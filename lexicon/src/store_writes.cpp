@@ -290,7 +290,8 @@ void bindHand(sql::Statement& statement, const HandConfigurationEntry& entry) {
   }
   statement.bind(4, entry.info.description)
       .bind(5, reviewName(entry.info.review))
-      .bind(6, entry.info.source);
+      .bind(6, entry.info.source)
+      .bind(7, static_cast<std::int64_t>(entry.contacts));
 }
 
 // ---- Postures ----
@@ -452,8 +453,8 @@ void putLanguage(sql::Database& db, const SignLanguage& language) {
 
 std::int64_t insert(sql::Database& db, const HandConfigurationEntry& entry) {
   sql::Statement& statement = db.cached(
-      "INSERT INTO hand_configuration (name, angles, icon, description, review, source) VALUES "
-      "(?1, ?2, ?3, ?4, ?5, ?6)");
+      "INSERT INTO hand_configuration (name, angles, icon, description, review, source, "
+      "contacts) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   bindHand(statement, entry);
   statement.run();
   const std::int64_t id = db.lastInsertId();
@@ -467,10 +468,10 @@ void replace(sql::Database& db, std::int64_t id, const HandConfigurationEntry& e
   const HandConfigurationEntry stored = storedHandCandidates(db, id);
   sql::Statement& statement = db.cached(
       "UPDATE hand_configuration SET name = ?1, angles = ?2, icon = ?3, description = ?4, review = "
-      "?5, source = ?6 "
-      "WHERE id = ?7");
+      "?5, source = ?6, contacts = ?7 "
+      "WHERE id = ?8");
   bindHand(statement, entry);
-  statement.bind(7, id);
+  statement.bind(8, id);
   statement.run();
   sql::Statement& drop =
       db.cached("DELETE FROM hand_configuration_notation WHERE hand_configuration_id = ?1");
@@ -792,8 +793,8 @@ bool remove(sql::Database& db, EntryKind kind, std::int64_t id) {
 
 std::optional<HandConfigurationEntry> readHandConfiguration(sql::Database& db, std::int64_t id) {
   sql::Statement& select = db.cached(
-      "SELECT name, angles, icon, description, review, source FROM hand_configuration WHERE id = "
-      "?1");
+      "SELECT name, angles, icon, description, review, source, contacts FROM hand_configuration "
+      "WHERE id = ?1");
   const sql::ResetOnExit reset(select);
   select.bind(1, id);
   if (!select.step()) return std::nullopt;
@@ -803,6 +804,7 @@ std::optional<HandConfigurationEntry> readHandConfiguration(sql::Database& db, s
   entry.angles = anglesFromText(select.text(1));
   entry.icon = select.blob(2);
   entry.info = {select.text(3), reviewFrom(select.text(4)), select.text(5)};
+  entry.contacts = static_cast<ThumbContacts>(select.integer(6) & kAllThumbContacts);
   select.reset();
   entry.notations = readNotations(db,
                                   "SELECT system, code FROM hand_configuration_notation WHERE "

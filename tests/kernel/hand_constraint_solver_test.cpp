@@ -157,8 +157,7 @@ struct Checker {
                   mcpFE = v(thumbDof(side, ThumbDof::McpFE));
       const float cmcAA = v(thumbDof(side, ThumbDof::CmcAA)),
                   mcpAA = v(thumbDof(side, ThumbDof::McpAA));
-      expect(std::abs(cmcFE - 2.0f * (mcpFE - 30.0f)) <= kTolerance,
-             "thumb cmcFE != 2 (mcpFE - 30)");
+      expect(cmcFE >= 2.0f * (mcpFE - 30.0f) - kTolerance, "thumb cmcFE < 2 (mcpFE - 30)");
       const float mcpLo = on(ConstraintGroup::StaticLimits) ? -4.35f : -360.0f;
       const float mcpHi = on(ConstraintGroup::StaticLimits) ? 4.35f : 360.0f;
       expect(std::abs(mcpAA - std::clamp(cmcAA * 5.0f / 7.0f, mcpLo, mcpHi)) <= kTolerance,
@@ -753,21 +752,34 @@ TEST(Abduction, FingersConvergeAsTheFistCloses) {
 
 // ---- Thumb ----
 
-TEST(Thumb, CmcFlexionIsTwiceTheMcpFlexionLessThirty) {
+TEST(Thumb, CmcFlexionIsAtLeastTwiceTheMcpFlexionLessThirty) {
   Posture posture = Posture::neutral();
   posture[thumb(ThumbDof::McpFE)] = 40;
   auto result = solve(posture, kDefaultConstraintGroups, thumb(ThumbDof::McpFE));
   EXPECT_EQ(result.posture[thumb(ThumbDof::McpFE)], 40);
   EXPECT_FLOAT_EQ(result.posture[thumb(ThumbDof::CmcFE)], 20);
-  EXPECT_EQ(adjustmentOf(result.context, thumb(ThumbDof::CmcFE))->rule, "cmcFE = 2 (mcpFE - 30)");
+  EXPECT_EQ(adjustmentOf(result.context, thumb(ThumbDof::CmcFE))->rule,
+            "cmcFE >= 2 (mcpFE - 30)");
   // Editing the CMC moves the MCP.
   result.posture[thumb(ThumbDof::CmcFE)] = -10;
   result = solve(result.posture, kDefaultConstraintGroups, thumb(ThumbDof::CmcFE));
   EXPECT_FLOAT_EQ(result.posture[thumb(ThumbDof::McpFE)], 25);
-  // The neutral thumb projects to the nearest point of the line: minimise m^2 + (2m - 60)^2.
+  // A bound, not the source's equality (docs/constraints.md): the neutral thumb, straight and
+  // alongside the index, is natural and stays; a less flexed MCP is free.
   result = solve(Posture::neutral());
-  EXPECT_FLOAT_EQ(result.posture[thumb(ThumbDof::McpFE)], 24);
-  EXPECT_FLOAT_EQ(result.posture[thumb(ThumbDof::CmcFE)], -12);
+  EXPECT_EQ(result.posture[thumb(ThumbDof::McpFE)], 0);
+  EXPECT_EQ(result.posture[thumb(ThumbDof::CmcFE)], 0);
+  posture = Posture::neutral();
+  posture[thumb(ThumbDof::McpFE)] = 10;
+  posture[thumb(ThumbDof::CmcFE)] = 15;
+  EXPECT_EQ(hand(solve(posture).posture), hand(posture));
+  // A thumb MCP flexed past the line without its CMC goes to the nearest point of the line:
+  // minimise (m - 50)^2 + (2m - 60 - 0)^2 -> m = 34, c = 8.
+  posture[thumb(ThumbDof::McpFE)] = 50;
+  posture[thumb(ThumbDof::CmcFE)] = 0;
+  result = solve(posture);
+  EXPECT_FLOAT_EQ(result.posture[thumb(ThumbDof::McpFE)], 34);
+  EXPECT_FLOAT_EQ(result.posture[thumb(ThumbDof::CmcFE)], 8);
 }
 
 TEST(Thumb, McpAbductionFollowsTheCmcUntilItsLimit) {

@@ -423,7 +423,17 @@ void readThumb(Reader& reader, const Json& section, const std::string& path,
   reader.onlyKeys(section, path, {"cmcFlexion", "cmcAbduction", "ipWeak"});
   if (const Json* flexion = reader.object(section, path, "cmcFlexion")) {
     const std::string at = path + ".cmcFlexion";
-    reader.onlyKeys(*flexion, at, {"rule", "ratio", "mcpOffset", "note", "source"});
+    reader.onlyKeys(*flexion, at, {"rule", "form", "ratio", "mcpOffset", "note", "source"});
+    tables.cmcFlexionEquality = false;
+    if (const auto form = flexion->find("form"); form != flexion->end()) {
+      if (form->is_string() && form->get<std::string>() == "equality") {
+        tables.cmcFlexionEquality = true;
+      } else if (!(form->is_string() && form->get<std::string>() == "lowerBound")) {
+        reader.problem(at + ".form", "expected \"equality\" or \"lowerBound\"");
+      }
+    } else {
+      reader.problem(at + ".form", "missing");
+    }
     tables.cmcFlexionRatio = reader.bounded(*flexion, at, "ratio", 1e-3, 100.0, 1.0);
     tables.cmcFlexionMcpOffset = reader.bounded(*flexion, at, "mcpOffset", -90.0, 90.0);
     tables.cmcFlexionRule = reader.text(*flexion, at, "rule");

@@ -31,6 +31,7 @@ struct HandSolveInput {
   const HandConstraintTables* tables = nullptr;
   const HandConstraintOptions* options = nullptr;
   HandConstraintContext* context = nullptr;
+  ThumbContacts thumbContacts = 0;
 };
 
 bool validHandSolve(const HandSolveInput& input);

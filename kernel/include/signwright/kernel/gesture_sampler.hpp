@@ -51,7 +51,8 @@ struct GestureSampleJob {
   double time = 0.0;                    // seconds; clamped to the track's range
   Posture* output = nullptr;            // required; receives the sampled posture
   // Every sample passes through the hand constraint solver (solvePosture) so that no in-between
-  // hand is unnatural; the groups a keyframe switched off stay off in its in-betweens.
+  // hand is unnatural; the groups a keyframe switched off stay off in its in-betweens, and a thumb
+  // contact both neighbouring keys declare holds in every in-between.
   bool applyConstraints = true;
   const HandConstraintOptions* constraintOptions = nullptr;  // optional, not owned; null: defaults
 

@@ -156,10 +156,11 @@ struct HandConstraintTables {
   std::string middleRule, middleSource, ringPinkyRule, ringPinkySource, convergenceRule,
       convergenceSource;
 
-  // thumb: cmcFE = cmcFlexionRatio (mcpFE - cmcFlexionMcpOffset); cmcAA = cmcAbductionRatio mcpAA;
-  // ipFE = a mcpAA with a >= thumbWeakAMin.
+  // thumb: cmcFE >= cmcFlexionRatio (mcpFE - cmcFlexionMcpOffset) (= when cmcFlexionEquality);
+  // cmcAA = cmcAbductionRatio mcpAA; ipFE = a mcpAA with a >= thumbWeakAMin.
   float cmcFlexionRatio = 0.0f, cmcFlexionMcpOffset = 0.0f, cmcAbductionRatio = 0.0f,
         thumbWeakAMin = 0.0f;
+  bool cmcFlexionEquality = false;
   std::string cmcFlexionRule, cmcFlexionSource, cmcAbductionRule, cmcAbductionSource, ipWeakRule,
       ipWeakSource;
 
@@ -213,6 +214,10 @@ struct HandConstraintSolver {
   const HandConstraintOptions* options = &kDefaultOptions;
   // Optional; receives every adjustment. Not owned; not cleared by Run.
   HandConstraintContext* context = nullptr;
+  // The thumb contacts the hand's shape declares (Posture::thumbContacts of this side): after the
+  // constraints, the thumb moves along its natural configurations until its tip is on those finger
+  // tips again (docs/constraints.md, "Contacts"). Ignored while a thumb joint is the active one.
+  ThumbContacts thumbContacts = 0;
 
   // False when: dofs has fewer than kDofCount values; side is not Right or Left; enabledGroups
   // has bits beyond the known groups; active is not a DOF of this hand; weights is neither empty

@@ -23,12 +23,24 @@ struct PostureComputed {
   bool valid = false;  // false until fillComputedFields ran on the current values
 };
 
+// The contacts a hand shape declares between the thumb tip and the finger tips, one bit per finger:
+// bit (finger - 1) is set when the thumb tip touches that finger's tip (index bit 0 .. pinky
+// bit 3). The hand constraint solver keeps a declared contact (docs/constraints.md, "Contacts").
+using ThumbContacts = std::uint8_t;
+constexpr ThumbContacts thumbContactBit(Digit finger) {
+  return static_cast<ThumbContacts>(1u << (static_cast<unsigned>(finger) - 1u));
+}
+inline constexpr ThumbContacts kAllThumbContacts = 0x0F;
+
 struct Posture {
   std::array<float, kDofCount> dofs{};             // Dof-indexed, in the schema's units
   std::array<std::int64_t, kFieldCount> fields{};  // Field-indexed
   // Constraint groups the user switched off for this posture (bit i: constraint group i+1 of the
   // hand constraint solver); 0 means every constraint applies.
   std::uint32_t constraintsOff = 0;
+  // The thumb contacts of each hand's shape ([sideIndex]), carried from the hand configuration
+  // the posture was built from; the solver keeps them.
+  std::array<ThumbContacts, 2> thumbContacts{};
   PostureComputed computed;
 
   // The neutral posture: every DOF and field at its schema default (the clinical zero position).
@@ -60,7 +72,8 @@ struct Posture {
 
   // Equal DOFs and fields (computed fields are ignored).
   bool sameValues(const Posture& other) const {
-    return dofs == other.dofs && fields == other.fields && constraintsOff == other.constraintsOff;
+    return dofs == other.dofs && fields == other.fields && constraintsOff == other.constraintsOff &&
+           thumbContacts == other.thumbContacts;
   }
 };
 

@@ -35,4 +35,13 @@ struct PostureWriteOptions {
 nlohmann::ordered_json postureToJson(const Posture& posture,
                                      const PostureWriteOptions& options = {});
 
+// A hand's thumb contacts as documents write them (a hand configuration's "contacts", a posture's
+// "contacts": {"rHand": [...]}): a list of {"thumb": "tip", "finger": "index", "at": "tip"}, one
+// per finger whose tip the thumb tip touches. "thumb" and "at" name the parts in contact and may
+// only be "tip" (the default); "finger" is index, middle, ring or pinky. Problems are appended to
+// `problems` (one per line, each starting with `path`).
+ThumbContacts readThumbContacts(const nlohmann::ordered_json& list, const std::string& path,
+                                std::string& problems);
+nlohmann::ordered_json thumbContactsToJson(ThumbContacts contacts);
+
 }  // namespace signwright

@@ -53,6 +53,9 @@ struct HandConfigurationEntry {
   std::int64_t id = 0;         // 0 until stored
   std::string name;            // unique among hand configurations ("B", "claw-5")
   HandConfiguration angles{};  // a right hand, degrees (kernel order: thumb, index .. pinky)
+  // The finger tips the thumb tip touches in this shape ("contacts" in the interchange format);
+  // postures built from the shape carry them and the kernel's solver keeps them.
+  ThumbContacts contacts = 0;
   std::vector<Notation> notations;
   std::vector<std::uint8_t> icon;  // a PNG image, or empty
   EntryInfo info;

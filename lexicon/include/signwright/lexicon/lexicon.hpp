@@ -32,7 +32,7 @@ namespace signwright::lexicon {
 // "SWLX" in the SQLite header's application_id field.
 inline constexpr std::int32_t kApplicationId = 0x53574C58;
 // The schema version this build writes (PRAGMA user_version); older versions are migrated.
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 
 struct OpenOptions {
   bool create = false;           // create a new lexicon when the file does not exist
