@@ -518,11 +518,15 @@ void solveThumb(HandState& s) {
 // ---- Thumb contacts of the hand's shape ----
 
 // A declared contact holds while the thumb tip is this close to the finger tips (metres); closer
-// contacts are left untouched (which keeps solve(solve(x)) == solve(x)), farther ones are restored
-// to within kContactGoal.
+// contacts are left untouched, farther ones are restored to within kContactGoal. When the contact
+// cannot be reached (the finger tips are beyond the thumb's natural configurations), the thumb
+// takes the closest configuration the descent finds, but only if it is at least
+// kContactMinimumGain closer than where the thumb was: a second solve of the result then changes
+// nothing (solve(solve(x)) == solve(x)) instead of creeping on.
 constexpr double kContactTolerance = 0.0005;
 constexpr double kContactGoal = 0.0001;
-constexpr int kContactIterations = 40;
+constexpr double kContactMinimumGain = 0.0002;
+constexpr int kContactIterations = 60;
 constexpr std::string_view kContactSource = "handShape";
 constexpr std::string_view kContactRule[kFingerCount] = {
     "thumb tip on the index tip (the hand shape's contact)",
@@ -535,6 +539,14 @@ constexpr std::string_view kContactRule[kFingerCount] = {
 constexpr ThumbDof kContactJoints[] = {ThumbDof::CmcFE, ThumbDof::CmcAA, ThumbDof::McpFE,
                                        ThumbDof::IpFE, ThumbDof::CmcTwist};
 constexpr std::size_t kContactJointCount = std::size(kContactJoints);
+
+// Where the descent starts again when it cannot reach the contact from the thumb the hand has
+// (a thumb pushed to a joint limit, or far from any opposition): opposed thumbs across the range,
+// in the order of kContactJoints (cmcFE, cmcAA, mcpFE, ipFE, cmcTwist), degrees. They are starting
+// points only; the result is the closest configuration any start reaches, each projected by the
+// thumb rules like every step.
+constexpr double kContactStarts[][kContactJointCount] = {
+    {8.0, 24.0, 24.0, 30.0, 4.0}, {16.0, 16.0, 28.0, 10.0, 6.0}, {4.0, 30.0, 16.0, 50.0, 2.0}};
 
 struct ContactProblem {
   HandState& s;
@@ -583,10 +595,16 @@ struct ContactProblem {
   }
 };
 
-// Solves (JtJ + lambda D) delta = -Jt r for the five contact joints (Gaussian elimination with
-// partial pivoting; the damping keeps the system positive definite).
-void solveNormal(double a[kContactJointCount][kContactJointCount], double* b) {
+// Solves a delta = b for the joints `free` marks (Gaussian elimination with partial pivoting;
+// the damping keeps the system positive definite); the other joints get 0.
+void solveNormal(double a[kContactJointCount][kContactJointCount], double* b, const bool* free) {
   constexpr std::size_t n = kContactJointCount;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (free[i]) continue;
+    for (std::size_t k = 0; k < n; ++k) a[i][k] = a[k][i] = 0.0;
+    a[i][i] = 1.0;
+    b[i] = 0.0;
+  }
   for (std::size_t c = 0; c < n; ++c) {
     std::size_t pivot = c;
     for (std::size_t r = c + 1; r < n; ++r) {
@@ -608,26 +626,18 @@ void solveNormal(double a[kContactJointCount][kContactJointCount], double* b) {
   }
 }
 
-// Moves the thumb along its natural configurations (the thumb group's rules and the static limits
-// stay satisfied after every step) until its tip is back on the contacted finger tips: a damped
-// Gauss-Newton (Levenberg-Marquardt) descent with a numerical Jacobian, each step projected by
-// the thumb solve. The fingers do not move.
-void keepThumbContacts(HandState& s, const HandSolveInput& input) {
-  const unsigned fingers = input.thumbContacts & kAllThumbContacts;
-  ContactProblem problem{s, input.dofs, input.side, fingers, digitTips(input.dofs, input.side, fingers)};
-  double largest = 0.0;
-  double error = problem.error(&largest);
-  if (largest <= kContactTolerance) return;
-
-  float before[kThumbDofCount];
-  std::copy_n(s.x, kThumbDofCount, before);
+// A damped Gauss-Newton (Levenberg-Marquardt) descent from the thumb `p` holds (already
+// projected), with a numerical Jacobian through the projection; a joint at a limit that the step
+// would push beyond it is held for that step (so the others still move). Leaves the best thumb in
+// `p` and in the state, and returns its error (sum of squares) and largest distance.
+double descend(ContactProblem& problem, double* p, double& largest, std::size_t residualCount) {
   constexpr std::size_t kMaxResiduals = 3 * kFingerCount;
-  std::size_t residualCount = 0;
-  for (std::size_t f = 0; f < kFingerCount; ++f) residualCount += 3 * ((fingers >> f) & 1u);
-  double p[kContactJointCount];
-  problem.read(p);
-  double lambda = 1e-3;
   constexpr double kStep = 0.05;  // degrees, for the numerical Jacobian
+  HandState& s = problem.s;
+  problem.apply(p);
+  problem.read(p);
+  double error = problem.error(&largest);
+  double lambda = 1e-3;
   for (int iteration = 0; iteration < kContactIterations && largest > kContactGoal; ++iteration) {
     double r[kMaxResiduals];
     problem.residuals(r);
@@ -654,15 +664,32 @@ void keepThumbContacts(HandState& s, const HandSolveInput& input) {
       }
     }
     bool improved = false;
-    for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
-      double a[kContactJointCount][kContactJointCount];
+    double gain = 0.0;
+    for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
       double delta[kContactJointCount];
-      for (std::size_t i = 0; i < kContactJointCount; ++i) {
-        for (std::size_t k = 0; k < kContactJointCount; ++k) a[i][k] = normal[i][k];
-        a[i][i] += lambda * (normal[i][i] + 1e-9);
-        delta[i] = gradient[i];
+      bool free[kContactJointCount];
+      std::fill_n(free, kContactJointCount, true);
+      // Solve, then hold every joint the step pushes past its limit, and solve again.
+      for (int pass = 0; pass < 3; ++pass) {
+        double a[kContactJointCount][kContactJointCount];
+        for (std::size_t i = 0; i < kContactJointCount; ++i) {
+          for (std::size_t k = 0; k < kContactJointCount; ++k) a[i][k] = normal[i][k];
+          a[i][i] += lambda * (normal[i][i] + 1e-9);
+          delta[i] = gradient[i];
+        }
+        solveNormal(a, delta, free);
+        bool held = false;
+        for (std::size_t i = 0; i < kContactJointCount; ++i) {
+          const std::size_t j = thumbIndex(kContactJoints[i]);
+          const bool atLow = p[i] <= s.lo[j] + 1e-6 && delta[i] < 0.0;
+          const bool atHigh = p[i] >= s.hi[j] - 1e-6 && delta[i] > 0.0;
+          if (free[i] && (atLow || atHigh)) {
+            free[i] = false;
+            held = true;
+          }
+        }
+        if (!held) break;
       }
-      solveNormal(a, delta);
       double q[kContactJointCount];
       for (std::size_t i = 0; i < kContactJointCount; ++i) q[i] = p[i] + delta[i];
       problem.apply(q);
@@ -670,6 +697,7 @@ void keepThumbContacts(HandState& s, const HandSolveInput& input) {
       const double qError = problem.error(&qLargest);
       if (qError < error) {
         problem.read(p);
+        gain = error - qError;
         error = qError;
         largest = qLargest;
         lambda = std::max(lambda / 4.0, 1e-9);
@@ -679,8 +707,50 @@ void keepThumbContacts(HandState& s, const HandSolveInput& input) {
       }
     }
     problem.apply(p);
-    if (!improved) break;
+    // Stop when no step helps, or when the steps have become too small to matter (a distance
+    // that shrinks by less than a micrometre's worth).
+    if (!improved || gain < 1e-12) break;
   }
+  return error;
+}
+
+// Moves the thumb along its natural configurations (the thumb group's rules and the static limits
+// stay satisfied after every step) until its tip is back on the contacted finger tips. The descent
+// starts from the thumb the hand has; when that does not reach the contact, from the opposed
+// starts too, keeping the closest result. The fingers do not move.
+void keepThumbContacts(HandState& s, const HandSolveInput& input) {
+  const unsigned fingers = input.thumbContacts & kAllThumbContacts;
+  ContactProblem problem{s, input.dofs, input.side, fingers,
+                         digitTips(input.dofs, input.side, fingers)};
+  double startLargest = 0.0;
+  problem.error(&startLargest);
+  if (startLargest <= kContactTolerance) return;
+
+  float before[kThumbDofCount];
+  std::copy_n(s.x, kThumbDofCount, before);
+  std::size_t residualCount = 0;
+  for (std::size_t f = 0; f < kFingerCount; ++f) residualCount += 3 * ((fingers >> f) & 1u);
+
+  double best[kContactJointCount];
+  problem.read(best);
+  double bestLargest = 0.0;
+  double bestError = descend(problem, best, bestLargest, residualCount);
+  for (const auto& start : kContactStarts) {
+    if (bestLargest <= kContactTolerance) break;
+    double p[kContactJointCount];
+    std::copy_n(start, kContactJointCount, p);
+    std::copy_n(before, kThumbDofCount, s.x);  // the joints a start does not set
+    double largest = 0.0;
+    const double error = descend(problem, p, largest, residualCount);
+    if (error < bestError) {
+      std::copy_n(p, kContactJointCount, best);
+      bestError = error;
+      bestLargest = largest;
+    }
+  }
+  std::copy_n(before, kThumbDofCount, s.x);
+  if (bestLargest > kContactTolerance && startLargest - bestLargest < kContactMinimumGain) return;
+  problem.apply(best);
   const Cause why{ConstraintGroup::Thumb, kContactRule[std::countr_zero(fingers)], kContactSource};
   for (std::size_t j = 0; j < kThumbDofCount; ++j) {
     if (s.x[j] != before[j]) s.cause[j] = why;

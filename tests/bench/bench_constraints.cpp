@@ -90,6 +90,41 @@ void BM_SolveNaturalHand(benchmark::State& state) {
 }
 BENCHMARK(BM_SolveNaturalHand);
 
+void BM_SolveHandWithThumbContact(benchmark::State& state) {
+  // An in-between of a contact shape (the thumb tip on the index tip, as O, F, flat-O): the
+  // fingers and the thumb of a natural hand moved by up to 10 degrees, so that the contact step
+  // has to bring the thumb tip back onto the finger tip (docs/constraints.md, "Contacts"). Not
+  // under the one-hand budget: it is the cost of the contact step on top of the solve.
+  std::mt19937 rng(7);
+  std::vector<Posture> inputs(kInputs, Posture::neutral());
+  for (Posture& posture : inputs) {
+    const float o[kThumbDofCount] = {2.17f, 20.34f, 7.07f, 20.72f, 4.35f, 63.14f};
+    for (std::size_t j = 0; j < kThumbDofCount; ++j) {
+      posture.thumb(Side::Right, static_cast<ThumbDof>(j)) =
+          o[j] + std::uniform_real_distribution<float>(-10.0f, 10.0f)(rng);
+    }
+    for (Digit finger : {Digit::Index, Digit::Middle, Digit::Ring, Digit::Pinky}) {
+      posture.finger(Side::Right, finger, FingerDof::McpFE) =
+          50.0f + std::uniform_real_distribution<float>(-10.0f, 10.0f)(rng);
+      posture.finger(Side::Right, finger, FingerDof::PipFE) =
+          61.85f + std::uniform_real_distribution<float>(-10.0f, 10.0f)(rng);
+    }
+  }
+  Posture working = inputs[0];
+  HandConstraintSolver job;
+  job.dofs = working.dofs;
+  job.side = Side::Right;
+  job.thumbContacts = thumbContactBit(Digit::Index);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    resetHand(working, inputs[i++ % kInputs]);
+    const bool ok = job.Run();
+    benchmark::DoNotOptimize(ok);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_SolveHandWithThumbContact);
+
 void BM_SolvePostureBothHands(benchmark::State& state) {
   const auto inputs = randomHands();
   Posture working = inputs[0];

@@ -48,9 +48,9 @@ TEST(PostureSolve, ExplainListsEveryAdjustmentAndItsConstraintOnStderr) {
   EXPECT_NE(result.err.find("(intraFinger: dipFE = 2/3 pipFE; source diss-2.2.4-item2)"),
             std::string::npos)
       << result.err;
-  EXPECT_NE(result.err.find("rHand.thumb.mcpFE: 0 -> 24 (thumb: cmcFE = 2 (mcpFE - 30)"),
-            std::string::npos)
-      << result.err;
+  // The neutral thumb is natural: the CMC-MCP flexion coupling is a lower bound
+  // (cmcFE >= 2 (mcpFE - 30), kernel/data/hand_constraints.json), so the thumb is not adjusted.
+  EXPECT_EQ(result.err.find("rHand.thumb."), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("constraint groups not applied: mcpPipCoupling"), std::string::npos)
       << result.err;
   // One line per adjustment: every changed joint is listed.
