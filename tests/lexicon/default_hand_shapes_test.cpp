@@ -104,7 +104,7 @@ float largestChange(const std::string& name, const Posture& before, bool reportF
 TEST_F(DefaultHandShapes, EveryShapeAndTheNeutralHandIsASolverFixedPoint) {
   ASSERT_GE(content_->handConfigurations.size(), 40u);
   std::printf("largest change the solver makes to each default hand configuration (degrees):\n");
-  std::printf("  neutral %.2f\n", largestChange("neutral", Posture::neutral(), true));
+  std::printf("  neutral %.3f\n", largestChange("neutral", Posture::neutral(), true));
   for (const HandConfigurationEntry& hand : content_->handConfigurations) {
     // Both hands, as a bare set of angles (`signwright posture solve`) and as played (with the
     // shape's contacts).
@@ -115,7 +115,7 @@ TEST_F(DefaultHandShapes, EveryShapeAndTheNeutralHandIsASolverFixedPoint) {
     Posture played = bare;
     played.thumbContacts = {hand.contacts, hand.contacts};
     const float playedChange = largestChange(hand.name + " (with its contacts)", played, true);
-    std::printf("  %-8s %.2f\n", hand.name.c_str(), std::max(bareChange, playedChange));
+    std::printf("  %-8s %.3f\n", hand.name.c_str(), std::max(bareChange, playedChange));
   }
 }
 
@@ -223,6 +223,45 @@ TEST_F(DefaultHandShapes, ContactsHoldInEveryPlayedFrameOfTheDefaultSigns) {
                   frames);
   }
   EXPECT_GE(signsWithContacts, 6) << "LEARN, NO, FAMILY, HOME, EAT, MORE, WE-LEARN use them";
+}
+
+// O and 8 are in no default sign: their contacts are played here between shapes that share them
+// (the thumb moves freely only between shapes that do not), through the sampler as playback uses
+// it: every frame of a there-and-back between the two shapes keeps the thumb tip on the finger.
+TEST_F(DefaultHandShapes, ContactsHoldBetweenShapesThatShareThem) {
+  const std::pair<const char*, const char*> pairs[] = {
+      {"O", "flat-O"}, {"O", "baby-O"}, {"O", "F"}, {"F", "flat-O"}, {"8", "D"}};
+  std::printf("largest thumb contact gap between two shapes with the same contact (mm):\n");
+  for (const auto& [first, second] : pairs) {
+    SCOPED_TRACE(std::string(first) + " - " + second);
+    const Digit finger = contactShapes().at(first);
+    ASSERT_EQ(finger, contactShapes().at(second));
+    Gesture gesture;
+    for (int k = 0; k < 3; ++k) {
+      auto hand = *lexicon_->handConfiguration(k == 1 ? second : first);
+      ASSERT_TRUE(hand);
+      Keyframe key;
+      key.time = 0.5 * k;
+      applyHandConfiguration(key.posture, Side::Right, hand->angles);
+      applyHandConfiguration(key.posture, Side::Left, hand->angles);
+      key.posture.thumbContacts = {hand->contacts, hand->contacts};
+      gesture.keyframes.push_back(key);
+    }
+    auto track = GestureTrack::build(gesture);
+    ASSERT_TRUE(track) << track.error().message;
+    float largest = 0.0f;
+    for (double t = 0.0; t <= 1.0 + 1e-9; t += 1.0 / 24.0) {
+      Posture frame = Posture::neutral();
+      GestureSampleJob job{&*track, t, &frame};
+      ASSERT_TRUE(job.Run());
+      for (Side side : {Side::Right, Side::Left}) {
+        const float g = gap(frame, side, finger);
+        largest = std::max(largest, g * 1000.0f);
+        EXPECT_LE(g, kContactMetres) << "at " << t << " s, side " << sideIndex(side);
+      }
+    }
+    std::printf("  %-6s - %-6s %.2f\n", first, second, largest);
+  }
 }
 
 }  // namespace
