@@ -1,10 +1,13 @@
 #include "signwright/kernel/hand_constraint_solver.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <iterator>
 #include <cmath>
 #include <limits>
 
 #include "constraints/chain_projection.hpp"
+#include "constraints/hand_chain.hpp"
 #include "constraints/hand_solver_internal.hpp"
 
 namespace signwright {
@@ -422,12 +425,35 @@ void solveThumb(HandState& s) {
     return std::clamp(cmc / abductionRatio, s.lo[mcpAA], s.hi[mcpAA]);
   };
 
-  // cmcFE = ratio (mcpFE - offset): the nearest point of that line within both ranges.
+  // cmcFE >= ratio (mcpFE - offset) (or = with the equality form): the nearest point of that
+  // half-plane (line) within both ranges. When the box alone already satisfies the bound, that is
+  // the nearest point; otherwise the nearest point lies on the line.
   {
     double lo = s.lo[mcpFE], hi = s.hi[mcpFE];
     bool ignored = false;
     intersect(lo, hi, s.lo[cmcFE] / ratio + offset, s.hi[cmcFE] / ratio + offset, ignored);
     const double m0 = s.value(mcpFE), c0 = s.value(cmcFE);
+    const bool equality = t.cmcFlexionEquality;
+    const auto satisfies = [&](double m, double c) {
+      return equality ? near(c, ratio * (m - offset))
+                      : c >= ratio * (m - offset) - kFeasibilityTolerance;
+    };
+    const bool inRange =
+        within(m0, s.lo[mcpFE], s.hi[mcpFE]) && within(c0, s.lo[cmcFE], s.hi[cmcFE]);
+    const bool onLine = satisfies(m0, c0);
+    // The bound form: the value the active joint (or the box) gives, if the bound then holds.
+    bool boxed = false;
+    if (!equality && !(inRange && onLine)) {
+      double m = std::clamp(m0, s.lo[mcpFE], s.hi[mcpFE]);
+      double c = std::clamp(c0, s.lo[cmcFE], s.hi[cmcFE]);
+      if (s.isActive(mcpFE)) m = s.activeValue;
+      if (s.isActive(cmcFE)) c = s.activeValue;
+      if (satisfies(m, c)) {
+        s.set(mcpFE, m, s.staticCause(mcpFE));
+        s.set(cmcFE, c, s.staticCause(cmcFE));
+        boxed = true;
+      }
+    }
     double u = 0.0;
     if (s.isActive(mcpFE)) {
       u = s.activeValue;
@@ -438,10 +464,7 @@ void solveThumb(HandState& s) {
           (s.w[mcpFE] + ratio * ratio * s.w[cmcFE]);
     }
     u = std::clamp(u, lo, hi);
-    const bool inRange =
-        within(m0, s.lo[mcpFE], s.hi[mcpFE]) && within(c0, s.lo[cmcFE], s.hi[cmcFE]);
-    const bool onLine = near(c0, ratio * (m0 - offset));
-    if (!(inRange && onLine)) {
+    if (!boxed && !(inRange && onLine)) {
       const Cause why{ConstraintGroup::Thumb, t.cmcFlexionRule, t.cmcFlexionSource};
       const bool activeMoved = s.isActive(mcpFE) || s.isActive(cmcFE);
       s.set(mcpFE, u, onLine && !activeMoved ? s.staticCause(mcpFE) : why);
@@ -492,6 +515,252 @@ void solveThumb(HandState& s) {
   }
 }
 
+// ---- Thumb contacts of the hand's shape ----
+
+// A declared contact holds while the thumb tip is this close to the finger tips (metres); closer
+// contacts are left untouched, farther ones are restored to within kContactGoal. When the contact
+// cannot be reached (the finger tips are beyond the thumb's natural configurations), the thumb
+// takes the closest configuration the descent finds, but only if it is at least
+// kContactMinimumGain closer than where the thumb was: a second solve of the result then changes
+// nothing (solve(solve(x)) == solve(x)) instead of creeping on.
+constexpr double kContactTolerance = 0.0005;
+constexpr double kContactGoal = 0.0001;
+constexpr double kContactMinimumGain = 0.0002;
+constexpr int kContactIterations = 60;
+constexpr std::string_view kContactSource = "handShape";
+constexpr std::string_view kContactRule[kFingerCount] = {
+    "thumb tip on the index tip (the hand shape's contact)",
+    "thumb tip on the middle tip (the hand shape's contact)",
+    "thumb tip on the ring tip (the hand shape's contact)",
+    "thumb tip on the pinky tip (the hand shape's contact)"};
+
+// The thumb joints the contact moves; the MCP abduction follows the CMC's (and the IP the MCP
+// abduction with the weak constraint), so the thumb solve keeps them consistent.
+constexpr ThumbDof kContactJoints[] = {ThumbDof::CmcFE, ThumbDof::CmcAA, ThumbDof::McpFE,
+                                       ThumbDof::IpFE, ThumbDof::CmcTwist};
+constexpr std::size_t kContactJointCount = std::size(kContactJoints);
+
+// Where the descent starts again when it cannot reach the contact from the thumb the hand has
+// (a thumb pushed to a joint limit, or far from any opposition): opposed thumbs across the range,
+// in the order of kContactJoints (cmcFE, cmcAA, mcpFE, ipFE, cmcTwist), degrees. They are starting
+// points only; the result is the closest configuration any start reaches, each projected by the
+// thumb rules like every step.
+constexpr double kContactStarts[][kContactJointCount] = {
+    {8.0, 24.0, 24.0, 30.0, 4.0}, {16.0, 16.0, 28.0, 10.0, 6.0}, {4.0, 30.0, 16.0, 50.0, 2.0}};
+
+struct ContactProblem {
+  HandState& s;
+  std::span<const float> dofs;
+  Side side;
+  unsigned fingers;
+  DigitTips targets;
+
+  // Sum of squared distances from the thumb tip to each contacted finger tip, and the largest.
+  double error(double* largest = nullptr) const {
+    const glm::vec3 thumb = thumbTip(dofs, side);
+    double sum = 0.0, worst = 0.0;
+    for (std::size_t f = 0; f < kFingerCount; ++f) {
+      if (((fingers >> f) & 1u) == 0) continue;
+      const glm::vec3 d = thumb - targets.finger[f];
+      const double squared = static_cast<double>(d.x) * d.x + static_cast<double>(d.y) * d.y +
+                             static_cast<double>(d.z) * d.z;
+      sum += squared;
+      worst = std::max(worst, std::sqrt(squared));
+    }
+    if (largest != nullptr) *largest = worst;
+    return sum;
+  }
+  void residuals(double* r) const {
+    const glm::vec3 thumb = thumbTip(dofs, side);
+    std::size_t k = 0;
+    for (std::size_t f = 0; f < kFingerCount; ++f) {
+      if (((fingers >> f) & 1u) == 0) continue;
+      for (int c = 0; c < 3; ++c) r[k++] = static_cast<double>(thumb[c] - targets.finger[f][c]);
+    }
+  }
+  // Writes the contact joints and projects the thumb onto its constraints.
+  void apply(const double* p) {
+    for (std::size_t i = 0; i < kContactJointCount; ++i) {
+      const std::size_t j = thumbIndex(kContactJoints[i]);
+      s.x[j] = static_cast<float>(std::clamp(p[i], s.lo[j], s.hi[j]));
+    }
+    const int active = s.active;
+    s.active = -1;
+    solveThumb(s);
+    s.active = active;
+  }
+  void read(double* p) const {
+    for (std::size_t i = 0; i < kContactJointCount; ++i)
+      p[i] = s.value(thumbIndex(kContactJoints[i]));
+  }
+};
+
+// Solves a delta = b for the joints `free` marks (Gaussian elimination with partial pivoting;
+// the damping keeps the system positive definite); the other joints get 0.
+void solveNormal(double a[kContactJointCount][kContactJointCount], double* b, const bool* free) {
+  constexpr std::size_t n = kContactJointCount;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (free[i]) continue;
+    for (std::size_t k = 0; k < n; ++k) a[i][k] = a[k][i] = 0.0;
+    a[i][i] = 1.0;
+    b[i] = 0.0;
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < n; ++r) {
+      if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
+    }
+    for (std::size_t k = 0; k < n; ++k) std::swap(a[c][k], a[pivot][k]);
+    std::swap(b[c], b[pivot]);
+    if (a[c][c] == 0.0) continue;
+    for (std::size_t r = c + 1; r < n; ++r) {
+      const double f = a[r][c] / a[c][c];
+      for (std::size_t k = c; k < n; ++k) a[r][k] -= f * a[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (std::size_t c = n; c-- > 0;) {
+    double sum = b[c];
+    for (std::size_t k = c + 1; k < n; ++k) sum -= a[c][k] * b[k];
+    b[c] = a[c][c] == 0.0 ? 0.0 : sum / a[c][c];
+  }
+}
+
+// A damped Gauss-Newton (Levenberg-Marquardt) descent from the thumb `p` holds (already
+// projected), with a numerical Jacobian through the projection; a joint at a limit that the step
+// would push beyond it is held for that step (so the others still move). Leaves the best thumb in
+// `p` and in the state, and returns its error (sum of squares) and largest distance.
+double descend(ContactProblem& problem, double* p, double& largest, std::size_t residualCount) {
+  constexpr std::size_t kMaxResiduals = 3 * kFingerCount;
+  constexpr double kStep = 0.05;  // degrees, for the numerical Jacobian
+  HandState& s = problem.s;
+  problem.apply(p);
+  problem.read(p);
+  double error = problem.error(&largest);
+  double lambda = 1e-3;
+  for (int iteration = 0; iteration < kContactIterations && largest > kContactGoal; ++iteration) {
+    double r[kMaxResiduals];
+    problem.residuals(r);
+    double jacobian[kMaxResiduals][kContactJointCount];
+    for (std::size_t i = 0; i < kContactJointCount; ++i) {
+      double q[kContactJointCount];
+      std::copy_n(p, kContactJointCount, q);
+      const std::size_t j = thumbIndex(kContactJoints[i]);
+      // Step inward at the upper end of the range so that the difference sees a real change.
+      const double h = q[i] + kStep > s.hi[j] ? -kStep : kStep;
+      q[i] += h;
+      problem.apply(q);
+      double rq[kMaxResiduals];
+      problem.residuals(rq);
+      for (std::size_t k = 0; k < residualCount; ++k) jacobian[k][i] = (rq[k] - r[k]) / h;
+    }
+    double normal[kContactJointCount][kContactJointCount] = {};
+    double gradient[kContactJointCount] = {};
+    for (std::size_t a = 0; a < kContactJointCount; ++a) {
+      for (std::size_t k = 0; k < residualCount; ++k) gradient[a] -= jacobian[k][a] * r[k];
+      for (std::size_t b = 0; b < kContactJointCount; ++b) {
+        for (std::size_t k = 0; k < residualCount; ++k)
+          normal[a][b] += jacobian[k][a] * jacobian[k][b];
+      }
+    }
+    bool improved = false;
+    double gain = 0.0;
+    for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
+      double delta[kContactJointCount];
+      bool free[kContactJointCount];
+      std::fill_n(free, kContactJointCount, true);
+      // Solve, then hold every joint the step pushes past its limit, and solve again.
+      for (int pass = 0; pass < 3; ++pass) {
+        double a[kContactJointCount][kContactJointCount];
+        for (std::size_t i = 0; i < kContactJointCount; ++i) {
+          for (std::size_t k = 0; k < kContactJointCount; ++k) a[i][k] = normal[i][k];
+          a[i][i] += lambda * (normal[i][i] + 1e-9);
+          delta[i] = gradient[i];
+        }
+        solveNormal(a, delta, free);
+        bool held = false;
+        for (std::size_t i = 0; i < kContactJointCount; ++i) {
+          const std::size_t j = thumbIndex(kContactJoints[i]);
+          const bool atLow = p[i] <= s.lo[j] + 1e-6 && delta[i] < 0.0;
+          const bool atHigh = p[i] >= s.hi[j] - 1e-6 && delta[i] > 0.0;
+          if (free[i] && (atLow || atHigh)) {
+            free[i] = false;
+            held = true;
+          }
+        }
+        if (!held) break;
+      }
+      double q[kContactJointCount];
+      for (std::size_t i = 0; i < kContactJointCount; ++i) q[i] = p[i] + delta[i];
+      problem.apply(q);
+      double qLargest = 0.0;
+      const double qError = problem.error(&qLargest);
+      if (qError < error) {
+        problem.read(p);
+        gain = error - qError;
+        error = qError;
+        largest = qLargest;
+        lambda = std::max(lambda / 4.0, 1e-9);
+        improved = true;
+      } else {
+        lambda *= 8.0;
+      }
+    }
+    problem.apply(p);
+    // Stop when no step helps, or when the steps have become too small to matter (a distance
+    // that shrinks by less than a micrometre's worth).
+    if (!improved || gain < 1e-12) break;
+  }
+  return error;
+}
+
+// Moves the thumb along its natural configurations (the thumb group's rules and the static limits
+// stay satisfied after every step) until its tip is back on the contacted finger tips. The descent
+// starts from the thumb the hand has; when that does not reach the contact, from the opposed
+// starts too, keeping the closest result. The fingers do not move.
+void keepThumbContacts(HandState& s, const HandSolveInput& input) {
+  const unsigned fingers = input.thumbContacts & kAllThumbContacts;
+  ContactProblem problem{s, input.dofs, input.side, fingers,
+                         digitTips(input.dofs, input.side, fingers)};
+  double startLargest = 0.0;
+  problem.error(&startLargest);
+  if (startLargest <= kContactTolerance) return;
+
+  float before[kThumbDofCount];
+  std::copy_n(s.x, kThumbDofCount, before);
+  std::size_t residualCount = 0;
+  for (std::size_t f = 0; f < kFingerCount; ++f) residualCount += 3 * ((fingers >> f) & 1u);
+
+  double best[kContactJointCount];
+  problem.read(best);
+  double bestLargest = 0.0;
+  double bestError = descend(problem, best, bestLargest, residualCount);
+  for (const auto& start : kContactStarts) {
+    if (bestLargest <= kContactTolerance) break;
+    double p[kContactJointCount];
+    std::copy_n(start, kContactJointCount, p);
+    std::copy_n(before, kThumbDofCount, s.x);  // the joints a start does not set
+    double largest = 0.0;
+    const double error = descend(problem, p, largest, residualCount);
+    if (error < bestError) {
+      std::copy_n(p, kContactJointCount, best);
+      bestError = error;
+      bestLargest = largest;
+    }
+  }
+  std::copy_n(before, kThumbDofCount, s.x);
+  if (bestLargest > kContactTolerance && startLargest - bestLargest < kContactMinimumGain) return;
+  problem.apply(best);
+  const Cause why{ConstraintGroup::Thumb, kContactRule[std::countr_zero(fingers)], kContactSource};
+  for (std::size_t j = 0; j < kThumbDofCount; ++j) {
+    if (s.x[j] != before[j]) s.cause[j] = why;
+  }
+}
+
+bool thumbIsActive(const HandState& s) {
+  return s.active >= 0 && static_cast<std::size_t>(s.active) < kThumbDofCount;
+}
+
 }  // namespace
 
 bool runHandSolve(const HandSolveInput& input) {
@@ -521,6 +790,8 @@ bool runHandSolve(const HandSolveInput& input) {
     clampToBox(s, fingerIndex(finger, FingerDof::McpTwist));
   }
   solveThumb(s);
+  if ((input.thumbContacts & kAllThumbContacts) != 0 && !thumbIsActive(s))
+    keepThumbContacts(s, input);
 
   if (input.context != nullptr) {
     for (std::size_t j = 0; j < kHandDofCount; ++j) {
@@ -567,12 +838,12 @@ bool validHandSolve(const HandSolveInput& input) {
 
 bool HandConstraintSolver::Validate() const {
   return detail::validHandSolve(
-      {dofs, side, enabledGroups, active, weights, tables, options, context});
+      {dofs, side, enabledGroups, active, weights, tables, options, context, thumbContacts});
 }
 
 bool HandConstraintSolver::Run() const {
-  const detail::HandSolveInput input{dofs,    side,   enabledGroups, active,
-                                     weights, tables, options,       context};
+  const detail::HandSolveInput input{dofs,    side,    enabledGroups, active,       weights,
+                                     tables,  options, context,       thumbContacts};
   if (!detail::validHandSolve(input)) return false;
   return detail::runHandSolve(input);
 }
@@ -620,6 +891,7 @@ bool solvePosture(Posture& posture, const HandConstraintOptions& options, std::o
     job.active = active && index(*active) >= first && index(*active) < first + kHandDofCount
                      ? active
                      : std::nullopt;
+    job.thumbContacts = posture.thumbContacts[sideIndex(side)];
     job.Run();
   }
   if (posture.dofs != original) posture.computed.valid = false;
