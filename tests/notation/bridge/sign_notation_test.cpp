@@ -23,6 +23,7 @@
 // And no two different signs have the same text in any system.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -320,12 +321,9 @@ struct KnownGap {
   const char* check;
   const char* why;
 };
-constexpr KnownGap kKnownGaps[] = {
-    {"WE", "location",
-     "the postures we-right and we-left hold the index fingertip about 11 cm in front of the chest "
-     "(forward kinematics of the canonical body); the notations write it touching the chest"},
-    {"WE-LEARN", "location", "it starts with WE"},
-};
+// None at present: WE and WE-LEARN were here until the postures we-right and we-left put the index
+// fingertip on the chest (it was held in front of it).
+constexpr std::array<KnownGap, 0> kKnownGaps{};
 
 const KnownGap* knownGap(const std::string& gloss, const std::string& check) {
   for (const KnownGap& gap : kKnownGaps) {
