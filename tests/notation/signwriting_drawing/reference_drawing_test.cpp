@@ -27,8 +27,14 @@ std::vector<std::string> signsToCompare() {
   std::ifstream file(std::string(SIGNWRIGHT_SOURCE_DIR) + "/lexicon/data/50-signs.json");
   const auto lexicon = nlohmann::json::parse(file, nullptr, true, true);
   for (const auto& sign : lexicon["signs"]) {
-    if (sign.contains("notations") && sign["notations"].contains("signwriting"))
-      signs.push_back(sign["notations"]["signwriting"].get<std::string>());
+    if (!sign.contains("notations") || !sign["notations"].contains("signwriting")) continue;
+    // fsw.signSvg draws one sign: a sign text (a compound such as WE-LEARN) is compared sign by
+    // sign (FSW separates them with spaces; punctuation, a lone S symbol, is no sign).
+    std::istringstream words(sign["notations"]["signwriting"].get<std::string>());
+    std::string word;
+    while (words >> word) {
+      if (word.front() != 'S') signs.push_back(word);
+    }
   }
   const std::string example =
       "AS10011S10019S2e704S2e748M525x535S2e748483x510S10011501x466S2e704510x500S10019476x475";
