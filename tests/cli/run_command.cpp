@@ -14,7 +14,7 @@
 namespace signwright::test {
 
 CommandResult runSignwright(const std::vector<std::string>& args, const std::string& input,
-                            const Environment& environment) {
+                            const Environment& environment, const std::string& workingDirectory) {
   // A command that refuses its input may exit before reading all of it: writing the rest must
   // fail with EPIPE instead of ending the test with SIGPIPE.
   ::signal(SIGPIPE, SIG_IGN);
@@ -29,6 +29,7 @@ CommandResult runSignwright(const std::vector<std::string>& args, const std::str
     dup2(errPipe[1], 2);
     for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], errPipe[0], errPipe[1]}) close(fd);
     ::signal(SIGPIPE, SIG_DFL);  // an ignored signal would stay ignored across exec
+    if (!workingDirectory.empty() && ::chdir(workingDirectory.c_str()) != 0) _exit(126);
     for (const auto& [name, value] : environment) {
       if (value.empty())
         ::unsetenv(name.c_str());

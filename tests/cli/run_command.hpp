@@ -15,8 +15,10 @@ struct CommandResult {
 // Variables set (or, with an empty value, removed) in the command's environment only.
 using Environment = std::vector<std::pair<std::string, std::string>>;
 
-// Runs build/bin/signwright with `args`, feeding `input` on stdin (stdin is a pipe, never a tty).
+// Runs build/bin/signwright with `args`, feeding `input` on stdin (stdin is a pipe, never a tty),
+// in `workingDirectory` when one is given.
 CommandResult runSignwright(const std::vector<std::string>& args, const std::string& input = "",
-                            const Environment& environment = {});
+                            const Environment& environment = {},
+                            const std::string& workingDirectory = "");
 
 }  // namespace signwright::test

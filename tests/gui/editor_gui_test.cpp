@@ -12,6 +12,7 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -652,6 +653,38 @@ TEST(Screenshot, WritesTheWindowOnceTheFirstFrameIsComplete) {
     for (int x = 0; x < picture.width(); x += 7) colours.insert(picture.pixel(x, y));
   }
   EXPECT_GT(colours.size(), 50);
+}
+
+// A laptop's 1280x800: the window keeps the size it is given (the panels scroll when they need
+// more room than is left), so the picture has it too.
+TEST(Screenshot, HasTheSizeAskedFor) {
+  const auto lexicon = copyOfDefaultLexicon("screenshot-size.sqlite");
+  const auto file = guiScratchDirectory() / "laptop.png";
+  const CommandResult result = runSignwright(
+      {"--db", lexicon.string(), "--screenshot", file.string(), "--size", "1280x800"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  QImage picture;
+  ASSERT_TRUE(picture.load(QString::fromStdString(file.string())));
+  EXPECT_EQ(picture.size(), QSize(1280, 800));
+  EXPECT_NE(result.out.find("1280x800 pixels"), std::string::npos) << result.out;
+}
+
+// A language given on the command line is for that run: the one the user chose in the View menu
+// stays in the settings.
+TEST(Screenshot, ALanguageGivenForOneRunIsNotRemembered) {
+  {
+    QSettings settings(QStringLiteral("signwright"), QStringLiteral("signwright"));
+    settings.setValue(QStringLiteral("language"), QStringLiteral("en"));
+    settings.sync();
+  }
+  const auto lexicon = copyOfDefaultLexicon("screenshot-language.sqlite");
+  const auto file = guiScratchDirectory() / "german.png";
+  const CommandResult result = runSignwright({"--db", lexicon.string(), "--screenshot",
+                                              file.string(), "--language", "de"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  QSettings settings(QStringLiteral("signwright"), QStringLiteral("signwright"));
+  settings.sync();
+  EXPECT_EQ(settings.value(QStringLiteral("language")).toString(), QStringLiteral("en"));
 }
 
 TEST(Screenshot, RefusesAnUnknownPanel) {

@@ -440,7 +440,8 @@ const CommandRegistration postures{
          "                  [--right-elbow HEIGHT] [--left-hand ACROSS,DEPTH,HEIGHT]\n"
          "                  [--left-elbow HEIGHT] [--limit N] [--offset N] [--json]\n\n"
          "Prints the matching postures (by location, then name) and how many match.\n"
-         "For example: lexicon postures --right-hand all,far,low --right-elbow mid\n") +
+         "For example: lexicon postures --right-hand all,far,mid --right-elbow high (the hand\n"
+         "reaching forward at chest height, the elbow raised)\n") +
          kLocationHelp,
      runPostures}};
 

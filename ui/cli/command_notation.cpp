@@ -206,6 +206,19 @@ int runConvert(CommandContext& ctx) {
       return ctx.fail(kExitBadInput,
                       system.info().name + " has one encoding only: nothing to convert");
     }
+    // HamNoSys as Unicode or symbol names is the manual part of one sign: a SiGML sign's gloss
+    // and non-manual part have no place there. Nothing is lost without a word.
+    if (system.info().id == "hamnosys" && *to != "sigml" && document->contains("signs")) {
+      bool dropped = false;
+      for (const Json& sign : (*document)["signs"]) {
+        dropped = dropped || !sign.value("gloss", std::string()).empty() ||
+                  (sign.contains("nonManual") && !sign["nonManual"].is_null());
+      }
+      if (dropped) {
+        ctx.err << "signwright: " << ctx.name << ": the gloss and the non-manual part have no "
+                << "place in plain HamNoSys and are left out (--to sigml keeps them)\n";
+      }
+    }
     (*document)["encoding"] = *to;
     auto converted = system.format(*document);
     if (!converted)

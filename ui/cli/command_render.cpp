@@ -287,8 +287,12 @@ Result<RgbaImage> renderPosture(RenderSession& session, const ImageSettings& set
   scene.backgroundColour = settings.background;
   scene.camera = render::presetCamera(camera, posture);
   scene.environment.visible = settings.box;
-  // The floor under the feet.
-  scene.environment.minimum.y = canonicalLandmarks().groundY + posture.center().y;
+  // The room goes where the body is (a posture may move its centre anywhere the schema allows),
+  // with the floor under the feet.
+  const glm::vec3 centre = posture.center();
+  scene.environment.minimum += centre;
+  scene.environment.maximum += centre;
+  scene.environment.minimum.y = canonicalLandmarks().groundY + centre.y;
   auto image = session.renderer->drawImage(scene, width, height);
   if (!image) return image.error();
   RgbaImage out;
