@@ -167,7 +167,9 @@ int runPromote(CommandContext& ctx) {
 const CommandRegistration group{
     {"gesture", "play and edit gesture documents (signwright.gesture/1)",
      "usage: signwright gesture SUBCOMMAND ...\n\n"
-     "A gesture is an ordered list of timed postures. See docs/gestures.md.\n",
+     "A gesture is an ordered list of timed postures. See docs/gestures.md. Names its keyframes\n"
+     "use (\"use\": {\"posture\": ...}) are looked up in the lexicon: --db PATH, or the user\n"
+     "lexicon.\n",
      nullptr}};
 const CommandRegistration frames{{"gesture frames",
                                   "list the playback frames: keyframes and in-betweens",
