@@ -272,10 +272,11 @@ TEST(RoundTrip, EveryWrittenDocumentIsReadByEveryReaderOfItsKind) {
 TEST(RoundTrip, ReportsWithoutAReaderAreJson) {
   RoundTripScratch scratch;
   for (const std::vector<std::string>& args :
-       std::vector<std::vector<std::string>>{{"sentence", "WE LEARN ENGLISH", "--json"},
+       std::vector<std::vector<std::string>>{{"gesture", "frames", "--json", "-"},
+                                             {"sentence", "WE LEARN ENGLISH", "--json"},
                                              {"sign", "show", "LEARN", "--json"},
                                              {"lexicon", "stats", "--json"}}) {
-    const auto result = scratch.run(args);
+    const auto result = scratch.run(args, args[0] == "gesture" ? kExampleGestureWithNames : "");
     ASSERT_EQ(result.exitCode, 0) << args[0] << ": " << result.err;
     EXPECT_FALSE(Json::parse(result.out, nullptr, false).is_discarded()) << args[0];
   }
