@@ -4,11 +4,16 @@
 // Every iteration solves a fresh unnatural hand (random joint angles within the static limits),
 // so the figures are for hands that need correcting, not for the cheap already-natural case.
 #include <algorithm>
+#include <array>
 #include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
 
+#include "signwright/kernel/canonical_body.hpp"
+#include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/kernel/hand_constraint_solver.hpp"
 
 namespace {
@@ -90,11 +95,10 @@ void BM_SolveNaturalHand(benchmark::State& state) {
 }
 BENCHMARK(BM_SolveNaturalHand);
 
-void BM_SolveHandWithThumbContact(benchmark::State& state) {
-  // An in-between of a contact shape (the thumb tip on the index tip, as O, F, flat-O): the
-  // fingers and the thumb of a natural hand moved by up to 10 degrees, so that the contact step
-  // has to bring the thumb tip back onto the finger tip (docs/constraints.md, "Contacts"). Not
-  // under the one-hand budget: it is the cost of the contact step on top of the solve.
+// An in-between of a contact shape (the thumb tip on the index tip, as O, F, flat-O): the fingers
+// and the thumb of a natural hand moved by up to 10 degrees, so that the contact step has to
+// bring the thumb tip back onto the finger tip (docs/constraints.md, "Contacts").
+std::vector<Posture> thumbContactHands() {
   std::mt19937 rng(7);
   std::vector<Posture> inputs(kInputs, Posture::neutral());
   for (Posture& posture : inputs) {
@@ -110,6 +114,10 @@ void BM_SolveHandWithThumbContact(benchmark::State& state) {
           61.85f + std::uniform_real_distribution<float>(-10.0f, 10.0f)(rng);
     }
   }
+  return inputs;
+}
+
+void solveWithThumbContact(benchmark::State& state, const std::vector<Posture>& inputs) {
   Posture working = inputs[0];
   HandConstraintSolver job;
   job.dofs = working.dofs;
@@ -117,13 +125,37 @@ void BM_SolveHandWithThumbContact(benchmark::State& state) {
   job.thumbContacts = thumbContactBit(Digit::Index);
   std::size_t i = 0;
   for (auto _ : state) {
-    resetHand(working, inputs[i++ % kInputs]);
+    resetHand(working, inputs[i++ % inputs.size()]);
     const bool ok = job.Run();
     benchmark::DoNotOptimize(ok);
     benchmark::ClobberMemory();
   }
 }
+
+void BM_SolveHandWithThumbContact(benchmark::State& state) {
+  // Every such hand; the step runs in all of them. In about 40% the finger tip is out of the
+  // natural thumb's reach, and the thumb takes the closest configuration (two descents).
+  solveWithThumbContact(state, thumbContactHands());
+}
 BENCHMARK(BM_SolveHandWithThumbContact);
+
+void BM_SolveHandWithReachableThumbContact(benchmark::State& state) {
+  // The same hands, only those where the contact is restored (the thumb tip ends within 0.5 mm
+  // of the index tip), as in the in-betweens of the default signs.
+  std::vector<Posture> reachable;
+  for (const Posture& input : thumbContactHands()) {
+    Posture solved = input;
+    solved.thumbContacts[sideIndex(Side::Right)] = thumbContactBit(Digit::Index);
+    solvePosture(solved);
+    std::array<glm::mat4, kCanonicalJointCount> world;
+    fillComputedFields(solved, world);
+    const glm::vec3 thumb(world[index(sideJoint(Side::Right, SideJoint::ThumbTip))][3]);
+    const glm::vec3 finger(world[index(sideJoint(Side::Right, SideJoint::IndexTip))][3]);
+    if (glm::length(thumb - finger) <= 0.0005f) reachable.push_back(input);
+  }
+  solveWithThumbContact(state, reachable);
+}
+BENCHMARK(BM_SolveHandWithReachableThumbContact);
 
 void BM_SolvePostureBothHands(benchmark::State& state) {
   const auto inputs = randomHands();
