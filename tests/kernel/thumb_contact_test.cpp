@@ -69,6 +69,11 @@ struct Case {
   int reachedBefore;  // hands within 0.5 mm with the finite-difference descent this replaced
 };
 
+// Test names and failure messages show the case by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* out) {
+  *out << c.name;
+}
+
 class ThumbContactStep : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ThumbContactStep, CloserNaturalIdempotent) {
