@@ -81,6 +81,7 @@ class Reader {
   Reader(const char* data, std::size_t size) : data_(data), size_(size) {}
   bool raw(void* out, std::size_t size) {
     if (size > size_ - at_) return false;
+    if (size == 0) return true;  // an empty list: its data() may be null, which memcpy may not take
     std::memcpy(out, data_ + at_, size);
     at_ += size;
     return true;
