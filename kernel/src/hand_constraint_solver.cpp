@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -1050,8 +1050,8 @@ bool HandConstraintSolver::Validate() const {
 }
 
 bool HandConstraintSolver::Run() const {
-  const detail::HandSolveInput input{dofs,    side,    enabledGroups, active,       weights,
-                                     tables,  options, context,       thumbContacts};
+  const detail::HandSolveInput input{dofs,   side,    enabledGroups, active,       weights,
+                                     tables, options, context,       thumbContacts};
   if (!detail::validHandSolve(input)) return false;
   return detail::runHandSolve(input);
 }

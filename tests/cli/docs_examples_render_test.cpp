@@ -226,8 +226,8 @@ TEST(DocumentExamples, EveryExampleIsInTheTableAndEveryEntryInTheDocuments) {
                                       << "\nis not in the table of docs_examples_render_test.cpp";
   }
   for (const std::string& command : known) {
-    EXPECT_TRUE(inDocuments.count(command)) << "the table's example\n  " << command
-                                            << "\nis in no document any more";
+    EXPECT_TRUE(inDocuments.count(command))
+        << "the table's example\n  " << command << "\nis in no document any more";
   }
   EXPECT_GE(inDocuments.size(), 30u);
 }

@@ -54,8 +54,9 @@ TEST(NewUser, AValueWrittenAsItsLimitIsInside) {
                               "approximation": true}]})");
   EXPECT_EQ(imported.exitCode, 0) << imported.err;
   // Just past the limit is still outside.
-  const auto outside = s.run({"posture", "solve", "-"},
-                             R"({"format":"signwright.posture/1","rHand":{"thumb":{"mcpAA":4.36}}})");
+  const auto outside =
+      s.run({"posture", "solve", "-"},
+            R"({"format":"signwright.posture/1","rHand":{"thumb":{"mcpAA":4.36}}})");
   EXPECT_EQ(outside.exitCode, 2);
   EXPECT_NE(outside.err.find("4.36 is outside [-4.35, 4.35]"), std::string::npos) << outside.err;
 }
@@ -68,19 +69,19 @@ TEST(NewUser, SigmlWithANonManualPartConverts) {
       R"(<sigml><hns_sign gloss="A"><hamnosys_nonmanual><hnm_eyebrows tag="RB"/>)"
       R"(</hamnosys_nonmanual><hamnosys_manual><hamflathand/><hamextfingeru/><hampalml/>)"
       R"(</hamnosys_manual></hns_sign></sigml>)";
-  const auto toSigml = s.run({"notation", "convert", "--system", "hamnosys", "--to", "sigml", "-"},
-                             sigml);
+  const auto toSigml =
+      s.run({"notation", "convert", "--system", "hamnosys", "--to", "sigml", "-"}, sigml);
   ASSERT_EQ(toSigml.exitCode, 0) << toSigml.err;
   EXPECT_NE(toSigml.out.find(R"(<hns_sign gloss="A">)"), std::string::npos) << toSigml.out;
   EXPECT_NE(toSigml.out.find(R"(<hnm_eyebrows tag="RB"/>)"), std::string::npos) << toSigml.out;
   for (const char* to : {"names", "unicode"}) {
-    const auto plain = s.run({"notation", "convert", "--system", "hamnosys", "--to", to, "-"},
-                             sigml);
+    const auto plain =
+        s.run({"notation", "convert", "--system", "hamnosys", "--to", to, "-"}, sigml);
     EXPECT_EQ(plain.exitCode, 0) << to << ": " << plain.err;
     EXPECT_NE(plain.err.find("left out"), std::string::npos) << plain.err;
   }
-  const auto names = s.run({"notation", "convert", "--system", "hamnosys", "--to", "names", "-"},
-                           sigml);
+  const auto names =
+      s.run({"notation", "convert", "--system", "hamnosys", "--to", "names", "-"}, sigml);
   EXPECT_EQ(names.out, "hamflathand,hamextfingeru,hampalml\n");
 }
 
@@ -191,8 +192,8 @@ TEST(NewUser, ACaptureIsNeverLost) {
   recovered = recovered.substr(0, recovered.find('\n'));
   ASSERT_TRUE(fs::exists(recovered)) << recovered;
   EXPECT_TRUE(parseGesture(read(recovered)).ok()) << "the recovery file is the gesture";
-  EXPECT_EQ(fs::path(recovered).parent_path(), fs::path(std::getenv("XDG_DATA_HOME")) /
-                                                   "signwright" / "recovered");
+  EXPECT_EQ(fs::path(recovered).parent_path(),
+            fs::path(std::getenv("XDG_DATA_HOME")) / "signwright" / "recovered");
 }
 
 // 7. An empty standard input that is not a terminal is no input: the neutral posture.
@@ -224,12 +225,11 @@ TEST(NewUser, CalibrateNamesTheGlove) {
 // 14. A --db that looks like a URL is not a path: refused (exit 2), and nothing is created.
 TEST(NewUser, ADatabaseUrlIsRefused) {
   RoundTripScratch s;
-  for (const std::vector<std::string>& args :
-       std::vector<std::vector<std::string>>{{"--db", "postgresql://user@host/db", "lexicon",
-                                              "stats"},
-                                             {"--db=postgres://host/db", "sign", "show", "LEARN"},
-                                             {"--db", "file:///tmp/x.sqlite", "lexicon", "init"},
-                                             {"--db", "postgresql://user@host/db"}}) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"--db", "postgresql://user@host/db", "lexicon", "stats"},
+           {"--db=postgres://host/db", "sign", "show", "LEARN"},
+           {"--db", "file:///tmp/x.sqlite", "lexicon", "init"},
+           {"--db", "postgresql://user@host/db"}}) {
     const auto result = runSignwright(args, "", {}, s.directory().string());
     EXPECT_EQ(result.exitCode, 2) << args[0] << ": " << result.err;
     EXPECT_NE(result.err.find("is a URL, not a path"), std::string::npos) << result.err;

@@ -81,7 +81,6 @@ std::vector<WrittenDocument> postureDocumentsOnTheLimits(const RoundTripScratch&
   return documents;
 }
 
-
 std::vector<WrittenDocument> writeEveryDocument(RoundTripScratch& scratch) {
   std::vector<WrittenDocument> documents;
   auto add = [&](const std::string& kind, const std::string& writer, const CommandResult& result,
@@ -108,17 +107,17 @@ std::vector<WrittenDocument> writeEveryDocument(RoundTripScratch& scratch) {
 
   // Gestures, and the postures sampled from them.
   const fs::path gesture = scratch.save("names.gesture.json", kExampleGestureWithNames);
-  add("posture", "gesture sample", scratch.run({"gesture", "sample", gesture.string(), "--time", "0.25"}),
-      true);
+  add("posture", "gesture sample",
+      scratch.run({"gesture", "sample", gesture.string(), "--time", "0.25"}), true);
   add("gesture", "gesture promote",
       scratch.run({"gesture", "promote", gesture.string(), "--time", "0.25", "--set",
                    "rHand.index.pipFE=40"}));
 
   // A glove: a gesture, a posture and a hand shape (a lexicon document), and a calibration.
-  add("gesture", "capture", scratch.run({"capture", "--device", "sim:5dt", "--seconds", "0.4"}), true);
-  add("posture", "capture --as posture",
-      scratch.run({"capture", "--device", "sim:5dt", "--seconds", "0.3", "--as", "posture"}),
+  add("gesture", "capture", scratch.run({"capture", "--device", "sim:5dt", "--seconds", "0.4"}),
       true);
+  add("posture", "capture --as posture",
+      scratch.run({"capture", "--device", "sim:5dt", "--seconds", "0.3", "--as", "posture"}), true);
   add("lexicon", "capture --as handshape",
       scratch.run({"capture", "--device", "sim:5dt", "--seconds", "0.3", "--as", "handshape"}));
   {
@@ -161,8 +160,8 @@ std::vector<WrittenDocument> writeEveryDocument(RoundTripScratch& scratch) {
   if (exported.exitCode == 0) {
     const Json lexicon = Json::parse(exported.out);
     for (const Json& sign : lexicon["signs"]) {
-      documents.push_back({"sign", "lexicon export: sign " + sign["gloss"].get<std::string>(),
-                           sign.dump(2)});
+      documents.push_back(
+          {"sign", "lexicon export: sign " + sign["gloss"].get<std::string>(), sign.dump(2)});
     }
     for (const Json& entry : lexicon["gestures"]) {
       documents.push_back({"gesture", "lexicon export: gesture " + entry["name"].get<std::string>(),

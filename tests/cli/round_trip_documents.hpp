@@ -49,7 +49,7 @@ inline constexpr const char* kExampleGestureWithNames = R"({
 })";
 
 struct WrittenDocument {
-  std::string kind;    // posture, gesture, sign, lexicon, calibration, stokoe, hamnosys, signwriting
+  std::string kind;  // posture, gesture, sign, lexicon, calibration, stokoe, hamnosys, signwriting
   std::string writer;  // the command (and entry) it came from
   std::string text;
   bool solved = false;  // the writer solved its hands (the constraint solver already ran)

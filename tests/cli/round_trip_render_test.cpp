@@ -31,10 +31,11 @@ TEST(RoundTripRender, RenderReadsEveryWriterOfPosturesGesturesAndSigns) {
     if (exported && !exportedKinds.insert(document.kind).second) continue;
     SCOPED_TRACE("written by " + document.writer);
     const fs::path file = scratch.save("render-" + std::to_string(i) + ".json", document.text);
-    std::vector<std::string> args = {"render", file.string(), "--size", "64x48", "--out",
-                                     (scratch.directory() / ("image-" + std::to_string(i) + ".png"))
-                                         .string(),
-                                     "--json"};
+    std::vector<std::string> args = {
+        "render", file.string(),
+        "--size", "64x48",
+        "--out",  (scratch.directory() / ("image-" + std::to_string(i) + ".png")).string(),
+        "--json"};
     if (document.kind != "posture") args.insert(args.end(), {"--time", "0.2"});
     const auto result = scratch.run(args);
     EXPECT_EQ(result.exitCode, 0) << result.err;

@@ -68,7 +68,8 @@ std::vector<Reader> postureReaders() {
          expectOk(result, "posture fk");
          if (result.exitCode != 0) return;
          // Same meaning: the posture read back is the posture written, to the float.
-         const auto [difference, where] = largestDifference(postureOf(d.text), postureOf(result.out));
+         const auto [difference, where] =
+             largestDifference(postureOf(d.text), postureOf(result.out));
          EXPECT_EQ(difference, 0.0f) << "posture fk changed " << where;
        }},
       {"posture solve",
@@ -77,7 +78,8 @@ std::vector<Reader> postureReaders() {
          expectOk(result, "posture solve");
          if (result.exitCode != 0 || !d.solved) return;
          // A posture the solver wrote is natural already: solving it again leaves it.
-         const auto [difference, where] = largestDifference(postureOf(d.text), postureOf(result.out));
+         const auto [difference, where] =
+             largestDifference(postureOf(d.text), postureOf(result.out));
          EXPECT_LE(difference, 0.01f) << "solving again moved " << where;
        }},
       {"posture reach",
@@ -110,8 +112,8 @@ std::vector<Reader> gestureReaders() {
          // At the last keyframe's time the sample is that keyframe's posture.
          const auto keyframes = Json::parse(d.text)["keyframes"];
          const double end = keyframes.back()["time"].get<double>();
-         const auto result = s.run({"gesture", "sample", file.string(), "--time",
-                                    std::to_string(end)});
+         const auto result =
+             s.run({"gesture", "sample", file.string(), "--time", std::to_string(end)});
          expectOk(result, "gesture sample");
        }},
       {"gesture promote",
@@ -120,8 +122,8 @@ std::vector<Reader> gestureReaders() {
          if (keyframes.size() < 2) return;
          const double middle =
              (keyframes[0]["time"].get<double>() + keyframes[1]["time"].get<double>()) / 2.0;
-         const auto result = s.run({"gesture", "promote", file.string(), "--time",
-                                    std::to_string(middle)});
+         const auto result =
+             s.run({"gesture", "promote", file.string(), "--time", std::to_string(middle)});
          expectOk(result, "gesture promote");
          if (result.exitCode != 0) return;
          const auto promoted = Json::parse(result.out);
@@ -137,30 +139,30 @@ std::vector<Reader> gestureReaders() {
 }
 
 std::vector<Reader> signReaders() {
-  return {{"notation transcribe",
-           [](RoundTripScratch& s, const WrittenDocument&, const fs::path& file) {
-             for (const char* system : {"stokoe", "hamnosys", "signwriting"}) {
-               const auto result =
-                   s.run({"notation", "transcribe", "--system", system, file.string()});
-               expectOk(result, std::string("notation transcribe --system ") + system);
-               EXPECT_NE(result.out.find_first_not_of(" \n"), std::string::npos)
-                   << system << ": no notation";
-             }
-           }}};
+  return {
+      {"notation transcribe",
+       [](RoundTripScratch& s, const WrittenDocument&, const fs::path& file) {
+         for (const char* system : {"stokoe", "hamnosys", "signwriting"}) {
+           const auto result = s.run({"notation", "transcribe", "--system", system, file.string()});
+           expectOk(result, std::string("notation transcribe --system ") + system);
+           EXPECT_NE(result.out.find_first_not_of(" \n"), std::string::npos)
+               << system << ": no notation";
+         }
+       }}};
 }
 
 std::vector<Reader> lexiconReaders() {
-  return {{"lexicon import",
-           [](RoundTripScratch& s, const WrittenDocument& d, const fs::path& file) {
-             const std::string fresh = s.fresh("imported.sqlite").string();
-             ASSERT_EQ(s.runWith(fresh, {"lexicon", "init", "--empty"}).exitCode, 0);
-             expectOk(s.runWith(fresh, {"lexicon", "import", file.string()}), "lexicon import");
-             if (d.writer != "lexicon export") return;
-             // Same meaning: the imported lexicon exports the same document.
-             const auto again = s.runWith(fresh, {"lexicon", "export"});
-             ASSERT_EQ(again.exitCode, 0) << again.err;
-             EXPECT_EQ(again.out, d.text) << "the export of the import differs";
-           }}};
+  return {
+      {"lexicon import", [](RoundTripScratch& s, const WrittenDocument& d, const fs::path& file) {
+         const std::string fresh = s.fresh("imported.sqlite").string();
+         ASSERT_EQ(s.runWith(fresh, {"lexicon", "init", "--empty"}).exitCode, 0);
+         expectOk(s.runWith(fresh, {"lexicon", "import", file.string()}), "lexicon import");
+         if (d.writer != "lexicon export") return;
+         // Same meaning: the imported lexicon exports the same document.
+         const auto again = s.runWith(fresh, {"lexicon", "export"});
+         ASSERT_EQ(again.exitCode, 0) << again.err;
+         EXPECT_EQ(again.out, d.text) << "the export of the import differs";
+       }}};
 }
 
 std::vector<Reader> calibrationReaders() {
@@ -175,59 +177,57 @@ std::vector<Reader> calibrationReaders() {
 }
 
 std::vector<Reader> notationReaders(const std::string& system) {
-  return {{"notation validate, parse, seed",
-           [system](RoundTripScratch& s, const WrittenDocument& d, const fs::path&) {
-             expectOk(s.run({"notation", "validate", "--system", system, "-"}, d.text),
-                      "notation validate");
-             expectOk(s.run({"notation", "parse", "--system", system, "--json", "-"}, d.text),
-                      "notation parse");
-             const auto seeded = s.run({"notation", "seed", "--system", system, "-"}, d.text);
-             expectOk(seeded, "notation seed");
-           }},
-          {"notation convert (there and back)",
-           [system](RoundTripScratch& s, const WrittenDocument& d, const fs::path&) {
-             // Each encoding the system has, and back to the one the text was in: the same text.
-             std::vector<std::string> encodings;
-             if (system == "hamnosys") encodings = {"names", "unicode", "sigml"};
-             if (system == "signwriting") encodings = {"swu", "fsw"};
-             if (encodings.empty()) return;
-             const auto parsed = s.run({"notation", "parse", "--system", system, "--json", "-"},
-                                       d.text);
-             ASSERT_EQ(parsed.exitCode, 0) << parsed.err;
-             const Json document = Json::parse(parsed.out);
-             const std::string original = document["encoding"];
-             // Plain HamNoSys has no place for a SiGML sign's gloss and non-manual part: the
-             // conversion says it leaves them out, and only SiGML keeps them.
-             bool onlySigml = false;
-             if (system == "hamnosys") {
-               for (const Json& sign : document["signs"])
-                 onlySigml = onlySigml || !sign.value("gloss", std::string()).empty() ||
-                             !sign.value("nonManual", Json()).is_null();
-             }
-             for (const std::string& encoding : encodings) {
-               if (onlySigml && encoding != "sigml") {
-                 const auto lossy =
-                     s.run({"notation", "convert", "--system", system, "--to", encoding, "-"},
-                           d.text);
-                 expectOk(lossy, "notation convert --to " + encoding);
-                 EXPECT_NE(lossy.err.find("left out"), std::string::npos) << lossy.err;
-                 continue;
-               }
-               const auto there =
-                   s.run({"notation", "convert", "--system", system, "--to", encoding, "-"},
-                         d.text);
-               expectOk(there, "notation convert --to " + encoding);
-               const auto back =
-                   s.run({"notation", "convert", "--system", system, "--to", original, "-"},
-                         there.out);
-               expectOk(back, "notation convert back to " + original);
-               std::string expected = d.text;
-               while (!expected.empty() && expected.back() == '\n') expected.pop_back();
-               std::string got = back.out;
-               while (!got.empty() && got.back() == '\n') got.pop_back();
-               EXPECT_EQ(got, expected) << "by way of " << encoding;
-             }
-           }}};
+  return {
+      {"notation validate, parse, seed",
+       [system](RoundTripScratch& s, const WrittenDocument& d, const fs::path&) {
+         expectOk(s.run({"notation", "validate", "--system", system, "-"}, d.text),
+                  "notation validate");
+         expectOk(s.run({"notation", "parse", "--system", system, "--json", "-"}, d.text),
+                  "notation parse");
+         const auto seeded = s.run({"notation", "seed", "--system", system, "-"}, d.text);
+         expectOk(seeded, "notation seed");
+       }},
+      {"notation convert (there and back)",
+       [system](RoundTripScratch& s, const WrittenDocument& d, const fs::path&) {
+         // Each encoding the system has, and back to the one the text was in: the same text.
+         std::vector<std::string> encodings;
+         if (system == "hamnosys") encodings = {"names", "unicode", "sigml"};
+         if (system == "signwriting") encodings = {"swu", "fsw"};
+         if (encodings.empty()) return;
+         const auto parsed =
+             s.run({"notation", "parse", "--system", system, "--json", "-"}, d.text);
+         ASSERT_EQ(parsed.exitCode, 0) << parsed.err;
+         const Json document = Json::parse(parsed.out);
+         const std::string original = document["encoding"];
+         // Plain HamNoSys has no place for a SiGML sign's gloss and non-manual part: the
+         // conversion says it leaves them out, and only SiGML keeps them.
+         bool onlySigml = false;
+         if (system == "hamnosys") {
+           for (const Json& sign : document["signs"])
+             onlySigml = onlySigml || !sign.value("gloss", std::string()).empty() ||
+                         !sign.value("nonManual", Json()).is_null();
+         }
+         for (const std::string& encoding : encodings) {
+           if (onlySigml && encoding != "sigml") {
+             const auto lossy =
+                 s.run({"notation", "convert", "--system", system, "--to", encoding, "-"}, d.text);
+             expectOk(lossy, "notation convert --to " + encoding);
+             EXPECT_NE(lossy.err.find("left out"), std::string::npos) << lossy.err;
+             continue;
+           }
+           const auto there =
+               s.run({"notation", "convert", "--system", system, "--to", encoding, "-"}, d.text);
+           expectOk(there, "notation convert --to " + encoding);
+           const auto back =
+               s.run({"notation", "convert", "--system", system, "--to", original, "-"}, there.out);
+           expectOk(back, "notation convert back to " + original);
+           std::string expected = d.text;
+           while (!expected.empty() && expected.back() == '\n') expected.pop_back();
+           std::string got = back.out;
+           while (!got.empty() && got.back() == '\n') got.pop_back();
+           EXPECT_EQ(got, expected) << "by way of " << encoding;
+         }
+       }}};
 }
 
 std::map<std::string, std::vector<Reader>> readersByKind() {

@@ -679,8 +679,8 @@ TEST(Screenshot, ALanguageGivenForOneRunIsNotRemembered) {
   }
   const auto lexicon = copyOfDefaultLexicon("screenshot-language.sqlite");
   const auto file = guiScratchDirectory() / "german.png";
-  const CommandResult result = runSignwright({"--db", lexicon.string(), "--screenshot",
-                                              file.string(), "--language", "de"});
+  const CommandResult result =
+      runSignwright({"--db", lexicon.string(), "--screenshot", file.string(), "--language", "de"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
   QSettings settings(QStringLiteral("signwright"), QStringLiteral("signwright"));
   settings.sync();

@@ -758,8 +758,7 @@ TEST(Thumb, CmcFlexionIsAtLeastTwiceTheMcpFlexionLessThirty) {
   auto result = solve(posture, kDefaultConstraintGroups, thumb(ThumbDof::McpFE));
   EXPECT_EQ(result.posture[thumb(ThumbDof::McpFE)], 40);
   EXPECT_FLOAT_EQ(result.posture[thumb(ThumbDof::CmcFE)], 20);
-  EXPECT_EQ(adjustmentOf(result.context, thumb(ThumbDof::CmcFE))->rule,
-            "cmcFE >= 2 (mcpFE - 30)");
+  EXPECT_EQ(adjustmentOf(result.context, thumb(ThumbDof::CmcFE))->rule, "cmcFE >= 2 (mcpFE - 30)");
   // Editing the CMC moves the MCP.
   result.posture[thumb(ThumbDof::CmcFE)] = -10;
   result = solve(result.posture, kDefaultConstraintGroups, thumb(ThumbDof::CmcFE));

@@ -35,7 +35,7 @@ constexpr float kContactMetres = 0.003f;
 // The shapes whose thumb tip touches a finger tip, and that finger (the real names of the data).
 const std::map<std::string, Digit>& contactShapes() {
   static const std::map<std::string, Digit> shapes = {
-      {"F", Digit::Index},  {"O", Digit::Index},      {"baby-O", Digit::Index},
+      {"F", Digit::Index},      {"O", Digit::Index},  {"baby-O", Digit::Index},
       {"flat-O", Digit::Index}, {"8", Digit::Middle}, {"D", Digit::Middle},
       {"7", Digit::Ring}};
   return shapes;
@@ -156,7 +156,8 @@ std::string contactShapeOf(const Posture& posture, Side side,
   const HandConfiguration hand = handConfiguration(posture, side);
   for (const auto& [name, angles] : shapes) {
     bool same = true;
-    for (std::size_t j = 0; j < kHandDofCount; ++j) same = same && std::abs(hand[j] - angles[j]) <= 1e-3f;
+    for (std::size_t j = 0; j < kHandDofCount; ++j)
+      same = same && std::abs(hand[j] - angles[j]) <= 1e-3f;
     if (same) return name;
   }
   return "";
@@ -170,8 +171,9 @@ TEST_F(DefaultHandShapes, ContactsHoldInEveryPlayedFrameOfTheDefaultSigns) {
     shapes[name] = hand->angles;
   }
   auto resolver = lexicon_->resolver();
-  std::printf("largest thumb contact gap in any played frame (24 fps and keys) where the shape is "
-              "held (mm):\n");
+  std::printf(
+      "largest thumb contact gap in any played frame (24 fps and keys) where the shape is "
+      "held (mm):\n");
   int signsWithContacts = 0;
   for (const SignEntry& entry : content_->signs) {
     SignJsonOptions options;
@@ -210,10 +212,10 @@ TEST_F(DefaultHandShapes, ContactsHoldInEveryPlayedFrameOfTheDefaultSigns) {
         ++frames;
         const std::string label = shape + (side == Side::Right ? " (right)" : " (left)");
         largest[label] = std::max(largest[label], g * 1000.0f);
-        EXPECT_LE(g, kContactMetres) << entry.gloss << " at " << t << " s: " << shape << " "
-                                     << (side == Side::Right ? "right" : "left")
-                                     << " hand, thumb tip " << g * 1000.0f << " mm from the "
-                                     << digitName(finger) << " tip";
+        EXPECT_LE(g, kContactMetres)
+            << entry.gloss << " at " << t << " s: " << shape << " "
+            << (side == Side::Right ? "right" : "left") << " hand, thumb tip " << g * 1000.0f
+            << " mm from the " << digitName(finger) << " tip";
       }
     }
     if (largest.empty()) continue;

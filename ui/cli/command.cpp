@@ -144,9 +144,12 @@ std::string outputFileProblem(const std::string& path) {
   const fs::path file(path);
   if (fs::is_directory(file, ec)) return path + ": is a folder, not a file";
   const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  if (!fs::is_directory(folder, ec)) return path + ": the folder " + folder.string() + " does not exist";
-  if (::access(folder.c_str(), W_OK) != 0) return path + ": the folder " + folder.string() + " cannot be written";
-  if (fs::exists(file, ec) && ::access(file.c_str(), W_OK) != 0) return path + ": cannot be written";
+  if (!fs::is_directory(folder, ec))
+    return path + ": the folder " + folder.string() + " does not exist";
+  if (::access(folder.c_str(), W_OK) != 0)
+    return path + ": the folder " + folder.string() + " cannot be written";
+  if (fs::exists(file, ec) && ::access(file.c_str(), W_OK) != 0)
+    return path + ": cannot be written";
   return "";
 }
 

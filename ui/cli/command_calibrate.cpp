@@ -137,10 +137,10 @@ int runCalibrate(CommandContext& ctx) {
   if (const auto out = args.option("--out")) {
     if (Status written = writeFileAtomically(*out, profile.dump(2) + '\n'); !written) {
       const std::string recovered = saveRecoveryFile("calibration", profile.dump(2) + '\n');
-      return ctx.fail(kExitFailed, written.error().message +
-                                       (recovered.empty() ? std::string()
-                                                          : "; the calibration is saved in " +
-                                                                recovered));
+      return ctx.fail(
+          kExitFailed,
+          written.error().message +
+              (recovered.empty() ? std::string() : "; the calibration is saved in " + recovered));
     }
   }
   for (const std::string& note : parsed->notes)

@@ -115,8 +115,7 @@ std::optional<std::string> textArgument(CommandContext& ctx, const Arguments& ar
 // Runs `body` with the loaded system after the common arguments were read.
 template <typename Body>
 int withSystem(CommandContext& ctx, std::vector<std::string> flags,
-               std::vector<std::string> options, Body body,
-               LexiconUse use = LexiconUse::None) {
+               std::vector<std::string> options, Body body, LexiconUse use = LexiconUse::None) {
   options.push_back("--system");
   Arguments args(ctx.args, std::move(flags), std::move(options));
   if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
@@ -230,58 +229,63 @@ int runConvert(CommandContext& ctx) {
 }
 
 int runTranscribe(CommandContext& ctx) {
-  return withSystem(ctx, {}, {}, [&](const Arguments& args, NotationSystem& system) -> int {
-    if (args.positionals().size() != 1) {
-      return ctx.fail(kExitBadInput,
-                      "expected one FILE: a posture or sign document ('-' reads standard input)");
-    }
-    auto text = readInput(ctx, args.positionals()[0]);
-    if (!text) return static_cast<int>(kExitFailed);
-    Json document;
-    try {
-      document = Json::parse(*text);
-    } catch (const nlohmann::json::parse_error& error) {
-      return ctx.fail(kExitBadInput, args.positionals()[0] + ": " + error.what());
-    }
-    const std::string format =
-        document.is_object() ? document.value("format", std::string()) : std::string();
-    Result<std::string> notation = Error{""};
-    if (format.rfind("signwright.posture/", 0) == 0) {
-      auto posture = postureFromJson(document);
-      if (!posture)
-        return ctx.fail(kExitBadInput, args.positionals()[0] + ": " + posture.error().message);
-      notation = system.transcribe(*posture);
-    } else if (format.rfind(plugin::kSignFormatPrefix, 0) == 0) {
-      notation = system.transcribe(document);
-    } else {
-      return ctx.fail(
-          kExitBadInput,
-          args.positionals()[0] +
-              ": expected a posture (signwright.posture/1) or a sign (signwright.sign/1)");
-    }
-    if (!notation) return ctx.fail(kExitFailed, notation.error().message);
-    ctx.out << *notation << '\n';
-    return kExitOk;
-  }, LexiconUse::HandShapesAndNames);
+  return withSystem(
+      ctx, {}, {},
+      [&](const Arguments& args, NotationSystem& system) -> int {
+        if (args.positionals().size() != 1) {
+          return ctx.fail(
+              kExitBadInput,
+              "expected one FILE: a posture or sign document ('-' reads standard input)");
+        }
+        auto text = readInput(ctx, args.positionals()[0]);
+        if (!text) return static_cast<int>(kExitFailed);
+        Json document;
+        try {
+          document = Json::parse(*text);
+        } catch (const nlohmann::json::parse_error& error) {
+          return ctx.fail(kExitBadInput, args.positionals()[0] + ": " + error.what());
+        }
+        const std::string format =
+            document.is_object() ? document.value("format", std::string()) : std::string();
+        Result<std::string> notation = Error{""};
+        if (format.rfind("signwright.posture/", 0) == 0) {
+          auto posture = postureFromJson(document);
+          if (!posture)
+            return ctx.fail(kExitBadInput, args.positionals()[0] + ": " + posture.error().message);
+          notation = system.transcribe(*posture);
+        } else if (format.rfind(plugin::kSignFormatPrefix, 0) == 0) {
+          notation = system.transcribe(document);
+        } else {
+          return ctx.fail(
+              kExitBadInput,
+              args.positionals()[0] +
+                  ": expected a posture (signwright.posture/1) or a sign (signwright.sign/1)");
+        }
+        if (!notation) return ctx.fail(kExitFailed, notation.error().message);
+        ctx.out << *notation << '\n';
+        return kExitOk;
+      },
+      LexiconUse::HandShapesAndNames);
 }
 
 int runSeed(CommandContext& ctx) {
-  return withSystem(ctx, {}, {"--gloss", "--language"},
-                    [&](const Arguments& args, NotationSystem& system) -> int {
-                      int exit = kExitOk;
-                      auto text = textArgument(ctx, args, exit);
-                      if (!text) return exit;
-                      if (auto issues = system.validate(*text); !issues.empty()) {
-                        return ctx.fail(kExitBadInput, positioned(*text, issues.front()));
-                      }
-                      auto sign = system.seed(*text);
-                      if (!sign) return ctx.fail(kExitFailed, sign.error().message);
-                      if (auto gloss = args.option("--gloss")) (*sign)["gloss"] = *gloss;
-                      if (auto language = args.option("--language"))
-                        (*sign)["language"] = *language;
-                      ctx.out << sign->dump(2) << '\n';
-                      return kExitOk;
-                    }, LexiconUse::HandShapesAndNames);
+  return withSystem(
+      ctx, {}, {"--gloss", "--language"},
+      [&](const Arguments& args, NotationSystem& system) -> int {
+        int exit = kExitOk;
+        auto text = textArgument(ctx, args, exit);
+        if (!text) return exit;
+        if (auto issues = system.validate(*text); !issues.empty()) {
+          return ctx.fail(kExitBadInput, positioned(*text, issues.front()));
+        }
+        auto sign = system.seed(*text);
+        if (!sign) return ctx.fail(kExitFailed, sign.error().message);
+        if (auto gloss = args.option("--gloss")) (*sign)["gloss"] = *gloss;
+        if (auto language = args.option("--language")) (*sign)["language"] = *language;
+        ctx.out << sign->dump(2) << '\n';
+        return kExitOk;
+      },
+      LexiconUse::HandShapesAndNames);
 }
 
 int runSymbols(CommandContext& ctx) {

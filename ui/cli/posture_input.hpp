@@ -8,8 +8,8 @@
 namespace signwright::cli {
 
 // Reads a posture document from FILE or stdin by the rule of readOptionalInput(); no input (a
-// terminal, or an empty stdin) is the neutral posture, which the command says on stderr. On failure prints every problem and sets `exitCode`
-// (1 for I/O, 2 for bad input).
+// terminal, or an empty stdin) is the neutral posture, which the command says on stderr. On failure
+// prints every problem and sets `exitCode` (1 for I/O, 2 for bad input).
 std::optional<Posture> loadPostureArgument(const CommandContext& ctx,
                                            const std::optional<std::string>& path, int& exitCode);
 

@@ -40,7 +40,8 @@ Chains buildChains(Side side) {
   const SideJoint tips[5] = {SideJoint::ThumbTip, SideJoint::IndexTip, SideJoint::MiddleTip,
                              SideJoint::RingTip, SideJoint::PinkyTip};
   std::vector<std::size_t> candidates;  // ancestors of the thumb tip, nearest first
-  for (int j = parents[joint(SideJoint::ThumbTip)]; j >= 0; j = parents[static_cast<std::size_t>(j)])
+  for (int j = parents[joint(SideJoint::ThumbTip)]; j >= 0;
+       j = parents[static_cast<std::size_t>(j)])
     candidates.push_back(static_cast<std::size_t>(j));
   std::size_t common = candidates.back();
   for (std::size_t candidate : candidates) {

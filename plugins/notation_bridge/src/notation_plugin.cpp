@@ -48,8 +48,8 @@ Result<std::unique_ptr<NotationLexicon>> openNotationLexicon(const std::string& 
   if (!opened) return Error{"lexicon " + file.string() + ": " + opened.error().message};
   auto content = opened->exportContent();
   if (!content) return Error{"lexicon " + file.string() + ": " + content.error().message};
-  return std::make_unique<NotationLexicon>(std::move(opened).value(),
-                                           HandShapeCatalog(std::move(content->handConfigurations)));
+  return std::make_unique<NotationLexicon>(
+      std::move(opened).value(), HandShapeCatalog(std::move(content->handConfigurations)));
 }
 
 MotionNotationSystem::MotionNotationSystem(std::string lexiconPath)

@@ -288,7 +288,8 @@ Result<std::string> write(const SignDescription& description, Encoding encoding)
       const bool floor = std::abs(movement.direction.y) > std::abs(movement.direction.z);
       const SymbolKey circle{floor ? kFloorCircle : kWallCircle, 0, 0};
       sign.sequence.push_back(circle);
-      sign.symbols.push_back({circle, {handAt.x, static_cast<std::int16_t>(std::min(arrowY, 720))}});
+      sign.symbols.push_back(
+          {circle, {handAt.x, static_cast<std::int16_t>(std::min(arrowY, 720))}});
       arrowY += 20;
       continue;
     }
@@ -296,8 +297,7 @@ Result<std::string> write(const SignDescription& description, Encoding encoding)
     const bool floor = std::abs(movement.direction.z) > std::abs(movement.direction.y) &&
                        std::abs(movement.direction.z) > std::abs(movement.direction.x);
     const int rotation = nearestRotation(movement.direction, floor, false);
-    const SymbolKey arrow{floor ? kFloorArrow : kWallArrow, 0,
-                          static_cast<std::uint8_t>(rotation)};
+    const SymbolKey arrow{floor ? kFloorArrow : kWallArrow, 0, static_cast<std::uint8_t>(rotation)};
     if (!isIswa2010(arrow)) continue;
     sign.sequence.push_back(arrow);
     sign.symbols.push_back({arrow, {handAt.x, static_cast<std::int16_t>(std::min(arrowY, 720))}});

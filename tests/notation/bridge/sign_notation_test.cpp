@@ -193,8 +193,9 @@ struct Problem {
 };
 
 // Compares one notation with the sign's own motion; answers what does not agree (none: all do).
-std::vector<Problem> compare(const test::NotationCodec& codec, const notation::HandShapeCatalog& catalog,
-                    const std::string& gloss, const std::string& notationText, const Motion& own) {
+std::vector<Problem> compare(const test::NotationCodec& codec,
+                             const notation::HandShapeCatalog& catalog, const std::string& gloss,
+                             const std::string& notationText, const Motion& own) {
   auto description = codec.describe(notationText, catalog);
   if (!description) return {{"seed", "read: " + description.error().message}};
   auto seeded = notation::seedSign(*description, catalog, gloss);
@@ -225,21 +226,21 @@ std::vector<Problem> compare(const test::NotationCodec& codec, const notation::H
     const float away = std::max(distanceToBody(ownStart), distanceToBody(ownEnd));
     if (away < kAwayFromBody) {
       problems.push_back({"location", "location neutral space, but the sign's hand stays within " +
-                         std::to_string(static_cast<int>(away * 100)) + " cm of the body (" +
-                         std::string(notation::locationName(
-                             notation::locate(ownStart, Side::Right).location)) +
-                         ")"});
+                                          std::to_string(static_cast<int>(away * 100)) +
+                                          " cm of the body (" +
+                                          std::string(notation::locationName(
+                                              notation::locate(ownStart, Side::Right).location)) +
+                                          ")"});
     }
   } else if (std::min(startDistance, endDistance) > kLocationTolerance) {
-    problems.push_back({"location", "location " + std::string(notation::locationName(location)) + " at " +
-                       text(seedPalm) + ", the sign's hand is at " + text(ownStart) + " to " +
-                       text(ownEnd) + " (" +
-                       std::string(notation::locationName(
-                           notation::locate(ownStart, Side::Right).location)) +
-                       " to " +
-                       std::string(notation::locationName(
-                           notation::locate(ownEnd, Side::Right).location)) +
-                       ")"});
+    problems.push_back(
+        {"location",
+         "location " + std::string(notation::locationName(location)) + " at " + text(seedPalm) +
+             ", the sign's hand is at " + text(ownStart) + " to " + text(ownEnd) + " (" +
+             std::string(notation::locationName(notation::locate(ownStart, Side::Right).location)) +
+             " to " +
+             std::string(notation::locationName(notation::locate(ownEnd, Side::Right).location)) +
+             ")"});
   }
 
   if (description->dominant.palmNormal) {
@@ -247,7 +248,7 @@ std::vector<Problem> compare(const test::NotationCodec& codec, const notation::H
     const glm::vec3 ownNormal = ownThere.computed.palmOrientation[0];
     if (glm::dot(seedNormal, ownNormal) < kOrientationCosine) {
       problems.push_back({"palm", "palm " + text(seedNormal) + ", the sign's palm faces " +
-                         text(ownNormal) + (atEnd ? " at its end" : " at its start")});
+                                      text(ownNormal) + (atEnd ? " at its end" : " at its start")});
     }
   }
 
@@ -261,10 +262,11 @@ std::vector<Problem> compare(const test::NotationCodec& codec, const notation::H
   if (main) {
     if (own.path.size() < 2) {
       problems.push_back({"movement", std::string(notation::movementKindName(main->kind)) +
-                         " movement, but the sign's palm does not travel"});
+                                          " movement, but the sign's palm does not travel"});
     } else if (seed.path.size() < 2) {
       problems.push_back({"movement", "the seed's palm does not travel (" +
-                         std::string(notation::movementKindName(main->kind)) + " movement)"});
+                                          std::string(notation::movementKindName(main->kind)) +
+                                          " movement)"});
     } else if (main->kind == notation::MovementKind::Straight) {
       const glm::vec3 ownWay = farthest(own.path) - own.path.front();
       const glm::vec3 seedWay = farthest(seed.path) - seed.path.front();
@@ -274,8 +276,8 @@ std::vector<Problem> compare(const test::NotationCodec& codec, const notation::H
       float cosine = glm::dot(glm::normalize(ownWay), glm::normalize(seedWay));
       if (toAndFro) cosine = std::abs(cosine);
       if (cosine < kDirectionCosine) {
-        problems.push_back({"movement", "movement " + text(glm::normalize(seedWay)) + ", the sign moves " +
-                           text(glm::normalize(ownWay))});
+        problems.push_back({"movement", "movement " + text(glm::normalize(seedWay)) +
+                                            ", the sign moves " + text(glm::normalize(ownWay))});
       }
     } else if (codec.system == "stokoe") {
       // ASCII-Stokoe's circle (@) gives no plane (docs/notation.md): there is none to compare.
@@ -286,16 +288,16 @@ std::vector<Problem> compare(const test::NotationCodec& codec, const notation::H
         problems.push_back({"movement", "circular movement, but the seed's path does not turn"});
       } else if (ownNormal) {
         if (std::abs(glm::dot(*ownNormal, *seedNormal)) < kDirectionCosine) {
-          problems.push_back({"movement", "circle about " + text(*seedNormal) + ", the sign turns about " +
-                             text(*ownNormal)});
+          problems.push_back({"movement", "circle about " + text(*seedNormal) +
+                                              ", the sign turns about " + text(*ownNormal)});
         }
       } else {
         // The sign goes to and fro between two postures: the line it moves on must lie in the
         // circle's plane (within 60 degrees).
         const glm::vec3 line = glm::normalize(farthest(own.path) - own.path.front());
         if (std::abs(glm::dot(line, *seedNormal)) > kDirectionCosine) {
-          problems.push_back({"movement", "circle about " + text(*seedNormal) + ", the sign moves to and fro along " +
-                             text(line)});
+          problems.push_back({"movement", "circle about " + text(*seedNormal) +
+                                              ", the sign moves to and fro along " + text(line)});
         }
       }
     }
@@ -305,8 +307,8 @@ std::vector<Problem> compare(const test::NotationCodec& codec, const notation::H
     const glm::vec3 seedNormal = seed.last.computed.palmOrientation[0];
     const glm::vec3 ownNormal = own.last.computed.palmOrientation[0];
     if (glm::dot(seedNormal, ownNormal) < kOrientationCosine) {
-      problems.push_back({"end palm", "final palm " + text(seedNormal) + ", the sign ends with the palm " +
-                         text(ownNormal)});
+      problems.push_back({"end palm", "final palm " + text(seedNormal) +
+                                          ", the sign ends with the palm " + text(ownNormal)});
     }
   }
 
@@ -383,7 +385,8 @@ TEST(DefaultSignNotations, NoTwoSignsAreWrittenAlike) {
   std::map<std::pair<std::string, std::string>, std::string> seen;  // (system, text) -> gloss
   for (const lexicon::SignEntry& sign : lexicon.content.signs) {
     for (const lexicon::Notation& notation : sign.notations) {
-      const auto [at, inserted] = seen.emplace(std::pair(notation.system, notation.code), sign.gloss);
+      const auto [at, inserted] =
+          seen.emplace(std::pair(notation.system, notation.code), sign.gloss);
       EXPECT_TRUE(inserted) << sign.gloss << " and " << at->second << " are both written '"
                             << notation.code << "' in " << notation.system;
     }

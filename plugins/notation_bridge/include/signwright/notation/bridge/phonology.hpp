@@ -126,8 +126,9 @@ class HandShapeCatalog {
 // Seeds a signwright.sign/1 document: hold at the start posture, one movement part per movement
 // (keyframes along the path), hold at the end. A dominant hand with an end orientation turns to it
 // over the movements: the keys of movement m of M take the orientation m+1 M-ths of the way (a
-// sign without movements gets one move in place to the end orientation). Postures are inline; hand shapes come from the
-// catalog (the error names a code the catalog does not know), arms from inverse kinematics.
+// sign without movements gets one move in place to the end orientation). Postures are inline; hand
+// shapes come from the catalog (the error names a code the catalog does not know), arms from
+// inverse kinematics.
 Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
                                         const HandShapeCatalog& catalog,
                                         std::string_view gloss = "");

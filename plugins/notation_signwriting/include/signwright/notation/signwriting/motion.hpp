@@ -11,11 +11,11 @@
 // without one is signed in neutral space. A touch symbol (bases 205-20e) is contact; straight
 // arrows (wall plane single 22a-22d and double 22f, floor plane single 265-268 and double 26a) are
 // straight movements, turned like fingers; diagonal arrows (away 255-258, toward 259-25c) add
-// the movement away from or toward the signer to their wall-plane direction; arm circles (wall plane 2e3-2e6, floor plane 2e7-2ec)
-// are circular movements in that plane. A second symbol of the dominant hand is the orientation it
-// turns to. A sign text (signs separated by spaces: a compound) seeds its first sign.
-// The offsets of the locations are Signwright's convention for writing and reading
-// (motion/signwriting_motion.cpp), so a transcription reads back to the same location.
+// the movement away from or toward the signer to their wall-plane direction; arm circles (wall
+// plane 2e3-2e6, floor plane 2e7-2ec) are circular movements in that plane. A second symbol of the
+// dominant hand is the orientation it turns to. A sign text (signs separated by spaces: a compound)
+// seeds its first sign. The offsets of the locations are Signwright's convention for writing and
+// reading (motion/signwriting_motion.cpp), so a transcription reads back to the same location.
 
 #include <string>
 #include <string_view>
