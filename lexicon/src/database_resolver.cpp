@@ -65,32 +65,29 @@ std::optional<Posture> DatabaseResolver::posture(std::string_view name) const {
   });
 }
 
-std::optional<HandConfiguration> DatabaseResolver::handConfiguration(std::string_view name) const {
-  return cached(cache_, hands_, std::string(name), [&]() -> std::optional<HandConfiguration> {
+// One read of the entry answers both its angles and its contacts.
+std::optional<DatabaseResolver::HandShape> DatabaseResolver::hand(std::string_view name) const {
+  return cached(cache_, hands_, std::string(name), [&]() -> std::optional<HandShape> {
     if (const auto it = overlayHands_.find(std::string(name)); it != overlayHands_.end()) {
-      return overlay_->handConfigurations[it->second].angles;
+      const HandConfigurationEntry& entry = overlay_->handConfigurations[it->second];
+      return HandShape{entry.angles, entry.contacts};
     }
     const auto id = store::findId(db_, EntryKind::HandConfiguration, name);
     if (!id) return std::nullopt;
     auto entry = store::readHandConfiguration(db_, *id);
     if (!entry) return std::nullopt;
-    return entry->angles;
+    return HandShape{entry->angles, entry->contacts};
   });
 }
 
+std::optional<HandConfiguration> DatabaseResolver::handConfiguration(std::string_view name) const {
+  const auto shape = hand(name);
+  return shape ? std::optional(shape->angles) : std::nullopt;
+}
+
 ThumbContacts DatabaseResolver::handContacts(std::string_view name) const {
-  const auto contacts =
-      cached(cache_, contacts_, std::string(name), [&]() -> std::optional<ThumbContacts> {
-        if (const auto it = overlayHands_.find(std::string(name)); it != overlayHands_.end()) {
-          return overlay_->handConfigurations[it->second].contacts;
-        }
-        const auto id = store::findId(db_, EntryKind::HandConfiguration, name);
-        if (!id) return std::nullopt;
-        auto entry = store::readHandConfiguration(db_, *id);
-        if (!entry) return std::nullopt;
-        return entry->contacts;
-      });
-  return contacts.value_or(0);
+  const auto shape = hand(name);
+  return shape ? shape->contacts : ThumbContacts{0};
 }
 
 std::optional<PostureOverrides> DatabaseResolver::facialSignal(std::string_view name) const {

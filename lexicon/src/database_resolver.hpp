@@ -32,6 +32,11 @@ class DatabaseResolver final : public LexiconResolver {
  private:
   template <typename T>
   using Cache = std::unordered_map<std::string, std::optional<T>>;
+  struct HandShape {
+    HandConfiguration angles{};
+    ThumbContacts contacts = 0;
+  };
+  std::optional<HandShape> hand(std::string_view name) const;
 
   sql::Database& db_;
   const LexiconContent* overlay_;
@@ -39,8 +44,7 @@ class DatabaseResolver final : public LexiconResolver {
   std::unordered_map<std::string, std::size_t> overlayPostures_, overlayHands_, overlayFacial_,
       overlayGestures_, overlaySigns_;
   mutable Cache<Posture> postures_;
-  mutable Cache<HandConfiguration> hands_;
-  mutable Cache<ThumbContacts> contacts_;
+  mutable Cache<HandShape> hands_;
   mutable Cache<PostureOverrides> facial_;
   mutable Cache<Gesture> gestures_;
   mutable Cache<SignDocument> signs_;

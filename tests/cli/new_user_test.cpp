@@ -222,6 +222,23 @@ TEST(NewUser, CalibrateNamesTheGlove) {
   EXPECT_EQ(result.out.find("of  for"), std::string::npos) << result.out;
 }
 
+// 12. A shape's thumb contact reaches what the commands play: a posture sampled from a gesture
+// of F holds F's contact (thumb tip on the index tip), and readers of that posture keep it.
+TEST(NewUser, AShapesContactIsPlayedByTheCommands) {
+  RoundTripScratch s;
+  const fs::path gesture = s.save("f.gesture.json", R"({"format": "signwright.gesture/1",
+      "keyframes": [{"time": 0, "use": {"posture": "right-palm-out", "rHandShape": "F"}},
+                    {"time": 1, "use": {"posture": "right-palm-up-front", "rHandShape": "F"}}]})");
+  const auto sampled = s.run({"gesture", "sample", gesture.string(), "--time", "0.5"});
+  ASSERT_EQ(sampled.exitCode, 0) << sampled.err;
+  const Json posture = Json::parse(sampled.out);
+  ASSERT_TRUE(posture.contains("contacts")) << sampled.out.substr(0, 300);
+  EXPECT_EQ(posture["contacts"]["rHand"][0]["finger"], "index");
+  const auto solved = s.run({"posture", "solve", "-"}, sampled.out);
+  ASSERT_EQ(solved.exitCode, 0) << solved.err;
+  EXPECT_EQ(Json::parse(solved.out)["contacts"], posture["contacts"]);
+}
+
 // 14. A --db that looks like a URL is not a path: refused (exit 2), and nothing is created.
 TEST(NewUser, ADatabaseUrlIsRefused) {
   RoundTripScratch s;

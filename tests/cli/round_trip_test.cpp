@@ -109,12 +109,15 @@ std::vector<Reader> gestureReaders() {
        }},
       {"gesture sample",
        [](RoundTripScratch& s, const WrittenDocument& d, const fs::path& file) {
-         // At the last keyframe's time the sample is that keyframe's posture.
+         // At the last keyframe's time; the sample is a posture document.
          const auto keyframes = Json::parse(d.text)["keyframes"];
          const double end = keyframes.back()["time"].get<double>();
          const auto result =
              s.run({"gesture", "sample", file.string(), "--time", std::to_string(end)});
          expectOk(result, "gesture sample");
+         if (result.exitCode == 0) {
+           EXPECT_TRUE(parsePosture(result.out).ok()) << result.out;
+         }
        }},
       {"gesture promote",
        [](RoundTripScratch& s, const WrittenDocument& d, const fs::path& file) {
@@ -213,11 +216,15 @@ std::vector<Reader> notationReaders(const std::string& system) {
                  s.run({"notation", "convert", "--system", system, "--to", encoding, "-"}, d.text);
              expectOk(lossy, "notation convert --to " + encoding);
              EXPECT_NE(lossy.err.find("left out"), std::string::npos) << lossy.err;
+             EXPECT_NE(lossy.err.find("signs[0].gloss"), std::string::npos) << lossy.err;
+             EXPECT_NE(lossy.err.find("signs[0].nonManual"), std::string::npos) << lossy.err;
              continue;
            }
            const auto there =
                s.run({"notation", "convert", "--system", system, "--to", encoding, "-"}, d.text);
            expectOk(there, "notation convert --to " + encoding);
+           EXPECT_EQ(there.err.find("left out"), std::string::npos)
+               << "a conversion that keeps everything says it left something out: " << there.err;
            const auto back =
                s.run({"notation", "convert", "--system", system, "--to", original, "-"}, there.out);
            expectOk(back, "notation convert back to " + original);

@@ -312,6 +312,7 @@ class MapResolver : public LexiconResolver {
     auto it = hands.find(name);
     return it == hands.end() ? std::nullopt : std::optional<HandConfiguration>(it->second);
   }
+  ThumbContacts handContacts(std::string_view) const override { return 0; }
   std::optional<PostureOverrides> facialSignal(std::string_view) const override {
     return std::nullopt;
   }

@@ -31,6 +31,7 @@ class MapResolver : public LexiconResolver {
     auto it = hands.find(name);
     return it == hands.end() ? std::nullopt : std::optional<HandConfiguration>(it->second);
   }
+  ThumbContacts handContacts(std::string_view) const override { return 0; }
   std::optional<PostureOverrides> facialSignal(std::string_view name) const override {
     if (name != "happy") return std::nullopt;
     PostureOverrides o;

@@ -18,25 +18,17 @@
 #include "signwright/kernel/canonical_body.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/kernel/hand_constraint_solver.hpp"
+#include "thumb_gap.hpp"
 
 namespace signwright::test {
 namespace {
 
-const SideJoint kTips[5] = {SideJoint::ThumbTip, SideJoint::IndexTip, SideJoint::MiddleTip,
-                            SideJoint::RingTip, SideJoint::PinkyTip};
-
 // The largest distance from the thumb tip to a contacted finger tip, metres.
 float gap(const Posture& posture, Side side, unsigned fingers) {
-  Posture p = posture;
-  std::array<glm::mat4, kCanonicalJointCount> world;
-  fillComputedFields(p, world);
-  const auto at = [&](SideJoint joint) {
-    return glm::vec3(world[index(sideJoint(side, joint))][3]);
-  };
   float largest = 0.0f;
   for (std::size_t f = 0; f < 4; ++f) {
     if ((fingers >> f) & 1u)
-      largest = std::max(largest, glm::length(at(SideJoint::ThumbTip) - at(kTips[f + 1])));
+      largest = std::max(largest, thumbTipGap(posture, side, static_cast<Digit>(f + 1)));
   }
   return largest;
 }

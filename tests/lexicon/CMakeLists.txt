@@ -9,7 +9,7 @@ signwright_add_test(lexicon_tests
   LIBS signwright_lexicon SQLite::SQLite3
   LABELS unit)
 # json_reader_test.cpp tests a header of the library itself.
-target_include_directories(lexicon_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(lexicon_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support
   ${PROJECT_SOURCE_DIR}/lexicon/src)
 target_compile_definitions(lexicon_tests PRIVATE
   SIGNWRIGHT_LEXICON_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"

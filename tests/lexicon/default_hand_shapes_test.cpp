@@ -19,12 +19,14 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "default_lexicon_suite.hpp"
 #include "signwright/kernel/canonical_body.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/kernel/gesture_sampler.hpp"
 #include "signwright/kernel/hand_constraint_solver.hpp"
 #include "signwright/kernel/sign_document.hpp"
 #include "signwright/lexicon/lexicon.hpp"
+#include "thumb_gap.hpp"
 
 namespace signwright::lexicon::test {
 namespace {
@@ -41,45 +43,13 @@ const std::map<std::string, Digit>& contactShapes() {
   return shapes;
 }
 
-const SideJoint kTips[5] = {SideJoint::ThumbTip, SideJoint::IndexTip, SideJoint::MiddleTip,
-                            SideJoint::RingTip, SideJoint::PinkyTip};
-
-// Thumb tip to the tip of `finger` on `side`, metres, by the canonical body's forward kinematics.
-float gap(const Posture& posture, Side side, Digit finger) {
-  Posture p = posture;
-  std::array<glm::mat4, kCanonicalJointCount> world;
-  fillComputedFields(p, world);
-  const auto at = [&](SideJoint joint) {
-    return glm::vec3(world[index(sideJoint(side, joint))][3]);
-  };
-  return glm::length(at(SideJoint::ThumbTip) - at(kTips[static_cast<std::size_t>(finger)]));
-}
+using signwright::test::thumbTipGap;
 
 std::string jointName(Dof dof) {
   return std::string(dofInfo(dof).path);
 }
 
-class DefaultHandShapes : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    OpenOptions options;
-    options.readOnly = true;
-    auto opened = Lexicon::open(SIGNWRIGHT_DEFAULT_LEXICON_FILE, options);
-    ASSERT_TRUE(opened) << opened.error().message;
-    lexicon_ = new Lexicon(std::move(opened).value());
-    auto exported = lexicon_->exportContent();
-    ASSERT_TRUE(exported) << exported.error().message;
-    content_ = new LexiconContent(std::move(exported).value());
-  }
-  static void TearDownTestSuite() {
-    delete content_;
-    delete lexicon_;
-  }
-  static Lexicon* lexicon_;
-  static LexiconContent* content_;
-};
-Lexicon* DefaultHandShapes::lexicon_ = nullptr;
-LexiconContent* DefaultHandShapes::content_ = nullptr;
+class DefaultHandShapes : public DefaultLexiconSuite {};
 
 // The largest change (degrees) solving makes to a hand; every joint beyond the limit is reported.
 float largestChange(const std::string& name, const Posture& before, bool reportFailures) {
@@ -130,11 +100,12 @@ TEST_F(DefaultHandShapes, DeclaredContactsHoldAfterSolving) {
     applyHandConfiguration(posture, Side::Right, hand->angles);
     applyHandConfiguration(posture, Side::Left, hand->angles);
     posture.thumbContacts = {hand->contacts, hand->contacts};
-    EXPECT_LE(gap(posture, Side::Right, finger), kContactMetres) << "the stored shape";
+    EXPECT_LE(thumbTipGap(posture, Side::Right, finger), kContactMetres) << "the stored shape";
     Posture solved = posture;
     ASSERT_TRUE(solvePosture(solved));
     for (Side side : {Side::Right, Side::Left}) {
-      EXPECT_LE(gap(solved, side, finger), kContactMetres) << "solved, side " << sideIndex(side);
+      EXPECT_LE(thumbTipGap(solved, side, finger), kContactMetres)
+          << "solved, side " << sideIndex(side);
     }
     // A disturbed thumb and finger (as an edit or an in-between would leave them): the solve
     // brings the thumb tip back onto the finger tip, and the result is natural.
@@ -143,7 +114,8 @@ TEST_F(DefaultHandShapes, DeclaredContactsHoldAfterSolving) {
     disturbed.thumb(Side::Right, ThumbDof::CmcAA) -= 6.0f;
     disturbed.finger(Side::Right, finger, FingerDof::PipFE) -= 10.0f;
     ASSERT_TRUE(solvePosture(disturbed));
-    EXPECT_LE(gap(disturbed, Side::Right, finger), kContactMetres) << "disturbed, then solved";
+    EXPECT_LE(thumbTipGap(disturbed, Side::Right, finger), kContactMetres)
+        << "disturbed, then solved";
     Posture again = disturbed;
     solvePosture(again);
     EXPECT_EQ(again.dofs, disturbed.dofs) << "solving a solved hand changes nothing";
@@ -208,7 +180,7 @@ TEST_F(DefaultHandShapes, ContactsHoldInEveryPlayedFrameOfTheDefaultSigns) {
         if (!atKey && contactShapeOf(gesture.keyframes[next].posture, side, shapes) != shape)
           continue;  // a transition to another shape: the contact need not hold
         const Digit finger = contactShapes().at(shape);
-        const float g = gap(frame, side, finger);
+        const float g = thumbTipGap(frame, side, finger);
         ++frames;
         const std::string label = shape + (side == Side::Right ? " (right)" : " (left)");
         largest[label] = std::max(largest[label], g * 1000.0f);
@@ -257,7 +229,7 @@ TEST_F(DefaultHandShapes, ContactsHoldBetweenShapesThatShareThem) {
       GestureSampleJob job{&*track, t, &frame};
       ASSERT_TRUE(job.Run());
       for (Side side : {Side::Right, Side::Left}) {
-        const float g = gap(frame, side, finger);
+        const float g = thumbTipGap(frame, side, finger);
         largest = std::max(largest, g * 1000.0f);
         EXPECT_LE(g, kContactMetres) << "at " << t << " s, side " << sideIndex(side);
       }

@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "default_lexicon_suite.hpp"
 #include "lexicon_test_support.hpp"
 #include "signwright/kernel/canonical_body.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
@@ -21,28 +22,7 @@
 namespace signwright::lexicon::test {
 namespace {
 
-class DefaultLexicon : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    OpenOptions options;
-    options.readOnly = true;
-    options.verifyIntegrity = true;
-    auto opened = Lexicon::open(SIGNWRIGHT_DEFAULT_LEXICON_FILE, options);
-    ASSERT_TRUE(opened) << opened.error().message;
-    lexicon_ = new Lexicon(std::move(opened).value());
-    auto exported = lexicon_->exportContent();
-    ASSERT_TRUE(exported) << exported.error().message;
-    content_ = new LexiconContent(std::move(exported).value());
-  }
-  static void TearDownTestSuite() {
-    delete content_;
-    delete lexicon_;
-  }
-  static Lexicon* lexicon_;
-  static LexiconContent* content_;
-};
-Lexicon* DefaultLexicon::lexicon_ = nullptr;
-LexiconContent* DefaultLexicon::content_ = nullptr;
+class DefaultLexicon : public DefaultLexiconSuite {};
 
 TEST_F(DefaultLexicon, HoldsWhatTheIssueAsksFor) {
   const Stats stats = *lexicon_->stats();

@@ -15,6 +15,8 @@
 #include <iterator>
 #include <sstream>
 
+#include "signwright/lexicon/user_lexicon.hpp"
+
 namespace signwright::cli {
 
 int CommandContext::fail(int code, std::string_view why) const {
@@ -178,11 +180,8 @@ Status writeFileAtomically(const std::string& path, std::string_view text) {
 std::string saveRecoveryFile(std::string_view what, std::string_view text) {
   namespace fs = std::filesystem;
   std::vector<fs::path> folders;
-  if (const char* data = std::getenv("XDG_DATA_HOME"); data != nullptr && data[0] == '/') {
-    folders.push_back(fs::path(data) / "signwright" / "recovered");
-  } else if (const char* home = std::getenv("HOME"); home != nullptr && home[0] == '/') {
-    folders.push_back(fs::path(home) / ".local" / "share" / "signwright" / "recovered");
-  }
+  // Beside the user lexicon: the user's data folder, found by the lexicon's own rule.
+  if (auto user = lexicon::userLexiconPath()) folders.push_back(user->parent_path() / "recovered");
   std::error_code ec;
   if (auto temporary = fs::temp_directory_path(ec); !ec) folders.push_back(temporary);
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());

@@ -182,14 +182,8 @@ int runExport(CommandContext& ctx) {
     ctx.out << text;
     return kExitOk;
   }
-  const std::string temporary = target + ".writing";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file << text;
-    if (!file.flush()) return ctx.fail(kExitFailed, target + ": cannot be written");
-  }
-  fs::rename(temporary, target, ec);
-  if (ec) return ctx.fail(kExitFailed, target + ": cannot be written: " + ec.message());
+  if (Status written = writeFileAtomically(target, text); !written)
+    return ctx.fail(kExitFailed, written.error().message);
   return kExitOk;
 }
 

@@ -205,23 +205,32 @@ int runConvert(CommandContext& ctx) {
       return ctx.fail(kExitBadInput,
                       system.info().name + " has one encoding only: nothing to convert");
     }
-    // HamNoSys as Unicode or symbol names is the manual part of one sign: a SiGML sign's gloss
-    // and non-manual part have no place there. Nothing is lost without a word.
-    if (system.info().id == "hamnosys" && *to != "sigml" && document->contains("signs")) {
-      bool dropped = false;
-      for (const Json& sign : (*document)["signs"]) {
-        dropped = dropped || !sign.value("gloss", std::string()).empty() ||
-                  (sign.contains("nonManual") && !sign["nonManual"].is_null());
-      }
-      if (dropped) {
-        ctx.err << "signwright: " << ctx.name << ": the gloss and the non-manual part have no "
-                << "place in plain HamNoSys and are left out (--to sigml keeps them)\n";
-      }
-    }
+    const std::string from = document->value("encoding", std::string());
     (*document)["encoding"] = *to;
     auto converted = system.format(*document);
     if (!converted)
       return ctx.fail(kExitBadInput, "--to " + *to + ": " + converted.error().message);
+    // Nothing is lost without a word: what the converted text no longer holds (a SiGML sign's
+    // gloss and non-manual part have no place in plain HamNoSys) is named, found by reading the
+    // converted text back.
+    if (auto back = system.parse(*converted); back && back->contains("signs")) {
+      const Json& before = (*document)["signs"];
+      const Json& after = (*back)["signs"];
+      std::string lost;
+      for (std::size_t i = 0; i < before.size(); ++i) {
+        for (auto it = before[i].begin(); it != before[i].end(); ++it) {
+          const bool kept =
+              i < after.size() && after[i].contains(it.key()) && after[i][it.key()] == it.value();
+          if (!kept)
+            lost += (lost.empty() ? "" : ", ") + ("signs[" + std::to_string(i) + "]." + it.key());
+        }
+      }
+      if (!lost.empty()) {
+        ctx.err << "signwright: " << ctx.name << ": --to " << *to
+                << " cannot hold everything; left out: " << lost
+                << (from.empty() ? "" : " (--to " + from + " keeps them)") << '\n';
+      }
+    }
     ctx.out << *converted;
     if (converted->empty() || converted->back() != '\n') ctx.out << '\n';
     return kExitOk;

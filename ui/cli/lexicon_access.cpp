@@ -28,14 +28,8 @@ std::string databaseLocationProblem(const std::string& location) {
 
 std::optional<std::filesystem::path> commandLexiconLocation(const CommandContext& ctx,
                                                             int& exitCode) {
-  if (ctx.global.database) {
-    if (const std::string problem = databaseLocationProblem(*ctx.global.database);
-        !problem.empty()) {
-      exitCode = ctx.fail(kExitBadInput, problem);
-      return std::nullopt;
-    }
-    return std::filesystem::path(*ctx.global.database);
-  }
+  // main() refused a --db that is not a path (databaseLocationProblem) before any command ran.
+  if (ctx.global.database) return std::filesystem::path(*ctx.global.database);
   auto user = lexicon::userLexiconPath();
   if (!user) {
     exitCode = ctx.fail(kExitFailed, user.error().message);
@@ -117,6 +111,11 @@ std::optional<HandConfiguration> CommandLexiconResolver::handConfiguration(
     std::string_view name) const {
   const LexiconResolver* resolver = inner();
   return resolver ? resolver->handConfiguration(name) : std::nullopt;
+}
+
+ThumbContacts CommandLexiconResolver::handContacts(std::string_view name) const {
+  const LexiconResolver* resolver = inner();
+  return resolver ? resolver->handContacts(name) : ThumbContacts{0};
 }
 
 std::optional<PostureOverrides> CommandLexiconResolver::facialSignal(std::string_view name) const {

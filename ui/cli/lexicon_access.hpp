@@ -40,6 +40,7 @@ class CommandLexiconResolver final : public LexiconResolver {
   explicit CommandLexiconResolver(const CommandContext& ctx) : ctx_(ctx) {}
   std::optional<Posture> posture(std::string_view name) const override;
   std::optional<HandConfiguration> handConfiguration(std::string_view name) const override;
+  ThumbContacts handContacts(std::string_view name) const override;
   std::optional<PostureOverrides> facialSignal(std::string_view name) const override;
   std::optional<Gesture> gesture(std::string_view name) const override;
   std::optional<SignDocument> sign(std::string_view gloss,

@@ -36,7 +36,8 @@ class LexiconResolver {
   virtual std::optional<HandConfiguration> handConfiguration(std::string_view name) const = 0;
   // The thumb contacts the named hand configuration declares (0: none, or an unknown name). A
   // posture built from the shape carries them, and the hand constraint solver keeps them.
-  virtual ThumbContacts handContacts(std::string_view /*name*/) const { return 0; }
+  // Pure, so that no resolver (a wrapper of another one included) drops them by default.
+  virtual ThumbContacts handContacts(std::string_view name) const = 0;
   // A facial signal as the head DOFs and fields it sets (expression, degree, features).
   virtual std::optional<PostureOverrides> facialSignal(std::string_view name) const = 0;
   virtual std::optional<Gesture> gesture(std::string_view name) const = 0;
