@@ -1,3 +1,6 @@
+# The application layer under both front ends (ui/app/CMakeLists.txt, docs/architecture.md).
+add_subdirectory(app)
+
 # The `signwright` executable: headless subcommands (ui/cli) and, later, the Qt editor.
 configure_file(signwright_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/signwright_version.hpp @ONLY)
 
@@ -6,7 +9,7 @@ configure_file(signwright_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/s
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(signwright ${cli_sources})
 target_include_directories(signwright PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(signwright PRIVATE Signwright::kernel)
+target_link_libraries(signwright PRIVATE Signwright::kernel Signwright::app)
 # Optional module libraries join the executable as they appear.
 foreach(module_target signwright_lexicon signwright_plugin_host signwright_devices)
   if(TARGET ${module_target})

@@ -24,6 +24,15 @@ int CommandContext::fail(int code, std::string_view why) const {
   return code;
 }
 
+int CommandContext::failLines(int code, std::string_view lines) const {
+  while (!lines.empty()) {
+    const auto end = lines.find('\n');
+    fail(code, lines.substr(0, end));
+    lines = end == std::string_view::npos ? std::string_view{} : lines.substr(end + 1);
+  }
+  return code;
+}
+
 CommandRegistry& CommandRegistry::instance() {
   static CommandRegistry registry;
   return registry;

@@ -31,6 +31,8 @@ struct CommandContext {
 
   // "signwright: <what>: <why>" on stderr; returns `code` so callers can `return ctx.fail(...)`.
   int fail(int code, std::string_view why) const;
+  // fail() for each line of `lines`.
+  int failLines(int code, std::string_view lines) const;
 };
 
 struct Command {

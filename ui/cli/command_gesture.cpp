@@ -26,13 +26,13 @@ std::optional<Gesture> loadGesture(const CommandContext& ctx, const std::string&
     exitCode = kExitFailed;
     return std::nullopt;
   }
-  CommandLexiconResolver names(ctx);
+  auto names = commandResolver(ctx);
   GestureJsonOptions options;
   options.resolver = &names;
   auto gesture = parseGesture(*text, options);
   if (!gesture) {
     reportProblems(ctx, path == "-" ? "stdin" : path, gesture.error().message);
-    exitCode = names.failed() ? names.exitCode() : kExitBadInput;
+    exitCode = resolutionFailure(ctx, names, kExitBadInput);
     return std::nullopt;
   }
   return std::move(gesture).value();

@@ -12,13 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "label_font.hpp"
 #include "lexicon_access.hpp"
 #include "posture_input.hpp"
-#include "rgba_image.hpp"
-#include "signwright/kernel/arm_ik.hpp"
-#include "signwright/kernel/canonical_body.hpp"
-#include "signwright/kernel/forward_kinematics.hpp"
+#include "signwright/app/plugin_choice.hpp"
+#include "signwright/app/render_session.hpp"
+#include "signwright/app/session.hpp"
 #include "signwright/kernel/gesture.hpp"
 #include "signwright/kernel/gesture_sampler.hpp"
 #include "signwright/kernel/plugin/body_model.hpp"
@@ -27,18 +25,13 @@
 #include "signwright/kernel/sign_document.hpp"
 #include "signwright/lexicon/lexicon.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
-#include "signwright/plugin_host/plugin_registry.hpp"
 #include "signwright/renderer_gl/camera_presets.hpp"
-#include "signwright/renderer_gl/headless_context.hpp"
 
 namespace signwright::cli {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-constexpr const char* kPreferredAvatar = "org.signwright.avatar.generated";
-constexpr const char* kPreferredRenderer = "org.signwright.renderer.gl";
 
 // ---- Option parsing ------------------------------------------------------------------------
 
@@ -58,10 +51,6 @@ bool parseSize(const std::string& text, int& width, int& height) {
          height <= plugin::kMaxImageSize;
 }
 
-float srgbToLinear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
 // "#rrggbb" (sRGB, like a web colour) or "r,g,b" with linear components in [0, 1].
 std::optional<glm::vec4> parseColour(const std::string& text) {
   if (text.size() == 7 && text[0] == '#') {
@@ -69,7 +58,7 @@ std::optional<glm::vec4> parseColour(const std::string& text) {
     for (int i = 0; i < 3; ++i) {
       unsigned value = 0;
       if (std::sscanf(text.c_str() + 1 + 2 * i, "%2x", &value) != 1) return std::nullopt;
-      c[i] = srgbToLinear(static_cast<float>(value) / 255.0f);
+      c[i] = app::srgbToLinear(static_cast<float>(value) / 255.0f);
     }
     return c;
   }
@@ -122,105 +111,48 @@ bool stderrIsTerminal() {
 
 // ---- Plugins and the GL context ------------------------------------------------------------
 
-struct RenderSession {
-  std::unique_ptr<plugin::PluginRegistry> registry;
-  plugin::PluginPtr<plugin::BodyModel> bodyModel;
-  plugin::PluginPtr<plugin::Renderer> renderer;
-  std::unique_ptr<render::HeadlessGlContext> context;
-  std::string bodyModelId, rendererId;
+using app::RenderSession;
 
-  ~RenderSession() {
-    // GL objects go with the context they were made in, while it is current.
-    if (renderer && context && context->makeCurrent()) renderer->releaseGraphicsResources();
-    renderer.reset();
-    context.reset();
-  }
-};
-
-// The plugin to use: the one asked for, else the preferred one when it loaded, else the first
-// loaded plugin of the kind.
-std::optional<std::string> choosePlugin(const plugin::PluginRegistry& registry,
-                                        plugin::PluginKind kind,
-                                        const std::optional<std::string>& asked,
-                                        const char* preferred, std::string& why) {
-  const auto loaded = registry.loaded(kind);
-  if (asked) {
-    if (auto info = registry.find(*asked); info && info->state == plugin::PluginState::Loaded &&
-                                           info->metadata && info->metadata->kind == kind) {
-      return info->metadata->id;
-    }
-    std::string list;
-    for (const std::string& id : loaded) list += (list.empty() ? "" : ", ") + id;
-    why = "no loaded " + std::string(plugin::kindName(kind)) + " plugin '" + *asked +
-          "' (loaded: " + (list.empty() ? "none" : list) + "; see 'signwright plugins')";
-    return std::nullopt;
-  }
-  if (std::find(loaded.begin(), loaded.end(), preferred) != loaded.end()) return preferred;
-  if (!loaded.empty()) return loaded.front();
-  why =
-      "no " + std::string(plugin::kindName(kind)) + " plugin is loaded (see 'signwright plugins')";
-  return std::nullopt;
-}
-
+// The body model and renderer: --avatar and --renderer, else by the plugin choice rule
+// (app/plugin_choice.hpp); --character chooses the body model's character.
 std::unique_ptr<RenderSession> openSession(const CommandContext& ctx, const Arguments& args,
                                            int& exitCode) {
-  auto session = std::make_unique<RenderSession>();
-  session->registry = std::make_unique<plugin::PluginRegistry>(
-      plugin::pluginSearchPath(plugin::processSearchPathInputs(ctx.global.pluginDirectories)));
-  session->registry->discover();
-  session->registry->loadAll();
-  std::string why;
-  const auto avatar = choosePlugin(*session->registry, plugin::PluginKind::BodyModel,
-                                   args.option("--avatar"), kPreferredAvatar, why);
+  auto registry = app::loadPlugins(sessionOptions(ctx));
+  const auto avatar =
+      app::choosePlugin(*registry, plugin::PluginKind::BodyModel, args.option("--avatar"));
   if (!avatar) {
-    exitCode = ctx.fail(args.option("--avatar") ? kExitBadInput : kExitFailed, why);
+    exitCode =
+        ctx.fail(args.option("--avatar") ? kExitBadInput : kExitFailed, avatar.error().message);
     return nullptr;
   }
-  const auto rendererId = choosePlugin(*session->registry, plugin::PluginKind::Renderer,
-                                       args.option("--renderer"), kPreferredRenderer, why);
+  const auto rendererId =
+      app::choosePlugin(*registry, plugin::PluginKind::Renderer, args.option("--renderer"));
   if (!rendererId) {
-    exitCode = ctx.fail(args.option("--renderer") ? kExitBadInput : kExitFailed, why);
+    exitCode = ctx.fail(args.option("--renderer") ? kExitBadInput : kExitFailed,
+                        rendererId.error().message);
     return nullptr;
   }
-  auto body = session->registry->create<plugin::BodyModel>(*avatar);
-  if (!body) {
-    exitCode = ctx.fail(kExitFailed, *avatar + ": " + body.error().message);
+  auto session = RenderSession::open(std::move(registry), *avatar, *rendererId);
+  if (!session) {
+    exitCode = ctx.fail(kExitFailed, session.error().message);
     return nullptr;
   }
-  session->bodyModel = std::move(body).value();
   if (const auto character = args.option("--character")) {
-    if (Status selected = session->bodyModel->selectVariant(*character); !selected) {
+    if (Status selected = (*session)->bodyModel().selectVariant(*character); !selected) {
       exitCode = ctx.fail(kExitBadInput, "--character: " + selected.error().message);
       return nullptr;
     }
   }
-  auto renderer = session->registry->create<plugin::Renderer>(*rendererId);
-  if (!renderer) {
-    exitCode = ctx.fail(kExitFailed, *rendererId + ": " + renderer.error().message);
-    return nullptr;
-  }
-  session->renderer = std::move(renderer).value();
-  session->bodyModelId = *avatar;
-  session->rendererId = *rendererId;
-  auto context = render::HeadlessGlContext::create();
-  if (!context) {
-    exitCode = ctx.fail(kExitFailed, context.error().message);
-    return nullptr;
-  }
-  session->context = std::move(context).value();
-  return session;
+  return std::move(session).value();
 }
 
 // ---- What every image shares ---------------------------------------------------------------
 
 struct ImageSettings {
-  std::string style;
+  app::SceneLook look;
   std::optional<render::CameraPreset> camera;  // nullopt: the default for the input
   int width = 640;
   int height = 480;
-  glm::vec4 background{0.93f, 0.94f, 0.96f, 1.0f};
-  bool box = true;
-  std::size_t levelOfDetail = plugin::kAutomaticLevelOfDetail;
 };
 
 std::optional<ImageSettings> readSettings(const CommandContext& ctx, const Arguments& args,
@@ -230,8 +162,8 @@ std::optional<ImageSettings> readSettings(const CommandContext& ctx, const Argum
     exitCode = ctx.fail(kExitBadInput, why);
     return std::nullopt;
   };
-  const auto styles = session.renderer->styles();
-  settings.style = styles.front().id;
+  const auto styles = session.styles();
+  settings.look.style = styles.front().id;
   if (const auto style = args.option("--style")) {
     std::string ids;
     bool known = false;
@@ -240,7 +172,7 @@ std::optional<ImageSettings> readSettings(const CommandContext& ctx, const Argum
       known = known || s.id == *style;
     }
     if (!known) return bad("--style: '" + *style + "' is not one of " + ids);
-    settings.style = *style;
+    settings.look.style = *style;
   }
   if (const auto camera = args.option("--camera")) {
     settings.camera = render::parseCameraPreset(*camera);
@@ -258,54 +190,20 @@ std::optional<ImageSettings> readSettings(const CommandContext& ctx, const Argum
     const auto colour = parseColour(*background);
     if (!colour)
       return bad("--background: '" + *background + "' is not #rrggbb or r,g,b in [0, 1]");
-    settings.background = *colour;
+    settings.look.background = *colour;
   }
-  settings.box = !args.flag("--no-box");
+  settings.look.room = !args.flag("--no-box");
   if (const auto lod = args.option("--lod"); lod && *lod != "auto") {
     const auto value = parseNumber(*lod);
-    const std::size_t levels = session.bodyModel->levelOfDetailCount();
+    const std::size_t levels = session.bodyModel().levelOfDetailCount();
     if (!value || *value < 0 || *value >= static_cast<double>(levels) ||
         *value != std::floor(*value)) {
       return bad("--lod: '" + *lod + "' is not auto or a level of detail 0.." +
                  std::to_string(levels - 1));
     }
-    settings.levelOfDetail = static_cast<std::size_t>(*value);
+    settings.look.levelOfDetail = static_cast<std::size_t>(*value);
   }
   return settings;
-}
-
-Result<RgbaImage> renderPosture(RenderSession& session, const ImageSettings& settings,
-                                const Posture& input, render::CameraPreset camera, int width,
-                                int height) {
-  Posture posture = input;
-  fillComputedFields(posture);
-  plugin::Scene scene;
-  scene.bodyModel = session.bodyModel.get();
-  scene.posture = &posture;
-  scene.levelOfDetail = settings.levelOfDetail;
-  scene.style = settings.style;
-  scene.backgroundColour = settings.background;
-  scene.camera = render::presetCamera(camera, posture);
-  scene.environment.visible = settings.box;
-  // The room goes where the body is (a posture may move its centre anywhere the schema allows),
-  // with the floor under the feet.
-  const glm::vec3 centre = posture.center();
-  scene.environment.minimum += centre;
-  scene.environment.maximum += centre;
-  scene.environment.minimum.y = canonicalLandmarks().groundY + centre.y;
-  auto image = session.renderer->drawImage(scene, width, height);
-  if (!image) return image.error();
-  RgbaImage out;
-  out.width = image->width;
-  out.height = image->height;
-  out.rgba = std::move(image->rgba);
-  return out;
-}
-
-// ---- The lexicon -----------------------------------------------------------------------------
-
-std::optional<lexicon::Lexicon> openLexicon(const CommandContext& ctx, int& exitCode) {
-  return openCommandLexicon(ctx, true, exitCode);
 }
 
 // ---- Writing images --------------------------------------------------------------------------
@@ -325,10 +223,10 @@ int report(const CommandContext& ctx, const Arguments& args, const RenderSession
       images.push_back(std::move(entry));
     }
     ctx.out << Json{{"format", "signwright.render/1"},
-                    {"bodyModel", session.bodyModelId},
-                    {"character", session.bodyModel->selectedVariant()},
-                    {"renderer", session.rendererId},
-                    {"style", settings.style},
+                    {"bodyModel", session.bodyModelId()},
+                    {"character", session.bodyModel().selectedVariant()},
+                    {"renderer", session.rendererId()},
+                    {"style", settings.look.style},
                     {"width", settings.width},
                     {"height", settings.height},
                     {"images", images}}
@@ -342,23 +240,6 @@ int report(const CommandContext& ctx, const Arguments& args, const RenderSession
 
 // ---- The contact sheet of hand shapes ----------------------------------------------------------
 
-// A posture that shows the right hand's shape: the hand raised before the right shoulder, palm
-// toward the viewer, fingers up (the usual way hand shapes are drawn in sign language
-// dictionaries), the left arm at rest.
-Posture handShapePosture(const HandConfiguration& shape) {
-  Posture posture = Posture::neutral();
-  const CanonicalLandmarks body = canonicalLandmarks();
-  ArmIkJob job;
-  job.side = Side::Right;
-  job.palmTarget = {-0.14f, body.shoulderY - 0.06f, body.chestFrontZ + 0.22f};
-  job.palmNormal = glm::vec3(0.0f, 0.0f, 1.0f);
-  job.fingerDirection = glm::vec3(0.0f, 1.0f, 0.0f);
-  job.posture = &posture;
-  job.Run();
-  applyHandConfiguration(posture, Side::Right, shape);
-  return posture;
-}
-
 int runContactSheet(CommandContext& ctx, const Arguments& args, const std::string& what) {
   if (what != "handshapes") {
     return ctx.fail(kExitBadInput, "--contact-sheet: '" + what + "' is not one of handshapes");
@@ -368,73 +249,57 @@ int runContactSheet(CommandContext& ctx, const Arguments& args, const std::strin
   if (const std::string problem = imageOutputProblem(*out); !problem.empty())
     return ctx.fail(kExitBadInput, problem);
   int exitCode = kExitOk;
-  auto lexicon = openLexicon(ctx, exitCode);
+  auto lexicon = openCommandLexicon(ctx, true, exitCode);
   if (!lexicon) return exitCode;
   auto names = lexicon->names(lexicon::EntryKind::HandConfiguration);
   if (!names) return ctx.fail(kExitFailed, names.error().message);
   if (names->empty()) return ctx.fail(kExitFailed, "the lexicon has no hand configurations");
-
-  auto session = openSession(ctx, args, exitCode);
-  if (!session) return exitCode;
-  auto settings = readSettings(ctx, args, *session, exitCode);
-  if (!settings) return exitCode;
-  int cellWidth = 200, cellHeight = 200;
-  if (const auto cell = args.option("--cell")) {
-    if (!parseSize(*cell, cellWidth, cellHeight) || cellWidth < 32 || cellHeight < 32) {
-      return ctx.fail(kExitBadInput, "--cell: '" + *cell + "' is not WIDTHxHEIGHT (32 or more)");
-    }
-  }
-  std::size_t columns =
-      static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(names->size()) * 1.4)));
-  if (const auto text = args.option("--columns")) {
-    const auto value = parseNumber(*text);
-    if (!value || *value < 1 || *value != std::floor(*value)) {
-      return ctx.fail(kExitBadInput, "--columns: '" + *text + "' is not a positive whole number");
-    }
-    columns = static_cast<std::size_t>(*value);
-  }
-  columns = std::min(columns, names->size());
-  const std::size_t rows = (names->size() + columns - 1) / columns;
-  constexpr int kLabelScale = 2;
-  constexpr int kPad = 6;
-  const int labelHeight = kGlyphHeight * kLabelScale + 2 * kPad;
-  const int sheetWidth = static_cast<int>(columns) * (cellWidth + kPad) + kPad;
-  const int sheetHeight = static_cast<int>(rows) * (cellHeight + labelHeight + kPad) + kPad;
-  if (sheetWidth > plugin::kMaxImageSize || sheetHeight > plugin::kMaxImageSize) {
-    return ctx.fail(kExitBadInput, "the sheet would be larger than " +
-                                       std::to_string(plugin::kMaxImageSize) +
-                                       " pixels; use --cell");
-  }
-  RgbaImage sheet(sheetWidth, sheetHeight, {255, 255, 255, 255});
-  const render::CameraPreset camera = settings->camera.value_or(render::CameraPreset::RightHand);
-  for (std::size_t i = 0; i < names->size(); ++i) {
-    const std::string& name = (*names)[i];
+  std::vector<app::NamedHandShape> shapes;
+  for (const std::string& name : *names) {
     auto entry = lexicon->handConfiguration(name);
     if (!entry || !entry->has_value()) {
       return ctx.fail(kExitFailed, "hand configuration '" + name + "': " +
                                        (entry ? "vanished while reading" : entry.error().message));
     }
-    if (stderrIsTerminal()) {
-      ctx.err << "\rsignwright: render: " << (i + 1) << "/" << names->size() << " " << name
-              << "        " << std::flush;
-    }
-    auto image = renderPosture(*session, *settings, handShapePosture((**entry).angles), camera,
-                               cellWidth, cellHeight);
-    if (!image) return ctx.fail(kExitFailed, name + ": " + image.error().message);
-    const int x = kPad + static_cast<int>(i % columns) * (cellWidth + kPad);
-    const int y = kPad + static_cast<int>(i / columns) * (cellHeight + labelHeight + kPad);
-    sheet.paste(*image, x, y);
-    std::string label = name;
-    while (label.size() > 1 && labelWidth(label, kLabelScale) > cellWidth) label.pop_back();
-    drawLabel(sheet, x + (cellWidth - labelWidth(label, kLabelScale)) / 2, y + cellHeight + kPad,
-              label, kLabelScale, {20, 20, 24, 255});
+    shapes.push_back({name, (**entry).angles});
   }
+
+  auto session = openSession(ctx, args, exitCode);
+  if (!session) return exitCode;
+  auto settings = readSettings(ctx, args, *session, exitCode);
+  if (!settings) return exitCode;
+  app::ContactSheetLayout layout;
+  if (const auto cell = args.option("--cell")) {
+    if (!parseSize(*cell, layout.cellWidth, layout.cellHeight) || layout.cellWidth < 32 ||
+        layout.cellHeight < 32) {
+      return ctx.fail(kExitBadInput, "--cell: '" + *cell + "' is not WIDTHxHEIGHT (32 or more)");
+    }
+  }
+  if (const auto text = args.option("--columns")) {
+    const auto value = parseNumber(*text);
+    if (!value || *value < 1 || *value != std::floor(*value)) {
+      return ctx.fail(kExitBadInput, "--columns: '" + *text + "' is not a positive whole number");
+    }
+    layout.columns = static_cast<std::size_t>(*value);
+  }
+  auto size = app::contactSheetSize(shapes.size(), layout);
+  if (!size) return ctx.fail(kExitBadInput, size.error().message);
+  const render::CameraPreset camera = settings->camera.value_or(render::CameraPreset::RightHand);
+  auto sheet = app::drawContactSheet(*session, settings->look, camera, shapes, layout,
+                                     [&](std::size_t i, const std::string& name) {
+                                       if (stderrIsTerminal()) {
+                                         ctx.err << "\rsignwright: render: " << (i + 1) << "/"
+                                                 << shapes.size() << " " << name << "        "
+                                                 << std::flush;
+                                       }
+                                     });
   if (stderrIsTerminal()) ctx.err << '\n';
-  if (Status written = writePng(*out, sheet); !written) {
+  if (!sheet) return ctx.fail(kExitFailed, sheet.error().message);
+  if (Status written = app::writePng(*out, *sheet); !written) {
     return ctx.fail(kExitFailed, written.error().message);
   }
-  settings->width = sheetWidth;
-  settings->height = sheetHeight;
+  settings->width = size->first;
+  settings->height = size->second;
   return report(ctx, args, *session, *settings, {{*out, std::nullopt}});
 }
 
@@ -455,10 +320,10 @@ std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args,
     return std::nullopt;
   }
   // Names in a sign or gesture come from the command's lexicon, opened when a name is asked for.
-  CommandLexiconResolver names(ctx);
+  auto names = commandResolver(ctx);
   // After a failed resolution: the lexicon's own failure, when that was the cause.
   auto failedWith = [&](int code) {
-    exitCode = names.failed() ? names.exitCode() : code;
+    exitCode = resolutionFailure(ctx, names, code);
     return false;
   };
   auto flatten = [&](const SignDocument& sign, const std::string& source) -> bool {
@@ -480,7 +345,7 @@ std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args,
   if (gloss) {
     lexicon::Lexicon* lexicon = names.lexicon();
     if (lexicon == nullptr) {
-      exitCode = names.exitCode();
+      exitCode = resolutionFailure(ctx, names, kExitFailed);
       return std::nullopt;
     }
     std::string language = args.option("--language").value_or("");
@@ -632,9 +497,10 @@ int runRender(CommandContext& ctx) {
   auto renderTo = [&](const Posture& posture, const fs::path& path,
                       std::optional<double> at) -> int {
     auto image =
-        renderPosture(*session, *settings, posture, camera, settings->width, settings->height);
+        session->render(posture, settings->look, camera, settings->width, settings->height);
     if (!image) return ctx.fail(kExitFailed, image.error().message);
-    if (Status ok = writePng(path, *image); !ok) return ctx.fail(kExitFailed, ok.error().message);
+    if (Status ok = app::writePng(path, *image); !ok)
+      return ctx.fail(kExitFailed, ok.error().message);
     written.push_back({path.string(), at});
     return kExitOk;
   };
@@ -650,10 +516,11 @@ int runRender(CommandContext& ctx) {
     if (ec || !fs::is_directory(*out)) {
       return ctx.fail(kExitFailed, *out + ": not a directory that can be written");
     }
-    const double start = input->track->startTime(), end = input->track->endTime();
-    const auto frames = static_cast<std::size_t>(std::floor((end - start) * *fps + 1e-9)) + 1;
+    const std::vector<double> times =
+        app::frameTimes(input->track->startTime(), input->track->endTime(), *fps);
+    const std::size_t frames = times.size();
     for (std::size_t f = 0; f < frames; ++f) {
-      const double t = start + static_cast<double>(f) / *fps;
+      const double t = times[f];
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05zu.png", f);
       if (stderrIsTerminal()) {

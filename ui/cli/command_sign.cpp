@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "lexicon_access.hpp"
+#include "signwright/app/sentence_composition.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/sentence.hpp"
 #include "signwright/kernel/sign_document.hpp"
@@ -17,10 +18,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::optional<lexicon::Lexicon> openForReading(const CommandContext& ctx, int& exitCode) {
-  return openCommandLexicon(ctx, true, exitCode);
-}
-
 std::string seconds(double t) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f", t);
@@ -31,23 +28,13 @@ const char* segmentName(SegmentType type) {
   return type == SegmentType::Hold ? "H" : "M";
 }
 
-// Flattens the sign GLOSS of `language` from the lexicon; reports and sets exitCode on failure.
+// The sign GLOSS of `language` from the lexicon; reports and sets exitCode on failure.
 std::optional<SignTimeline> loadSign(const CommandContext& ctx, const LexiconResolver& resolver,
                                      const std::string& gloss, const std::string& language,
                                      int& exitCode) {
-  auto document = resolver.sign(gloss, language);
-  if (!document) {
-    exitCode = ctx.fail(kExitBadInput, "no sign " + gloss + " in " + language +
-                                           " (try 'signwright lexicon search')");
-    return std::nullopt;
-  }
-  auto timeline = flattenSign(*document, &resolver);
+  auto timeline = app::signTimeline(resolver, gloss, language);
   if (!timeline) {
-    std::istringstream lines(timeline.error().message);
-    std::string line;
-    while (std::getline(lines, line))
-      ctx.err << "signwright: " << ctx.name << ": " << gloss << ": " << line << '\n';
-    exitCode = kExitBadInput;
+    exitCode = ctx.failLines(kExitBadInput, timeline.error().message);
     return std::nullopt;
   }
   return std::move(timeline).value();
@@ -59,7 +46,7 @@ int runShow(CommandContext& ctx) {
   if (args.positionals().size() != 1) return ctx.fail(kExitBadInput, "takes one gloss");
   const std::string language = args.option("--language").value_or("ase");
   int exitCode = kExitOk;
-  auto db = openForReading(ctx, exitCode);
+  auto db = openCommandLexicon(ctx, true, exitCode);
   if (!db) return exitCode;
   auto resolver = db->resolver();
   auto timeline = loadSign(ctx, *resolver, args.positionals()[0], language, exitCode);
@@ -119,12 +106,7 @@ int runSentence(CommandContext& ctx) {
       {"--json", "--no-epenthesis", "--no-hold-deletion", "--no-assimilation", "--no-metathesis"},
       {"--language", "--tempo"});
   if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
-  std::vector<std::string> glosses;
-  for (const std::string& positional : args.positionals()) {
-    std::istringstream words(positional);
-    std::string word;
-    while (words >> word) glosses.push_back(word);
-  }
+  const std::vector<std::string> glosses = app::sentenceGlosses(args.positionals());
   if (glosses.empty())
     return ctx.fail(kExitBadInput, "give the signs of the sentence, e.g. \"WE LEARN ENGLISH\"");
   SentenceOptions options;
@@ -141,17 +123,11 @@ int runSentence(CommandContext& ctx) {
   }
   const std::string language = args.option("--language").value_or("ase");
   int exitCode = kExitOk;
-  auto db = openForReading(ctx, exitCode);
+  auto db = openCommandLexicon(ctx, true, exitCode);
   if (!db) return exitCode;
   auto resolver = db->resolver();
-  std::vector<SignTimeline> signs;
-  for (const std::string& gloss : glosses) {
-    auto timeline = loadSign(ctx, *resolver, gloss, language, exitCode);
-    if (!timeline) return exitCode;
-    signs.push_back(std::move(*timeline));
-  }
-  auto sentence = composeSentence(signs, options);
-  if (!sentence) return ctx.fail(kExitBadInput, sentence.error().message);
+  auto sentence = app::composeSentence(*resolver, glosses, language, options);
+  if (!sentence) return ctx.failLines(kExitBadInput, sentence.error().message);
   if (args.flag("--json")) {
     Json timeline = Json::array();
     for (const SentenceSpan& span : sentence->spans) {

@@ -1,6 +1,7 @@
 #pragma once
-// The lexicon a command works on, by one rule for every command: --db PATH when given, else the
-// user lexicon (made from the bundled default on first use, which the command says on stderr).
+// The lexicon a command works on, by the session's one rule (app/session.hpp): --db PATH when
+// given, else the user lexicon (made from the bundled default on first use, which the command says
+// on stderr).
 // Failures are reported through ctx and set exitCode.
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "signwright/app/session.hpp"
 #include "signwright/kernel/gesture.hpp"
 #include "signwright/kernel/posture_reference.hpp"
 #include "signwright/kernel/sign_document.hpp"
@@ -16,10 +18,10 @@
 
 namespace signwright::cli {
 
-// Why `location` (the value of --db) cannot name a lexicon, or "" when it can. A value that looks
-// like a URL ("postgresql://...", "file://...") is not a path: there is no backend for it yet, and
-// taking it as a path would make folders named after it.
-std::string databaseLocationProblem(const std::string& location);
+// The session of the command (app/session.hpp): --db and --plugins as given to `signwright`.
+app::SessionOptions sessionOptions(const CommandContext& ctx);
+// What the session says on the way, printed on stderr as "signwright: COMMAND: ...".
+app::Notice commandNotice(const CommandContext& ctx);
 
 // Where the command's lexicon is by the rule above, whether or not it exists ('lexicon init').
 std::optional<std::filesystem::path> commandLexiconLocation(const CommandContext& ctx,
@@ -31,34 +33,12 @@ std::optional<std::filesystem::path> commandLexiconPath(const CommandContext& ct
 std::optional<lexicon::Lexicon> openCommandLexicon(const CommandContext& ctx, bool readOnly,
                                                    int& exitCode);
 
-// A resolver of names for documents that may use them: it opens the command's lexicon (read only)
-// the first time a name is asked for, so a document without names needs no lexicon. When the
-// lexicon cannot be opened the reason is reported once and every name is unknown; failed() says so
-// and exitCode() says how.
-class CommandLexiconResolver final : public LexiconResolver {
- public:
-  explicit CommandLexiconResolver(const CommandContext& ctx) : ctx_(ctx) {}
-  std::optional<Posture> posture(std::string_view name) const override;
-  std::optional<HandConfiguration> handConfiguration(std::string_view name) const override;
-  ThumbContacts handContacts(std::string_view name) const override;
-  std::optional<PostureOverrides> facialSignal(std::string_view name) const override;
-  std::optional<Gesture> gesture(std::string_view name) const override;
-  std::optional<SignDocument> sign(std::string_view gloss,
-                                   std::string_view language) const override;
+// A resolver of names in the command's lexicon, opened (read only) when a name is first asked for.
+app::SessionLexiconResolver commandResolver(const CommandContext& ctx);
 
-  bool failed() const { return opened_ && !inner_; }
-  int exitCode() const { return exitCode_; }
-  // The lexicon, opened now if it was not yet; nullptr (reported) when it cannot be.
-  lexicon::Lexicon* lexicon() const;
-
- private:
-  const LexiconResolver* inner() const;
-
-  const CommandContext& ctx_;
-  mutable bool opened_ = false;
-  mutable int exitCode_ = kExitOk;
-  mutable std::optional<lexicon::Lexicon> lexicon_;
-  mutable std::unique_ptr<LexiconResolver> inner_;
-};
+// The exit status after a document failed to resolve with `names`: when the lexicon could not be
+// opened, that is reported and the status is 1; otherwise `code`.
+int resolutionFailure(const CommandContext& ctx, const app::SessionLexiconResolver& names,
+                      int code);
 
 }  // namespace signwright::cli

@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     };
     if (auto db = takeValue("--db")) {
       // Checked here, once, so that the editor and every command refuse it alike.
-      if (const std::string problem = signwright::cli::databaseLocationProblem(*db);
+      if (const std::string problem = signwright::app::databaseLocationProblem(*db);
           !problem.empty()) {
         std::cerr << "signwright: " << problem << '\n';
         return signwright::cli::kExitBadInput;

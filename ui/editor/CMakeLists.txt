@@ -21,7 +21,7 @@ file(GLOB editor_services_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(signwright_editor_services STATIC ${editor_services_sources})
 target_include_directories(signwright_editor_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/services)
 target_link_libraries(signwright_editor_services PUBLIC signwright_editor_model Qt6::Gui Qt6::OpenGL
-                      signwright_plugin_host PRIVATE ${CMAKE_DL_LIBS}
+                      Signwright::app PRIVATE ${CMAKE_DL_LIBS}
                       signwright_notation_signwriting_draw)
 set_target_properties(signwright_editor_services PROPERTIES AUTOMOC ON)
 signwright_warnings(signwright_editor_services)

@@ -278,13 +278,4 @@ void LexiconSession::reportError(const QString& message) {
   emit errorOccurred(message);
 }
 
-Result<std::filesystem::path> editorLexiconPath(const std::optional<std::string>& requested) {
-  if (requested) return std::filesystem::path(*requested);
-  auto user = lexicon::userLexiconPath();
-  if (!user.ok()) return user.error();
-  auto ensured = lexicon::ensureLexiconAt(user.value());
-  if (!ensured.ok()) return ensured.error();
-  return ensured.value().path;
-}
-
 }  // namespace signwright::editor

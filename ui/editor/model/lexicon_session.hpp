@@ -66,8 +66,4 @@ class LexiconSession : public QObject {
   std::optional<std::vector<lexicon::FacialSignalEntry>> facial_;
 };
 
-// Where the editor's lexicon lives: `requested` (--db) when given, else the user's lexicon in the
-// XDG data dir, copied from the bundled default lexicon on first use (never overwritten).
-Result<std::filesystem::path> editorLexiconPath(const std::optional<std::string>& requested);
-
 }  // namespace signwright::editor

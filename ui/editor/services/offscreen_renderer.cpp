@@ -9,18 +9,10 @@
 
 #include "camera_math.hpp"
 #include "plugin_services.hpp"
+#include "signwright/app/render_session.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 
 namespace signwright::editor {
-
-namespace {
-
-// sRGB to linear, for the renderer's linear colours.
-float toLinear(float srgb) {
-  return srgb <= 0.04045f ? srgb / 12.92f : std::pow((srgb + 0.055f) / 1.055f, 2.4f);
-}
-
-}  // namespace
 
 QSurfaceFormat editorGlFormat() {
   QSurfaceFormat format;
@@ -47,16 +39,14 @@ void prepareEditorApplication() {
 plugin::Scene makeScene(const plugin::BodyModel* bodyModel, const Posture& posture,
                         const plugin::Camera& camera, const SceneSettings& settings,
                         std::size_t levelOfDetail) {
-  plugin::Scene scene;
-  scene.bodyModel = bodyModel;
-  scene.posture = &posture;
-  scene.camera = camera;
-  scene.levelOfDetail = levelOfDetail;
-  scene.environment.visible = settings.showRoom;
-  scene.backgroundColour = {toLinear(settings.background[0]), toLinear(settings.background[1]),
-                            toLinear(settings.background[2]), 1.0f};
-  scene.style = settings.renderStyle;
-  return scene;
+  app::SceneLook look;
+  look.style = settings.renderStyle;
+  look.background = {app::srgbToLinear(settings.background[0]),
+                     app::srgbToLinear(settings.background[1]),
+                     app::srgbToLinear(settings.background[2]), 1.0f};
+  look.room = settings.showRoom;
+  look.levelOfDetail = levelOfDetail;
+  return app::composeScene(bodyModel, posture, camera, look);
 }
 
 std::size_t coarsestLevelOfDetail(const plugin::BodyModel& bodyModel) {

@@ -4,6 +4,11 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
+
+#include "signwright/app/plugin_choice.hpp"
+#include "signwright/app/session.hpp"
+
 namespace signwright::editor {
 
 using plugin::PluginKind;
@@ -24,25 +29,33 @@ void shareGlxWithPlugins() {
   }
 }
 
+// The session's plugins (app/session.hpp), loaded once GLX is visible to them.
+std::unique_ptr<plugin::PluginRegistry> loadPluginsSharingGlx(
+    std::vector<std::string> pluginDirectories) {
+  shareGlxWithPlugins();
+  return app::loadPlugins({std::nullopt, std::move(pluginDirectories)});
+}
+
 }  // namespace
 
 PluginServices::PluginServices(std::vector<std::string> pluginDirectories)
-    : registry_(std::make_unique<plugin::PluginRegistry>(plugin::pluginSearchPath(
-          plugin::processSearchPathInputs(std::move(pluginDirectories))))) {
-  shareGlxWithPlugins();
-  registry_->discover();
-  registry_->loadAll();
-
-  const auto renderers = registry_->loaded(PluginKind::Renderer);
-  if (!renderers.empty()) {
-    rendererId_ = renderers.front();
+    : registry_(loadPluginsSharingGlx(std::move(pluginDirectories))) {
+  // The renderer and the default character's body model by the plugin choice rule, as on the
+  // command line: the chosen body model's characters come first.
+  if (auto chosen = app::choosePlugin(*registry_, PluginKind::Renderer, std::nullopt)) {
+    rendererId_ = *chosen;
     if (auto renderer = registry_->instance<plugin::Renderer>(rendererId_); renderer.ok()) {
       for (const plugin::RenderStyle& style : renderer.value()->styles()) {
         styles_.push_back({text(style.id), text(style.name), text(style.description)});
       }
     }
   }
-  for (const std::string& id : registry_->loaded(PluginKind::BodyModel)) {
+  std::vector<std::string> bodyModels = registry_->loaded(PluginKind::BodyModel);
+  if (auto chosen = app::choosePlugin(*registry_, PluginKind::BodyModel, std::nullopt)) {
+    std::stable_partition(bodyModels.begin(), bodyModels.end(),
+                          [&](const std::string& id) { return id == *chosen; });
+  }
+  for (const std::string& id : bodyModels) {
     auto model = registry_->instance<plugin::BodyModel>(id);
     if (!model.ok()) continue;
     const auto info = registry_->find(id);

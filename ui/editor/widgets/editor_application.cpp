@@ -26,6 +26,7 @@
 #include "main_window.hpp"
 #include "offscreen_renderer.hpp"
 #include "plugin_services.hpp"
+#include "signwright/app/session.hpp"
 #include "signwright_version.hpp"
 
 namespace signwright::editor {
@@ -151,12 +152,16 @@ int runEditor(int argc, char** argv) {
 
   std::unique_ptr<LexiconSession> session;
   MainWindowOptions windowOptions;
-  if (auto path = editorLexiconPath(options->database); !path.ok()) {
-    windowOptions.lexiconProblem = QString::fromStdString(path.error().message);
-  } else if (auto opened = lexicon::Lexicon::open(path.value()); !opened.ok()) {
-    windowOptions.lexiconProblem = QString::fromStdString(opened.error().message);
+  // The lexicon by the session's rule (app/session.hpp), as every command finds it.
+  auto lexicon = app::openLexicon(
+      {options->database, options->pluginDirectories}, app::LexiconAccess::ReadWrite,
+      [](const std::string& what) {
+        say(stderr, QStringLiteral("signwright: editor: %1\n").arg(QString::fromStdString(what)));
+      });
+  if (!lexicon.ok()) {
+    windowOptions.lexiconProblem = QString::fromStdString(lexicon.error().message);
   } else {
-    session = std::make_unique<LexiconSession>(std::move(opened).value());
+    session = std::make_unique<LexiconSession>(std::move(lexicon).value());
   }
   if (!windowOptions.lexiconProblem.isEmpty()) {
     say(stderr,

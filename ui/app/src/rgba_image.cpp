@@ -1,11 +1,11 @@
-#include "rgba_image.hpp"
+#include "signwright/app/rgba_image.hpp"
 
 #include <algorithm>
 #include <cstring>
 
 #include "signwright/notation/signwriting/drawing.hpp"
 
-namespace signwright::cli {
+namespace signwright::app {
 
 RgbaImage::RgbaImage(int w, int h, std::array<std::uint8_t, 4> fill) : width(w), height(h) {
   rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
@@ -52,4 +52,4 @@ Status writePng(const std::filesystem::path& path, const RgbaImage& image) {
   return signwriting::writePngFile(path, image.width, image.height, image.rgba.data());
 }
 
-}  // namespace signwright::cli
+}  // namespace signwright::app

@@ -1,14 +1,14 @@
 #pragma once
-// Labels on command-line images (contact sheets): a small pixel font drawn for Signwright, scaled
+// Labels on composed images (contact sheets): a small pixel font drawn for Signwright, scaled
 // by whole pixels, so a label looks the same on every machine.
 
 #include <array>
 #include <cstdint>
 #include <string_view>
 
-#include "rgba_image.hpp"
+#include "signwright/app/rgba_image.hpp"
 
-namespace signwright::cli {
+namespace signwright::app {
 
 inline constexpr int kGlyphWidth = 5;
 inline constexpr int kGlyphHeight = 7;
@@ -19,4 +19,4 @@ int labelWidth(std::string_view text, int scale);
 void drawLabel(RgbaImage& image, int x, int y, std::string_view text, int scale,
                std::array<std::uint8_t, 4> colour);
 
-}  // namespace signwright::cli
+}  // namespace signwright::app

@@ -1,10 +1,10 @@
-#include "label_font.hpp"
+#include "signwright/app/label_font.hpp"
 
 #include <algorithm>
 #include <array>
 #include <string_view>
 
-namespace signwright::cli {
+namespace signwright::app {
 namespace {
 
 // A 5 x 7 pixel font for printable ASCII, drawn for Signwright: '#' is ink. Characters without
@@ -146,4 +146,4 @@ void drawLabel(RgbaImage& image, int x, int y, std::string_view text, int scale,
   }
 }
 
-}  // namespace signwright::cli
+}  // namespace signwright::app

@@ -1,8 +1,8 @@
 #pragma once
-// Images on the command line: an 8-bit RGBA picture (rows from the top), composed into sheets and
+// Images composed without Qt: an 8-bit RGBA picture (rows from the top), composed into sheets and
 // written as PNG (libpng, through the PNG writer of the SignWriting drawing library). The command
-// line deliberately does not load Qt (the editor is a module of its own), so images and labels are
-// drawn here.
+// line deliberately does not load Qt (the editor is a module of its own), so images and labels
+// are drawn here.
 
 #include <array>
 #include <cstdint>
@@ -11,7 +11,7 @@
 
 #include "signwright/kernel/result.hpp"
 
-namespace signwright::cli {
+namespace signwright::app {
 
 struct RgbaImage {
   int width = 0;
@@ -31,4 +31,4 @@ struct RgbaImage {
 // Writes an RGBA PNG; the error names the file.
 Status writePng(const std::filesystem::path& path, const RgbaImage& image);
 
-}  // namespace signwright::cli
+}  // namespace signwright::app

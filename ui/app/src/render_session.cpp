@@ -1,0 +1,148 @@
+#include "signwright/app/render_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "signwright/app/label_font.hpp"
+#include "signwright/kernel/arm_ik.hpp"
+#include "signwright/kernel/canonical_body.hpp"
+#include "signwright/kernel/forward_kinematics.hpp"
+#include "signwright/renderer_gl/headless_context.hpp"
+
+namespace signwright::app {
+
+float srgbToLinear(float srgb) {
+  return srgb <= 0.04045f ? srgb / 12.92f : std::pow((srgb + 0.055f) / 1.055f, 2.4f);
+}
+
+plugin::Scene composeScene(const plugin::BodyModel* bodyModel, const Posture& posture,
+                           const plugin::Camera& camera, const SceneLook& look) {
+  plugin::Scene scene;
+  scene.bodyModel = bodyModel;
+  scene.posture = &posture;
+  scene.camera = camera;
+  scene.levelOfDetail = look.levelOfDetail;
+  scene.style = look.style;
+  scene.backgroundColour = look.background;
+  scene.environment.visible = look.room;
+  const glm::vec3 centre = posture.center();
+  scene.environment.minimum += centre;
+  scene.environment.maximum += centre;
+  scene.environment.minimum.y = canonicalLandmarks().groundY + centre.y;
+  return scene;
+}
+
+Posture handShapePosture(const HandConfiguration& shape) {
+  Posture posture = Posture::neutral();
+  const CanonicalLandmarks body = canonicalLandmarks();
+  ArmIkJob job;
+  job.side = Side::Right;
+  job.palmTarget = {-0.14f, body.shoulderY - 0.06f, body.chestFrontZ + 0.22f};
+  job.palmNormal = glm::vec3(0.0f, 0.0f, 1.0f);
+  job.fingerDirection = glm::vec3(0.0f, 1.0f, 0.0f);
+  job.posture = &posture;
+  job.Run();
+  applyHandConfiguration(posture, Side::Right, shape);
+  return posture;
+}
+
+Result<std::unique_ptr<RenderSession>> RenderSession::open(
+    std::unique_ptr<plugin::PluginRegistry> registry, const std::string& bodyModelId,
+    const std::string& rendererId) {
+  std::unique_ptr<RenderSession> session(new RenderSession());
+  session->registry_ = std::move(registry);
+  auto body = session->registry_->create<plugin::BodyModel>(bodyModelId);
+  if (!body) return Error{bodyModelId + ": " + body.error().message};
+  session->bodyModel_ = std::move(body).value();
+  auto renderer = session->registry_->create<plugin::Renderer>(rendererId);
+  if (!renderer) return Error{rendererId + ": " + renderer.error().message};
+  session->renderer_ = std::move(renderer).value();
+  session->bodyModelId_ = bodyModelId;
+  session->rendererId_ = rendererId;
+  auto context = render::HeadlessGlContext::create();
+  if (!context) return context.error();
+  session->context_ = std::move(context).value();
+  return session;
+}
+
+RenderSession::~RenderSession() {
+  // GL objects go with the context they were made in, while it is current.
+  if (renderer_ && context_ && context_->makeCurrent()) renderer_->releaseGraphicsResources();
+  renderer_.reset();
+  context_.reset();
+}
+
+Result<RgbaImage> RenderSession::render(const Posture& input, const SceneLook& look,
+                                        render::CameraPreset camera, int width, int height) {
+  Posture posture = input;
+  fillComputedFields(posture);
+  const plugin::Scene scene =
+      composeScene(bodyModel_.get(), posture, render::presetCamera(camera, posture), look);
+  auto image = renderer_->drawImage(scene, width, height);
+  if (!image) return image.error();
+  RgbaImage out;
+  out.width = image->width;
+  out.height = image->height;
+  out.rgba = std::move(image->rgba);
+  return out;
+}
+
+namespace {
+
+constexpr int kLabelScale = 2;
+constexpr int kPad = 6;
+constexpr int kLabelHeight = kGlyphHeight * kLabelScale + 2 * kPad;
+
+}  // namespace
+
+Result<std::pair<int, int>> contactSheetSize(std::size_t count, ContactSheetLayout& layout) {
+  if (count == 0) return Error{"no hand shapes to draw"};
+  if (layout.columns == 0) {
+    layout.columns =
+        static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(count) * 1.4)));
+  }
+  layout.columns = std::min(layout.columns, count);
+  const std::size_t rows = (count + layout.columns - 1) / layout.columns;
+  const int width = static_cast<int>(layout.columns) * (layout.cellWidth + kPad) + kPad;
+  const int height = static_cast<int>(rows) * (layout.cellHeight + kLabelHeight + kPad) + kPad;
+  if (width > plugin::kMaxImageSize || height > plugin::kMaxImageSize) {
+    return Error{"the sheet would be larger than " + std::to_string(plugin::kMaxImageSize) +
+                 " pixels; use --cell"};
+  }
+  return std::pair{width, height};
+}
+
+Result<RgbaImage> drawContactSheet(
+    RenderSession& session, const SceneLook& look, render::CameraPreset camera,
+    const std::vector<NamedHandShape>& shapes, ContactSheetLayout layout,
+    const std::function<void(std::size_t index, const std::string& name)>& progress) {
+  auto size = contactSheetSize(shapes.size(), layout);
+  if (!size) return size.error();
+  RgbaImage sheet(size->first, size->second, {255, 255, 255, 255});
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const std::string& name = shapes[i].name;
+    if (progress) progress(i, name);
+    auto image = session.render(handShapePosture(shapes[i].shape), look, camera, layout.cellWidth,
+                                layout.cellHeight);
+    if (!image) return Error{name + ": " + image.error().message};
+    const int x = kPad + static_cast<int>(i % layout.columns) * (layout.cellWidth + kPad);
+    const int y =
+        kPad + static_cast<int>(i / layout.columns) * (layout.cellHeight + kLabelHeight + kPad);
+    sheet.paste(*image, x, y);
+    std::string label = name;
+    while (label.size() > 1 && labelWidth(label, kLabelScale) > layout.cellWidth) label.pop_back();
+    drawLabel(sheet, x + (layout.cellWidth - labelWidth(label, kLabelScale)) / 2,
+              y + layout.cellHeight + kPad, label, kLabelScale, {20, 20, 24, 255});
+  }
+  return sheet;
+}
+
+std::vector<double> frameTimes(double start, double end, double fps) {
+  const auto frames = static_cast<std::size_t>(std::floor((end - start) * fps + 1e-9)) + 1;
+  std::vector<double> times;
+  times.reserve(frames);
+  for (std::size_t f = 0; f < frames; ++f) times.push_back(start + static_cast<double>(f) / fps);
+  return times;
+}
+
+}  // namespace signwright::app

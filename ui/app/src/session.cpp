@@ -1,0 +1,137 @@
+#include "signwright/app/session.hpp"
+
+#include <cctype>
+
+#include "signwright/lexicon/user_lexicon.hpp"
+
+namespace signwright::app {
+
+std::string databaseLocationProblem(const std::string& location) {
+  if (location.empty()) return "--db needs a path";
+  // scheme "://" as in RFC 3986: a letter, then letters, digits, '+', '-' or '.'.
+  const auto colon = location.find("://");
+  if (colon != std::string::npos && colon > 0) {
+    bool scheme = std::isalpha(static_cast<unsigned char>(location[0])) != 0;
+    for (std::size_t i = 1; scheme && i < colon; ++i) {
+      const char c = location[i];
+      scheme = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '+' || c == '-' || c == '.';
+    }
+    if (scheme) {
+      return "--db: '" + location.substr(0, colon + 3) +
+             "...' is a URL, not a path; the lexicon is a SQLite file (--db PATH), and there is "
+             "no backend for URLs yet";
+    }
+  }
+  return "";
+}
+
+Result<std::filesystem::path> lexiconLocation(const SessionOptions& options) {
+  if (options.database) return std::filesystem::path(*options.database);
+  return lexicon::userLexiconPath();
+}
+
+Result<std::filesystem::path> lexiconPath(const SessionOptions& options, const Notice& notice) {
+  auto location = lexiconLocation(options);
+  if (!location || options.database) return location;
+  auto ensured = lexicon::ensureLexiconAt(*location);
+  if (!ensured) {
+    return Error{ensured.error().message +
+                 "; create an empty lexicon with 'signwright lexicon init --empty'"};
+  }
+  if (ensured->created && notice) {
+    notice("created " + ensured->path.string() + " from the default lexicon");
+  }
+  return ensured->path;
+}
+
+Result<lexicon::Lexicon> openLexicon(const SessionOptions& options, LexiconAccess access,
+                                     const Notice& notice) {
+  auto path = lexiconPath(options, notice);
+  if (!path) return path.error();
+  lexicon::OpenOptions open;
+  open.readOnly = access == LexiconAccess::ReadOnly;
+  auto opened = lexicon::Lexicon::open(*path, open);
+  if (!opened && open.readOnly) {
+    // A lexicon from an older version is migrated by its first read-write open; a read-only
+    // session does that once rather than refusing the user's lexicon. A file that is not a
+    // lexicon, or that cannot be written, is refused as before (and left untouched).
+    const auto check = lexicon::checkLexiconFile(*path);
+    if (check && check->exists) {
+      bool migrated = false;
+      {
+        auto writable = lexicon::Lexicon::open(*path, lexicon::OpenOptions{});
+        migrated = writable.ok();
+      }  // closed again here
+      if (migrated) {
+        if (notice) notice(path->string() + " migrated to the current lexicon schema");
+        opened = lexicon::Lexicon::open(*path, open);
+      }
+    }
+  }
+  return opened;
+}
+
+std::unique_ptr<plugin::PluginRegistry> loadPlugins(const SessionOptions& options) {
+  auto registry = std::make_unique<plugin::PluginRegistry>(
+      plugin::pluginSearchPath(plugin::processSearchPathInputs(options.pluginDirectories)));
+  registry->discover();
+  registry->loadAll();
+  return registry;
+}
+
+SessionLexiconResolver::SessionLexiconResolver(SessionOptions options, Notice notice)
+    : options_(std::move(options)), notice_(std::move(notice)) {}
+SessionLexiconResolver::~SessionLexiconResolver() = default;
+
+lexicon::Lexicon* SessionLexiconResolver::lexicon() const {
+  inner();
+  return lexicon_ ? &*lexicon_ : nullptr;
+}
+
+const LexiconResolver* SessionLexiconResolver::inner() const {
+  if (!opened_) {
+    opened_ = true;
+    auto opened = openLexicon(options_, LexiconAccess::ReadOnly, notice_);
+    if (opened) {
+      lexicon_ = std::move(opened).value();
+      inner_ = lexicon_->resolver();
+    } else {
+      problem_ = opened.error();
+    }
+  }
+  return inner_.get();
+}
+
+std::optional<Posture> SessionLexiconResolver::posture(std::string_view name) const {
+  const LexiconResolver* resolver = inner();
+  return resolver ? resolver->posture(name) : std::nullopt;
+}
+
+std::optional<HandConfiguration> SessionLexiconResolver::handConfiguration(
+    std::string_view name) const {
+  const LexiconResolver* resolver = inner();
+  return resolver ? resolver->handConfiguration(name) : std::nullopt;
+}
+
+ThumbContacts SessionLexiconResolver::handContacts(std::string_view name) const {
+  const LexiconResolver* resolver = inner();
+  return resolver ? resolver->handContacts(name) : ThumbContacts{0};
+}
+
+std::optional<PostureOverrides> SessionLexiconResolver::facialSignal(std::string_view name) const {
+  const LexiconResolver* resolver = inner();
+  return resolver ? resolver->facialSignal(name) : std::nullopt;
+}
+
+std::optional<Gesture> SessionLexiconResolver::gesture(std::string_view name) const {
+  const LexiconResolver* resolver = inner();
+  return resolver ? resolver->gesture(name) : std::nullopt;
+}
+
+std::optional<SignDocument> SessionLexiconResolver::sign(std::string_view gloss,
+                                                         std::string_view language) const {
+  const LexiconResolver* resolver = inner();
+  return resolver ? resolver->sign(gloss, language) : std::nullopt;
+}
+
+}  // namespace signwright::app
