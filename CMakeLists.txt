@@ -47,3 +47,7 @@ if(SIGNWRIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Every target's links follow the dependency graph of docs/architecture.md.
+include(cmake/SignwrightLayers.cmake)
+signwright_check_layers()

@@ -18,6 +18,8 @@
 
 #include "command.hpp"
 #include "lexicon_access.hpp"
+#include "signwright/app/notation_session.hpp"
+#include "signwright/app/session.hpp"
 #include "signwright/kernel/plugin/notation_system.hpp"
 #include "signwright/kernel/posture_json.hpp"
 #include "signwright/plugin_host/plugin_registry.hpp"
@@ -39,60 +41,35 @@ namespace {
 using Json = nlohmann::ordered_json;
 using plugin::NotationSystem;
 
-struct Loaded {
-  std::unique_ptr<plugin::PluginRegistry> registry;
-  plugin::PluginPtr<NotationSystem> system;
-};
-
-std::string knownSystems(plugin::PluginRegistry& registry) {
-  std::string names;
-  for (const std::string& id : registry.loaded(plugin::PluginKind::NotationSystem)) {
-    auto made = registry.instance<NotationSystem>(id);
-    if (!made) continue;
-    names += (names.empty() ? "" : ", ") + (*made)->info().id;
-  }
-  return names.empty() ? "none (no notation system plugin was found)" : names;
-}
+using Loaded = app::NotationSession;
 
 // Whether a subcommand needs the lexicon's hand configurations and names (transcribe, seed).
 enum class LexiconUse { None = 1, HandShapesAndNames };
 
 // The notation system plugin whose info().id is `system`, made with the command's lexicon (the
-// one rule of lexicon_access.hpp) when the subcommand needs one.
+// session's one rule, app/session.hpp) when the subcommand needs one.
 std::optional<Loaded> loadSystem(CommandContext& ctx, const std::string& system, LexiconUse use,
                                  int& exit) {
-  Json overrides = Json::object();
+  std::optional<std::filesystem::path> lexicon;
   if (use == LexiconUse::HandShapesAndNames) {
-    const auto path = commandLexiconPath(ctx, exit);
-    if (!path) return std::nullopt;
-    overrides["lexicon"] = path->string();
+    lexicon = commandLexiconPath(ctx, exit);
+    if (!lexicon) return std::nullopt;
   }
   Loaded loaded;
-  loaded.registry = std::make_unique<plugin::PluginRegistry>(
-      plugin::pluginSearchPath(plugin::processSearchPathInputs(ctx.global.pluginDirectories)));
-  loaded.registry->discover();
-  loaded.registry->loadAll();
-  for (const std::string& id : loaded.registry->loaded(plugin::PluginKind::NotationSystem)) {
-    auto shared = loaded.registry->instance<NotationSystem>(id);
-    if (!shared || (*shared)->info().id != system) continue;
-    const auto metadata = loaded.registry->find(id);
-    Json options = Json::object();
-    if (metadata && metadata->metadata) {
-      for (auto it = overrides.begin(); it != overrides.end(); ++it) {
-        if (metadata->metadata->configuration.contains(it.key())) options[it.key()] = it.value();
-      }
-    }
-    auto made = loaded.registry->create<NotationSystem>(id, options);
-    if (!made) {
-      exit = ctx.fail(kExitFailed, "plugin " + id + ": " + made.error().message);
-      return std::nullopt;
-    }
-    loaded.system = std::move(made).value();
-    return loaded;
+  loaded.registry = app::loadPlugins(sessionOptions(ctx));
+  const auto id = app::findNotationSystem(*loaded.registry, system);
+  if (!id) {
+    exit = ctx.fail(kExitBadInput, "--system " + system + ": no such notation system; known: " +
+                                       app::knownNotationSystems(*loaded.registry));
+    return std::nullopt;
   }
-  exit = ctx.fail(kExitBadInput, "--system " + system + ": no such notation system; known: " +
-                                     knownSystems(*loaded.registry));
-  return std::nullopt;
+  auto made = app::makeNotationSystem(*loaded.registry, *id, lexicon);
+  if (!made) {
+    exit = ctx.fail(kExitFailed, made.error().message);
+    return std::nullopt;
+  }
+  loaded.system = std::move(made).value();
+  return loaded;
 }
 
 // The text argument: TEXT, or standard input with '-' (a trailing line break is dropped).
