@@ -1,0 +1,16 @@
+# The application layer (ui/app): the session's lexicon rule, the plugin choice rule against the
+# real plugins and the test zoo, sentence composition on the default lexicon, scene composition.
+signwright_add_test(app_tests
+  SOURCES session_test.cpp plugin_choice_test.cpp sentence_composition_test.cpp scene_test.cpp
+  LIBS Signwright::app LABELS integration)
+target_compile_definitions(app_tests PRIVATE
+  SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}"
+  SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}"
+  SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo")
+# The zoo is declared later (tests/plugins): a dependency may name a target made afterwards.
+add_dependencies(app_tests signwright_plugin_zoo)
+foreach(needed signwright_default_lexicon sw_avatar_generated sw_renderer_gl)
+  if(TARGET ${needed})
+    add_dependencies(app_tests ${needed})
+  endif()
+endforeach()
