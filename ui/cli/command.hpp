@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "signwright/app/files.hpp"
 #include "signwright/kernel/result.hpp"
 
 namespace signwright::cli {
@@ -93,17 +94,9 @@ struct OptionalInput {
 };
 OptionalInput readOptionalInput(const CommandContext& ctx, const std::optional<std::string>& path);
 
-// Why a file cannot be written at `path` ("" when it looks writable): its folder is missing or
-// not writable, or the path is a folder. Checked before long work (a recording, a calibration),
-// so that the work is not done for nothing.
-std::string outputFileProblem(const std::string& path);
-
-// Writes `text` to `path` whole or not at all (a temporary file beside it, renamed into place).
-Status writeFileAtomically(const std::string& path, std::string_view text);
-
-// Saves work that could not be written where the user asked (`what` names it: "capture") to a
-// new file in the user's data folder (signwright/recovered/), else the temporary folder; answers
-// its path, or "" when nothing could be written anywhere.
-std::string saveRecoveryFile(std::string_view what, std::string_view text);
+// Files for people (app/files.hpp): checked before long work, written whole, recovered.
+using app::outputFileProblem;
+using app::saveRecoveryFile;
+using app::writeFileAtomically;
 
 }  // namespace signwright::cli
