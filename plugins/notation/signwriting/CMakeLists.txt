@@ -1,17 +1,8 @@
 # SignWriting: Formal SignWriting (FSW and SWU) parsing, validation, formatting and conversion, the
-# ISWA 2010 symbol set, drawing with the Sutton SignWriting fonts, and the bridge to postures. The
-# core is a static library (tests, benchmarks and fuzzers use it directly); sw_notation_signwriting
-# wraps it as a NotationSystem plugin.
-include(${PROJECT_SOURCE_DIR}/cmake/SignwrightNotationData.cmake)
-
-file(GLOB signwriting_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(signwright_notation_signwriting STATIC ${signwriting_sources})
-add_library(Signwright::notation_signwriting ALIAS signwright_notation_signwriting)
-target_include_directories(signwright_notation_signwriting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(signwright_notation_signwriting PUBLIC Signwright::kernel)
-signwright_notation_data(signwright_notation_signwriting ${CMAKE_CURRENT_SOURCE_DIR}/data/iswa2010.json
-                         signwright::signwriting::detail iswa2010JsonText)
-signwright_warnings(signwright_notation_signwriting)
+# ISWA 2010 symbol set, drawing with the Sutton SignWriting fonts, and the bridge to postures
+# (README.md). The core is a static library (tests, benchmarks and fuzzers use it directly);
+# sw_notation_signwriting wraps it as a NotationSystem plugin.
+signwright_add_notation(signwriting DATA data/iswa2010.json signwright::signwriting::detail iswa2010JsonText)
 
 # Drawing with the Sutton SignWriting fonts (FreeType outlines and rasterisation, libpng), without
 # Qt: the command line and the editor use it (draw/, include/.../drawing.hpp).
@@ -66,15 +57,4 @@ if(SIGNWRIGHT_SUTTON_NPM AND SIGNWRIGHT_NPM_EXECUTABLE)
 else()
   message(STATUS "SignWriting: npm not found or SIGNWRIGHT_SUTTON_NPM=OFF; no Sutton fonts (no drawing)")
   set(SIGNWRIGHT_SUTTON_AVAILABLE OFF CACHE INTERNAL "The Sutton npm packages are installed by the build")
-endif()
-
-# The bridge to postures and the plugin, when the lexicon (hand configurations) is built.
-if(TARGET signwright_notation_bridge)
-  file(GLOB signwriting_motion_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp)
-  add_library(signwright_notation_signwriting_motion STATIC ${signwriting_motion_sources})
-  target_link_libraries(signwright_notation_signwriting_motion PUBLIC signwright_notation_signwriting Signwright::notation_bridge)
-  signwright_warnings(signwright_notation_signwriting_motion)
-  signwright_add_plugin(sw_notation_signwriting SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plugin/signwriting_plugin.cpp
-                        METADATA ${CMAKE_CURRENT_SOURCE_DIR}/plugin/sw_notation_signwriting.json
-                        LIBS signwright_notation_signwriting_motion)
 endif()
