@@ -1,6 +1,6 @@
 // signwright notation parse | validate | convert | transcribe | seed | symbols | search | draw
 //   --system stokoe|hamnosys|signwriting
-// The notation systems are plugins (plugins/notation_*): this command finds the one whose id is
+// The notation systems are plugins (plugins/notation/*): this command finds the one whose id is
 // the --system, through the plugin host, and works only through the NotationSystem interface.
 #include <algorithm>
 #include <cctype>
@@ -27,7 +27,7 @@
 #include "signwright/lexicon/lexicon.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
 #endif
-// Drawing SignWriting needs the Sutton fonts' drawing library (plugins/notation_signwriting/draw).
+// Drawing SignWriting needs the Sutton fonts' drawing library (plugins/notation/signwriting/draw).
 #if __has_include("signwright/notation/signwriting/drawing.hpp")
 #define SIGNWRIGHT_NOTATION_DRAW 1
 #include "signwright/notation/signwriting/drawing.hpp"

@@ -119,10 +119,10 @@ TEST(ReferenceImplementation, FontHasExactlyTheKeysOfTheTable) {
   int status = 0;
   const std::string derived = signwright::test::runShellCommand(
       "'" SIGNWRIGHT_NODE "' '" + std::string(SIGNWRIGHT_SOURCE_DIR) +
-          "/plugins/notation_signwriting/tools/derive_iswa2010.mjs' '" SIGNWRIGHT_SUTTON_NPM_DIR
+          "/plugins/notation/signwriting/tools/derive_iswa2010.mjs' '" SIGNWRIGHT_SUTTON_NPM_DIR
           "/node_modules/@sutton-signwriting/font-ttf/font/SuttonSignWritingLine.ttf'",
       status);
   ASSERT_EQ(status, 0);
   EXPECT_EQ(derived, readFile(fs::path(SIGNWRIGHT_SOURCE_DIR) /
-                              "plugins/notation_signwriting/data/iswa2010.json"));
+                              "plugins/notation/signwriting/data/iswa2010.json"));
 }

@@ -1,6 +1,6 @@
 #pragma once
 // SignWriting as pictures for the editor's widgets: the drawing library of the SignWriting plugin
-// (plugins/notation_signwriting/draw: the Sutton fonts through FreeType) renders RGBA, which
+// (plugins/notation/signwriting/draw: the Sutton fonts through FreeType) renders RGBA, which
 // becomes a QImage. The fonts are found once, in the SignWriting plugin's data folder on the
 // plugin search path; pictures are cached by text and height.
 

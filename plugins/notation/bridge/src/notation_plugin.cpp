@@ -52,9 +52,18 @@ Result<std::unique_ptr<NotationLexicon>> openNotationLexicon(const std::string& 
       std::move(opened).value(), HandShapeCatalog(std::move(content->handConfigurations)));
 }
 
-MotionNotationSystem::MotionNotationSystem(std::string lexiconPath)
-    : lexiconPath_(std::move(lexiconPath)) {}
+MotionNotationSystem::MotionNotationSystem(std::string lexiconPath, const MotionNotation& notation)
+    : lexiconPath_(std::move(lexiconPath)), notation_(notation) {}
 MotionNotationSystem::~MotionNotationSystem() = default;
+
+plugin::NotationInfo MotionNotationSystem::doInfo() const noexcept {
+  return {std::string(notation_.id),
+          std::string(notation_.name),
+          std::string(notation_.description),
+          std::string(notation_.documentFormat),
+          true,
+          true};
+}
 
 Result<const NotationLexicon*> MotionNotationSystem::lexicon() const {
   std::call_once(loaded_, [this] {
@@ -76,7 +85,7 @@ Result<std::string> MotionNotationSystem::doTranscribePosture(
   return plugin::guarded("transcribe", [&]() -> Result<std::string> {
     auto shapes = catalog();
     if (!shapes) return shapes.error();
-    return writeDescription(describeMotion({{0.0, posture}}, **shapes, systemId()));
+    return notation_.write(describeMotion({{0.0, posture}}, **shapes, notation_.id));
   });
 }
 
@@ -87,7 +96,7 @@ Result<std::string> MotionNotationSystem::doTranscribeSign(
     if (!opened) return opened.error();
     auto keys = (*opened)->signKeys(sign);
     if (!keys) return keys.error();
-    return writeDescription(describeMotion(*keys, (*opened)->catalog(), systemId()));
+    return notation_.write(describeMotion(*keys, (*opened)->catalog(), notation_.id));
   });
 }
 
@@ -95,7 +104,7 @@ Result<nlohmann::ordered_json> MotionNotationSystem::doSeed(std::string_view tex
   return plugin::guarded("seed", [&]() -> Result<nlohmann::ordered_json> {
     auto shapes = catalog();
     if (!shapes) return shapes.error();
-    auto description = describeText(text, **shapes);
+    auto description = notation_.describe(text, **shapes);
     if (!description) return description.error();
     return seedSign(*description, **shapes);
   });

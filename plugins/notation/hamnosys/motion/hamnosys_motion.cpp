@@ -10,11 +10,8 @@
 namespace signwright::hamnosys {
 namespace {
 
-using notation::BodyLocation;
-using notation::HandDescription;
-using notation::Movement;
-using notation::MovementKind;
-using notation::SignDescription;
+// The phonological description this file reads into and writes from (the bridge).
+using namespace notation;
 
 struct LocationSymbol {
   const char* name;

@@ -1,5 +1,7 @@
 #include "signwright/notation/hamnosys/sigml.hpp"
 
+#include "signwright/notation/hamnosys/symbols.hpp"
+
 namespace signwright::hamnosys {
 namespace {
 
@@ -371,6 +373,82 @@ std::string writeSigml(const SigmlDocument& document) {
   }
   out += "</sigml>\n";
   return out;
+}
+
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json elementJson(const XmlElement& element) {
+  ordered_json attributes = ordered_json::object();
+  for (const auto& [name, value] : element.attributes) attributes[name] = value;
+  ordered_json children = ordered_json::array();
+  for (const auto& child : element.children) children.push_back(elementJson(child));
+  ordered_json json{{"element", element.name}, {"attributes", attributes}};
+  if (!children.empty()) json["children"] = children;
+  if (!element.text.empty()) json["text"] = element.text;
+  return json;
+}
+
+Result<XmlElement> elementFrom(const ordered_json& json, const std::string& path) {
+  XmlElement element;
+  element.name = json.at("element").get<std::string>();
+  if (element.name.empty()) return Error{path + ".element: empty"};
+  // Held in a variable: a range-for over items() of the temporary that value() returns would
+  // iterate a destroyed object.
+  const ordered_json attributes = json.value("attributes", ordered_json::object());
+  for (const auto& [name, value] : attributes.items()) {
+    element.attributes.emplace_back(name, value.get<std::string>());
+  }
+  const auto children = json.value("children", ordered_json::array());
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    auto child = elementFrom(children[i], path + ".children[" + std::to_string(i) + "]");
+    if (!child) return child.error();
+    element.children.push_back(std::move(*child));
+  }
+  element.text = json.value("text", std::string());
+  return element;
+}
+
+}  // namespace
+
+ordered_json signToJson(const SigmlSign& sign, const ManualSign& manual) {
+  ordered_json nonManual = ordered_json::array();
+  for (const auto& element : sign.nonManual) nonManual.push_back(elementJson(element));
+  return {{"gloss", sign.gloss},
+          {"nonManual", sign.hasNonManual ? nonManual : ordered_json(nullptr)},
+          {"manual", manualToJson(manual)}};
+}
+
+Result<SigmlDocument> signsFromJson(const ordered_json& signs) {
+  if (!signs.is_array() || signs.empty()) return Error{"signs: expected a non-empty list"};
+  SigmlDocument sigml;
+  for (std::size_t i = 0; i < signs.size(); ++i) {
+    const std::string path = "signs[" + std::to_string(i) + "]";
+    SigmlSign sign;
+    sign.gloss = signs[i].value("gloss", std::string());
+    const auto& symbols = signs[i].at("manual").at("symbols");
+    for (std::size_t s = 0; s < symbols.size(); ++s) {
+      const std::string name = symbols[s].get<std::string>();
+      const SymbolInfo* info = symbolByName(name);
+      if (!info) {
+        return Error{path + ".manual.symbols[" + std::to_string(s) + "]: \"" + name +
+                     "\" is not a HamNoSys symbol"};
+      }
+      sign.manual.push_back({info->code, 0, 0});
+    }
+    const auto nonManual = signs[i].value("nonManual", ordered_json(nullptr));
+    if (!nonManual.is_null()) {
+      sign.hasNonManual = true;
+      for (std::size_t n = 0; n < nonManual.size(); ++n) {
+        auto element = elementFrom(nonManual[n], path + ".nonManual[" + std::to_string(n) + "]");
+        if (!element) return element.error();
+        sign.nonManual.push_back(std::move(*element));
+      }
+    }
+    sigml.signs.push_back(std::move(sign));
+  }
+  return sigml;
 }
 
 }  // namespace signwright::hamnosys

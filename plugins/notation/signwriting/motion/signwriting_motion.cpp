@@ -10,11 +10,8 @@
 namespace signwright::signwriting {
 namespace {
 
-using notation::BodyLocation;
-using notation::HandDescription;
-using notation::Movement;
-using notation::MovementKind;
-using notation::SignDescription;
+// The phonological description this file reads into and writes from (the bridge).
+using namespace notation;
 
 constexpr float kStep = 0.78539816f;  // 45 degrees
 constexpr SymbolKey kHead{0x2ff, 0, 0};

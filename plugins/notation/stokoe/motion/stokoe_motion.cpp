@@ -7,11 +7,8 @@
 namespace signwright::stokoe {
 namespace {
 
-using notation::BodyLocation;
-using notation::HandDescription;
-using notation::Movement;
-using notation::MovementKind;
-using notation::SignDescription;
+// The phonological description this file reads into and writes from (the bridge).
+using namespace notation;
 
 // Palm marks as body directions for the right hand.
 struct PalmMark {

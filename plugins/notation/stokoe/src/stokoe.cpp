@@ -293,4 +293,102 @@ nlohmann::ordered_json toJson(const Text& text) {
   return {{"signs", signs}};
 }
 
+namespace {
+
+using nlohmann::ordered_json;
+
+// The character of a symbol named `name` in `category`; the error names the path.
+Result<char> symbolNamed(std::string_view category, const ordered_json& name,
+                         const std::string& path) {
+  if (!name.is_string()) return Error{path + ": expected a symbol name"};
+  for (const SymbolInfo& info : allSymbols()) {
+    if (info.category == category && info.name == name.get<std::string>()) return info.text[0];
+  }
+  return Error{path + ": \"" + name.get<std::string>() + "\" is not a " + std::string(category) +
+               " of ASCII-Stokoe"};
+}
+
+Result<Dez> dezFrom(const ordered_json& json, const std::string& path) {
+  Dez dez;
+  const std::string shape = json.at("shape").get<std::string>();
+  if (shape.size() != 1 || !findSymbol("dez", shape[0]))
+    return Error{path + ".shape: not a hand shape"};
+  dez.shape = shape[0];
+  for (std::size_t i = 0; i < json.at("diacritics").size(); ++i) {
+    auto c = symbolNamed("dezDiacritic", json["diacritics"][i],
+                         path + ".diacritics[" + std::to_string(i) + "]");
+    if (!c) return c.error();
+    dez.diacritics += *c;
+  }
+  for (std::size_t i = 0; i < json.at("orientation").size(); ++i) {
+    auto c = symbolNamed("orientation", json["orientation"][i],
+                         path + ".orientation[" + std::to_string(i) + "]");
+    if (!c) return c.error();
+    dez.orientation += *c;
+  }
+  return dez;
+}
+
+}  // namespace
+
+Result<Text> fromJson(const nlohmann::ordered_json& document) {
+  Text text;
+  const auto& signs = document.at("signs");
+  if (!signs.is_array() || signs.empty()) return Error{"signs: expected a non-empty list"};
+  for (std::size_t s = 0; s < signs.size(); ++s) {
+    Sign sign;
+    const auto& syllables = signs[s].at("syllables");
+    for (std::size_t y = 0; y < syllables.size(); ++y) {
+      const std::string path =
+          "signs[" + std::to_string(s) + "].syllables[" + std::to_string(y) + "]";
+      const auto& json = syllables[y];
+      Syllable syllable;
+      const auto& tab = json.at("tab");
+      if (tab.at("kind") == "baseHand") {
+        auto hand = dezFrom(tab.at("hand"), path + ".tab.hand");
+        if (!hand) return hand.error();
+        syllable.tab.hand = *hand;
+        const std::string relation = tab.value("relation", std::string());
+        if (!relation.empty()) {
+          auto c = symbolNamed("relation", tab["relation"], path + ".tab.relation");
+          if (!c) return c.error();
+          syllable.tab.relation = *c;
+        }
+      } else {
+        const std::string symbol = tab.value("symbol", std::string());
+        if (!symbol.empty()) {
+          if (symbol.size() != 1 || !findSymbol("tab", symbol[0]))
+            return Error{path + ".tab.symbol: not a tab"};
+          syllable.tab.symbol = symbol[0];
+        }
+      }
+      for (std::size_t d = 0; d < json.at("dez").size(); ++d) {
+        auto dez = dezFrom(json["dez"][d], path + ".dez[" + std::to_string(d) + "]");
+        if (!dez) return dez.error();
+        syllable.dez.push_back(*dez);
+      }
+      for (const auto& group : json.at("sig")) {
+        std::vector<SigSymbol> together;
+        for (const auto& symbol : group) {
+          SigSymbol sig;
+          const std::string c = symbol.at("symbol").get<std::string>();
+          if (c.size() != 1 || !findSymbol("sig", c[0]))
+            return Error{path + ".sig: \"" + c + "\" is not a sig"};
+          sig.symbol = c[0];
+          for (const auto& diacritic : symbol.value("diacritics", ordered_json::array())) {
+            auto d = symbolNamed("sigDiacritic", diacritic, path + ".sig");
+            if (!d) return d.error();
+            sig.diacritics += *d;
+          }
+          together.push_back(sig);
+        }
+        syllable.sig.push_back(std::move(together));
+      }
+      sign.syllables.push_back(std::move(syllable));
+    }
+    text.signs.push_back(std::move(sign));
+  }
+  return text;
+}
+
 }  // namespace signwright::stokoe

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "signwright/kernel/result.hpp"
 #include "signwright/notation/hamnosys/hamnosys.hpp"
 
 namespace signwright::hamnosys {
@@ -48,5 +49,14 @@ bool looksLikeXml(std::string_view text);
 std::optional<SyntaxError> parseSigml(std::string_view text, SigmlDocument& document);
 // Indented, with an XML declaration; manual symbols by their SiGML names.
 std::string writeSigml(const SigmlDocument& document);
+
+// A sign as JSON, one of the "signs" of the plugin's documents (signwright.notation.hamnosys/1):
+// {"gloss", "nonManual" (its elements as {"element", "attributes", "children", "text"}, or null
+// without), "manual" (manualToJson)}. Plain HamNoSys is one sign without gloss or non-manual part.
+nlohmann::ordered_json signToJson(const SigmlSign& sign, const ManualSign& manual);
+// The signs signToJson could have made, read back (manual symbols from "manual"."symbols" by
+// name); the error names the path of what is wrong ("signs[0].manual.symbols[2]: ..."). A value of
+// the wrong JSON type throws nlohmann::json's exception.
+Result<SigmlDocument> signsFromJson(const nlohmann::ordered_json& signs);
 
 }  // namespace signwright::hamnosys

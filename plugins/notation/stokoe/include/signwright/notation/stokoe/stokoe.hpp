@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "signwright/kernel/result.hpp"
+
 namespace signwright::stokoe {
 
 struct Dez {
@@ -86,5 +88,9 @@ const SymbolInfo* findSymbol(std::string_view category, char symbol);
 const std::vector<SymbolInfo>& allSymbols();
 
 nlohmann::ordered_json toJson(const Text& text);
+// The text of a document toJson could have made ({"signs": ...}; the names and offsets it adds
+// are not read). The error names the path of what is wrong ("signs[0].syllables[1].dez[0].shape:
+// ..."). A value of the wrong JSON type throws nlohmann::json's exception.
+Result<Text> fromJson(const nlohmann::ordered_json& document);
 
 }  // namespace signwright::stokoe
