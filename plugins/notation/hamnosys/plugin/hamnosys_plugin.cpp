@@ -17,9 +17,6 @@ namespace hns = signwright::hamnosys;
 using nlohmann::ordered_json;
 using signwright::Error;
 using signwright::Result;
-using signwright::plugin::NotationSymbol;
-
-constexpr const char* kDocumentFormat = "signwright.notation.hamnosys/1";
 
 std::optional<hns::SyntaxError> firstError(std::string_view text) {
   if (hns::looksLikeXml(text)) {
@@ -30,20 +27,18 @@ std::optional<hns::SyntaxError> firstError(std::string_view text) {
   return hns::parseManual(text, sign);
 }
 
-constexpr signwright::notation::MotionNotation kNotation{
-    "hamnosys",
-    "HamNoSys",
-    "The Hamburg Notation System 4 (Unicode private use symbols, symbol names, or H-SiGML)",
-    kDocumentFormat,
-    hns::describe,
-    [](const signwright::notation::SignDescription& description) {
-      return hns::write(description, hns::Encoding::Unicode);
-    }};
-
 class HamNoSysNotation final : public signwright::notation::MotionNotationSystem {
  public:
-  explicit HamNoSysNotation(std::string lexiconPath)
-      : MotionNotationSystem(std::move(lexiconPath), kNotation) {}
+  static constexpr signwright::notation::MotionNotation kNotation{
+      "hamnosys",
+      "HamNoSys",
+      "The Hamburg Notation System 4 (Unicode private use symbols, symbol names, or H-SiGML)",
+      "signwright.notation.hamnosys/1",
+      hns::describe,
+      [](const signwright::notation::SignDescription& description) {
+        return hns::write(description, hns::Encoding::Unicode);
+      }};
+  using MotionNotationSystem::MotionNotationSystem;
 
  private:
   std::vector<signwright::plugin::NotationIssue> doValidate(
@@ -74,7 +69,9 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
         encoding = used == hns::Encoding::Names ? "names" : "unicode";
         signs.push_back(hns::signToJson(hns::SigmlSign{}, manual));
       }
-      return ordered_json{{"format", kDocumentFormat}, {"encoding", encoding}, {"signs", signs}};
+      return ordered_json{{"format", std::string(kNotation.documentFormat)},
+                          {"encoding", encoding},
+                          {"signs", signs}};
     });
   }
 
@@ -103,8 +100,8 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
     });
   }
 
-  std::vector<NotationSymbol> doSymbols() const noexcept override {
-    std::vector<NotationSymbol> symbols;
+  std::vector<signwright::plugin::NotationSymbol> doSymbols() const noexcept override {
+    std::vector<signwright::plugin::NotationSymbol> symbols;
     for (const hns::SymbolInfo& info : hns::allSymbols()) {
       std::string text;
       hns::appendUtf8(text, info.code);

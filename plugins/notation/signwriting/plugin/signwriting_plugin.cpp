@@ -18,25 +18,20 @@ namespace sw = signwright::signwriting;
 using nlohmann::ordered_json;
 using signwright::Error;
 using signwright::Result;
-using signwright::plugin::NotationSymbol;
-
-constexpr const char* kDocumentFormat = "signwright.notation.signwriting/1";
-
-constexpr signwright::notation::MotionNotation kNotation{
-    "signwriting",
-    "SignWriting",
-    "Sutton SignWriting as Formal SignWriting in ASCII (FSW) and SignWriting in Unicode (SWU), "
-    "ISWA 2010 symbols",
-    kDocumentFormat,
-    sw::describe,
-    [](const signwright::notation::SignDescription& description) {
-      return sw::write(description, sw::Encoding::Fsw);
-    }};
 
 class SignWritingNotation final : public signwright::notation::MotionNotationSystem {
  public:
-  explicit SignWritingNotation(std::string lexiconPath)
-      : MotionNotationSystem(std::move(lexiconPath), kNotation) {}
+  static constexpr signwright::notation::MotionNotation kNotation{
+      "signwriting",
+      "SignWriting",
+      "Sutton SignWriting as Formal SignWriting in ASCII (FSW) and SignWriting in Unicode (SWU), "
+      "ISWA 2010 symbols",
+      "signwright.notation.signwriting/1",
+      sw::describe,
+      [](const signwright::notation::SignDescription& description) {
+        return sw::write(description, sw::Encoding::Fsw);
+      }};
+  using MotionNotationSystem::MotionNotationSystem;
 
  private:
   std::vector<signwright::plugin::NotationIssue> doValidate(
@@ -51,7 +46,7 @@ class SignWritingNotation final : public signwright::notation::MotionNotationSys
       if (auto error = sw::parseText(text, parsed, &encoding)) {
         return Error{"offset " + std::to_string(error->offset) + ": " + error->reason};
       }
-      return ordered_json{{"format", kDocumentFormat},
+      return ordered_json{{"format", std::string(kNotation.documentFormat)},
                           {"encoding", std::string(sw::encodingName(encoding))},
                           {"items", sw::toJson(parsed)}};
     });
@@ -70,8 +65,8 @@ class SignWritingNotation final : public signwright::notation::MotionNotationSys
   }
 
   // One palette entry per base: its first variant.
-  std::vector<NotationSymbol> doSymbols() const noexcept override {
-    std::vector<NotationSymbol> symbols;
+  std::vector<signwright::plugin::NotationSymbol> doSymbols() const noexcept override {
+    std::vector<signwright::plugin::NotationSymbol> symbols;
     std::uint16_t lastBase = 0;
     for (const sw::SymbolKey key : sw::iswa2010Keys()) {
       if (key.base == lastBase) continue;

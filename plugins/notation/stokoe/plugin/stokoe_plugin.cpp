@@ -14,22 +14,17 @@ namespace st = signwright::stokoe;
 using nlohmann::ordered_json;
 using signwright::Error;
 using signwright::Result;
-using signwright::plugin::NotationSymbol;
-
-constexpr const char* kDocumentFormat = "signwright.notation.stokoe/1";
-
-constexpr signwright::notation::MotionNotation kNotation{
-    "stokoe",
-    "Stokoe",
-    "ASCII-Stokoe notation: tab (location), dez (hand shape) and sig (movement)",
-    kDocumentFormat,
-    st::describe,
-    st::write};
 
 class StokoeNotation final : public signwright::notation::MotionNotationSystem {
  public:
-  explicit StokoeNotation(std::string lexiconPath)
-      : MotionNotationSystem(std::move(lexiconPath), kNotation) {}
+  static constexpr signwright::notation::MotionNotation kNotation{
+      "stokoe",
+      "Stokoe",
+      "ASCII-Stokoe notation: tab (location), dez (hand shape) and sig (movement)",
+      "signwright.notation.stokoe/1",
+      st::describe,
+      st::write};
+  using MotionNotationSystem::MotionNotationSystem;
 
  private:
   std::vector<signwright::plugin::NotationIssue> doValidate(
@@ -47,7 +42,8 @@ class StokoeNotation final : public signwright::notation::MotionNotationSystem {
         return Error{"offset " + std::to_string(error->offset) + ": " + error->reason};
       }
       ordered_json document = st::toJson(parsed);
-      return ordered_json{{"format", kDocumentFormat}, {"signs", document["signs"]}};
+      return ordered_json{{"format", std::string(kNotation.documentFormat)},
+                          {"signs", document["signs"]}};
     });
   }
 
@@ -63,8 +59,8 @@ class StokoeNotation final : public signwright::notation::MotionNotationSystem {
     });
   }
 
-  std::vector<NotationSymbol> doSymbols() const noexcept override {
-    std::vector<NotationSymbol> symbols;
+  std::vector<signwright::plugin::NotationSymbol> doSymbols() const noexcept override {
+    std::vector<signwright::plugin::NotationSymbol> symbols;
     for (const st::SymbolInfo& info : st::allSymbols()) {
       symbols.push_back(
           {info.category + ":" + info.text, info.text, info.name, info.category, info.meaning});

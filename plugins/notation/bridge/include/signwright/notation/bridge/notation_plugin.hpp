@@ -57,8 +57,9 @@ class MotionNotationSystem : public plugin::NotationSystem {
   mutable std::unique_ptr<Result<std::unique_ptr<NotationLexicon>>> lexicon_;
 };
 
-// The factory of a notation plugin whose system is a MotionNotationSystem made from the lexicon
-// path: it reads configuration.lexicon (the metadata's "lexicon" key, "" for the default).
+// The factory of a notation plugin whose system derives from MotionNotationSystem, inherits its
+// constructor and says what it is in `static constexpr MotionNotation kNotation`: it reads
+// configuration.lexicon (the metadata's "lexicon" key, "" for the default).
 //
 //   SIGNWRIGHT_PLUGIN_NOTATION_SYSTEM(signwright::notation::createMotionNotation<MyNotation>)
 template <class System>
@@ -66,7 +67,7 @@ Result<std::unique_ptr<System>> createMotionNotation(const plugin::PluginContext
   const auto& lexicon = context.configuration.at("lexicon");
   if (!lexicon.is_string())
     return Error{"configuration.lexicon: expected a path (\"\" for the default)"};
-  return std::make_unique<System>(lexicon.get<std::string>());
+  return std::make_unique<System>(lexicon.get<std::string>(), System::kNotation);
 }
 
 // validate() of a system whose check answers its first error (an optional with offset, length
