@@ -19,7 +19,8 @@ target_include_directories(signwright_gl_headless PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(signwright_gl_headless PUBLIC Signwright::kernel PkgConfig::epoxy)
 signwright_warnings(signwright_gl_headless)
 
-add_library(signwright_renderer_gl STATIC src/gl_renderer.cpp)
+add_library(signwright_renderer_gl STATIC src/gl_renderer.cpp src/gl_objects.cpp
+  src/lifelike_pass.cpp src/outline_pass.cpp src/wireframe_pass.cpp)
 foreach(shader surface.vert:surfaceVertex lifelike.frag:lifelikeFragment
                outline_fill.vert:outlineFillVertex outline_fill.frag:outlineFillFragment
                fullscreen.vert:fullscreenVertex

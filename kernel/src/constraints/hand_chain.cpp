@@ -89,29 +89,38 @@ struct FlatChains {
   std::size_t thumbFirstDof = 0;  // global index of the side's first thumb DOF
 };
 
-FlatChain flatten(const std::vector<std::size_t>& path) {
-  const Skeleton& skeleton = canonicalSkeleton();
+// A joint's rest transform: the rotation's columns and the translation.
+void copyRestTransform(const Skeleton& skeleton, std::size_t j, FlatJoint& joint) {
   const auto rest = skeleton.rest();
-  const auto identity = skeleton.restRotationIsIdentity();
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) joint.rotation[c][r] = rest[j].m[c * 3 + r];
+    joint.translation[c] = rest[j].m[9 + c];
+  }
+  joint.identity = skeleton.restRotationIsIdentity()[j] != 0;
+}
+
+// A joint's rotations, each with the plane it turns and its scale to radians.
+void copyRotations(const Skeleton& skeleton, std::size_t j, FlatJoint& joint) {
   const auto begin = skeleton.rotationBegin();
   const auto rotations = skeleton.rotations();
+  joint.rotationCount = static_cast<std::uint8_t>(begin[j + 1] - begin[j]);
+  for (std::size_t k = 0; k < joint.rotationCount; ++k) {
+    const Skeleton::PackedRotation rot = rotations[begin[j] + k];
+    joint.rotations[k] = {rot.dof, rot.axis, static_cast<std::uint8_t>((rot.axis + 1) % 3),
+                          static_cast<std::uint8_t>((rot.axis + 2) % 3),
+                          static_cast<float>(rot.sign) * kDegToRad};
+  }
+}
+
+FlatChain flatten(const std::vector<std::size_t>& path) {
+  const Skeleton& skeleton = canonicalSkeleton();
   FlatChain chain;
   // The canonical skeleton's digit chains are four or five joints long; a longer one is a bug.
   if (path.size() > kMaxChainJoints) std::abort();
   for (std::size_t j : path) {
     FlatJoint& joint = chain.joints[chain.count++];
-    for (int c = 0; c < 3; ++c) {
-      for (int r = 0; r < 3; ++r) joint.rotation[c][r] = rest[j].m[c * 3 + r];
-      joint.translation[c] = rest[j].m[9 + c];
-    }
-    joint.identity = identity[j] != 0;
-    joint.rotationCount = static_cast<std::uint8_t>(begin[j + 1] - begin[j]);
-    for (std::size_t k = 0; k < joint.rotationCount; ++k) {
-      const Skeleton::PackedRotation rot = rotations[begin[j] + k];
-      joint.rotations[k] = {rot.dof, rot.axis, static_cast<std::uint8_t>((rot.axis + 1) % 3),
-                            static_cast<std::uint8_t>((rot.axis + 2) % 3),
-                            static_cast<float>(rot.sign) * kDegToRad};
-    }
+    copyRestTransform(skeleton, j, joint);
+    copyRotations(skeleton, j, joint);
   }
   return chain;
 }

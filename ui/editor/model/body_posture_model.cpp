@@ -28,9 +28,7 @@ ArmControls armControls(Side side) {
 
 BodyPostureModel::BodyPostureModel(EditorDocument& document, LexiconSession* session,
                                    QObject* parent)
-    : QObject(parent), document_(document), session_(session) {
-  connect(&document_, &EditorDocument::postureChanged, this, &BodyPostureModel::changed);
-}
+    : PostureModel(document, session, parent) {}
 
 void BodyPostureModel::setSide(Side side) {
   if (side == side_) return;
@@ -112,14 +110,6 @@ Status BodyPostureModel::saveToLexicon(const QString& name, const QString& descr
   entry.info.description = description.toStdString();
   entry.info.source = "Signwright editor";
   return session_->savePosture(document_, entry);
-}
-
-void BodyPostureModel::beginInteraction() {
-  document_.beginInteraction();
-}
-
-void BodyPostureModel::endInteraction() {
-  document_.endInteraction();
 }
 
 }  // namespace signwright::editor

@@ -2,11 +2,11 @@
 // The body posture panel's model: the chosen side's shoulder, forearm and wrist, the whole body's
 // position and rotation, saving the posture to the lexicon and finding close lexicon postures.
 
-#include <QObject>
 #include <QString>
 
 #include <vector>
 
+#include "posture_model.hpp"
 #include "signwright/kernel/dof.hpp"
 #include "signwright/kernel/result.hpp"
 #include "signwright/lexicon/entries.hpp"
@@ -32,7 +32,7 @@ struct PostureCandidate {
   float distance = 0.0f;  // root mean square difference of the arm angles, degrees
 };
 
-class BodyPostureModel : public QObject {
+class BodyPostureModel : public PostureModel {
   Q_OBJECT
 
  public:
@@ -58,16 +58,7 @@ class BodyPostureModel : public QObject {
   // Saves the current posture to the lexicon as `name`. Undoable.
   Status saveToLexicon(const QString& name, const QString& description);
 
-  // A drag: the edits between these merge into one undo step.
-  void beginInteraction();
-  void endInteraction();
-
- signals:
-  void changed();
-
  private:
-  EditorDocument& document_;
-  LexiconSession* session_;
   Side side_ = Side::Right;
 };
 

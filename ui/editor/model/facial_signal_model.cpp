@@ -31,9 +31,7 @@ QString expressionLabel(lexicon::FacialExpression expression) {
 
 FacialSignalModel::FacialSignalModel(EditorDocument& document, LexiconSession* session,
                                      QObject* parent)
-    : QObject(parent), document_(document), session_(session) {
-  connect(&document_, &EditorDocument::postureChanged, this, &FacialSignalModel::changed);
-}
+    : PostureModel(document, session, parent) {}
 
 std::optional<lexicon::FacialExpression> FacialSignalModel::expression() const {
   const std::int64_t id = document_.posture()[Field::head_facialID];
@@ -137,14 +135,6 @@ Status FacialSignalModel::saveToLexicon(const QString& name) {
   if (session_ == nullptr) return Error{"no lexicon is open"};
   if (name.trimmed().isEmpty()) return Error{"a facial signal needs a name"};
   return session_->saveFacialSignal(document_, currentSignal(name));
-}
-
-void FacialSignalModel::beginInteraction() {
-  document_.beginInteraction();
-}
-
-void FacialSignalModel::endInteraction() {
-  document_.endInteraction();
 }
 
 }  // namespace signwright::editor

@@ -3,11 +3,11 @@
 // tilt and turn, gaze, and the eye and mouth features (feature ids the avatar gives shapes to).
 // Applying and saving lexicon facial signals. Every change is a command on the document's stack.
 
-#include <QObject>
 #include <QString>
 
 #include <optional>
 
+#include "posture_model.hpp"
 #include "signwright/kernel/dof.hpp"
 #include "signwright/kernel/result.hpp"
 #include "signwright/lexicon/entries.hpp"
@@ -26,7 +26,7 @@ inline constexpr Field kFeatureFields[3] = {Field::head_rEyeID, Field::head_lEye
 
 QString expressionLabel(lexicon::FacialExpression expression);
 
-class FacialSignalModel : public QObject {
+class FacialSignalModel : public PostureModel {
   Q_OBJECT
 
  public:
@@ -47,17 +47,6 @@ class FacialSignalModel : public QObject {
   lexicon::FacialSignalEntry currentSignal(const QString& name) const;
   void applySignal(const lexicon::FacialSignalEntry& entry);
   Status saveToLexicon(const QString& name);
-
-  // A drag: the edits between these merge into one undo step.
-  void beginInteraction();
-  void endInteraction();
-
- signals:
-  void changed();
-
- private:
-  EditorDocument& document_;
-  LexiconSession* session_;
 };
 
 }  // namespace signwright::editor

@@ -50,9 +50,7 @@ const HandConstraintOptions& HandConfigurationModel::solverOptions() {
 
 HandConfigurationModel::HandConfigurationModel(EditorDocument& document, LexiconSession* session,
                                                QObject* parent)
-    : QObject(parent), document_(document), session_(session) {
-  connect(&document_, &EditorDocument::postureChanged, this, &HandConfigurationModel::changed);
-}
+    : PostureModel(document, session, parent) {}
 
 void HandConfigurationModel::setSide(Side side) {
   if (side == side_) return;
@@ -104,14 +102,6 @@ void HandConfigurationModel::setValue(Dof dof, float value) {
                             .arg(dofLabel(dof), dofValueText(dof, posture[dof])),
                         static_cast<int>(index(dof)) + 1);
   emit changed();
-}
-
-void HandConfigurationModel::beginInteraction() {
-  document_.beginInteraction();
-}
-
-void HandConfigurationModel::endInteraction() {
-  document_.endInteraction();
 }
 
 bool HandConfigurationModel::constraintGroupOn(ConstraintGroup group) const {

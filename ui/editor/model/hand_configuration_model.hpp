@@ -4,13 +4,13 @@
 // far as the constraints allow and the passive joints follow (hand_constraint_solver.hpp). Every
 // change is one command on the document's stack; a dial drag merges into one.
 
-#include <QObject>
 #include <QString>
 
 #include <array>
 #include <optional>
 #include <vector>
 
+#include "posture_model.hpp"
 #include "signwright/kernel/constraint_groups.hpp"
 #include "signwright/kernel/dof.hpp"
 #include "signwright/kernel/hand_constraint_solver.hpp"
@@ -39,7 +39,7 @@ struct FollowedJoint {
   ConstraintGroup group = ConstraintGroup::StaticLimits;
 };
 
-class HandConfigurationModel : public QObject {
+class HandConfigurationModel : public PostureModel {
   Q_OBJECT
 
  public:
@@ -58,10 +58,6 @@ class HandConfigurationModel : public QObject {
   void setValue(Dof dof, float value);
   // What the last setValue made the other joints do (for the panel's "followed" line).
   const std::vector<FollowedJoint>& followed() const { return followed_; }
-  // A dial drag: the edits between these merge into one undo step.
-  void beginInteraction();
-  void endInteraction();
-
   // Whether a constraint group applies to the posture (Posture::constraintsOff). Undoable.
   bool constraintGroupOn(ConstraintGroup group) const;
   void setConstraintGroupOn(ConstraintGroup group, bool on);
@@ -78,12 +74,7 @@ class HandConfigurationModel : public QObject {
 
   static const HandConstraintOptions& solverOptions();
 
- signals:
-  void changed();
-
  private:
-  EditorDocument& document_;
-  LexiconSession* session_;
   Side side_ = Side::Right;
   Digit digit_ = Digit::Index;
   std::vector<FollowedJoint> followed_;

@@ -30,7 +30,7 @@ std::array<Dof, 7> armDofs(Side side) {
 }  // namespace
 
 BodyPosturePanel::BodyPosturePanel(BodyPostureModel& model, QWidget* parent)
-    : QWidget(parent), model_(model) {
+    : EditorPanel(parent), model_(model) {
   auto* layout = new QHBoxLayout(this);
 
   sideBox_ = new QGroupBox(this);
@@ -142,11 +142,6 @@ BodyPosturePanel::BodyPosturePanel(BodyPostureModel& model, QWidget* parent)
   connect(&model_, &BodyPostureModel::changed, this, &BodyPosturePanel::refresh);
   retranslate();
   refresh();
-}
-
-void BodyPosturePanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
 }
 
 void BodyPosturePanel::showEvent(QShowEvent* event) {

@@ -3,10 +3,10 @@
 // with raise and swing sliders; forearm twist dial with bend slider; wrist bend and side sliders;
 // whole-body position and rotation; close postures from the lexicon; saving the posture.
 
-#include <QWidget>
-
 #include <array>
 #include <vector>
+
+#include "editor_panel.hpp"
 
 class QGroupBox;
 class QLabel;
@@ -20,7 +20,7 @@ namespace signwright::editor {
 class BodyPostureModel;
 class DofControl;
 
-class BodyPosturePanel : public QWidget {
+class BodyPosturePanel : public EditorPanel {
   Q_OBJECT
 
  public:
@@ -30,15 +30,11 @@ class BodyPosturePanel : public QWidget {
   const std::vector<DofControl*>& armControls() const { return armControls_; }
   QListWidget* closeList() const { return close_; }
 
- signals:
-  void message(const QString& text);
-
  protected:
-  void changeEvent(QEvent* event) override;
   void showEvent(QShowEvent* event) override;
 
  private:
-  void retranslate();
+  void retranslate() override;
   void refresh();
   void refreshClose();
 

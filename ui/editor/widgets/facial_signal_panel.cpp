@@ -26,7 +26,7 @@ namespace signwright::editor {
 
 FacialSignalPanel::FacialSignalPanel(FacialSignalModel& model, LexiconSession* session,
                                      QWidget* parent)
-    : QWidget(parent), model_(model), session_(session) {
+    : EditorPanel(parent), model_(model), session_(session) {
   auto* layout = new QHBoxLayout(this);
 
   expressionBox_ = new QGroupBox(this);
@@ -137,11 +137,6 @@ FacialSignalPanel::FacialSignalPanel(FacialSignalModel& model, LexiconSession* s
   retranslate();
   refresh();
   refreshSignals();
-}
-
-void FacialSignalPanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
 }
 
 void FacialSignalPanel::retranslate() {

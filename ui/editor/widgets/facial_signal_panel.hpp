@@ -3,11 +3,11 @@
 // degree, head nod/tilt/turn, gaze, eye-and-brow and mouth features, lexicon facial signals to use,
 // and saving the current one.
 
-#include <QWidget>
-
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "editor_panel.hpp"
 
 class QButtonGroup;
 class QGroupBox;
@@ -23,7 +23,7 @@ class DofControl;
 class FacialSignalModel;
 class LexiconSession;
 
-class FacialSignalPanel : public QWidget {
+class FacialSignalPanel : public EditorPanel {
   Q_OBJECT
 
  public:
@@ -39,14 +39,8 @@ class FacialSignalPanel : public QWidget {
   QComboBox* openingChoice() const { return opening_; }
   QComboBox* cheeksChoice() const { return cheeks_; }
 
- signals:
-  void message(const QString& text);
-
- protected:
-  void changeEvent(QEvent* event) override;
-
  private:
-  void retranslate();
+  void retranslate() override;
   void refresh();
   void refreshSignals();
   void featureChosen();

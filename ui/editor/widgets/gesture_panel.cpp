@@ -77,7 +77,7 @@ void TimelineSlider::paintEvent(QPaintEvent* event) {
 }
 
 GesturePanel::GesturePanel(GestureModel& model, LexiconSession* session, QWidget* parent)
-    : QWidget(parent), model_(model), session_(session) {
+    : EditorPanel(parent), model_(model), session_(session) {
   auto* layout = new QVBoxLayout(this);
 
   sequenceBox_ = new QGroupBox(this);
@@ -249,11 +249,6 @@ GesturePanel::GesturePanel(GestureModel& model, LexiconSession* session, QWidget
   retranslate();
   refresh();
   refreshLexicon();
-}
-
-void GesturePanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
 }
 
 void GesturePanel::report(const Status& status, const QString& done) {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <vector>
 
+#include "editor_panel.hpp"
 #include "signwright/kernel/posture.hpp"
 #include "signwright/kernel/result.hpp"
 
@@ -44,7 +45,7 @@ class TimelineSlider : public QSlider {
   std::vector<double> keyframes_;
 };
 
-class GesturePanel : public QWidget {
+class GesturePanel : public EditorPanel {
   Q_OBJECT
 
  public:
@@ -66,14 +67,8 @@ class GesturePanel : public QWidget {
   // True while thumbnails are still being rendered.
   bool thumbnailsPending() const;
 
- signals:
-  void message(const QString& text);
-
- protected:
-  void changeEvent(QEvent* event) override;
-
  private:
-  void retranslate();
+  void retranslate() override;
   void refresh();
   void refreshLexicon();
   void report(const Status& status, const QString& done);

@@ -39,7 +39,7 @@ Dof tableDof(Side side, Digit digit, int column) {
 }  // namespace
 
 HandConfigurationPanel::HandConfigurationPanel(HandConfigurationModel& model, QWidget* parent)
-    : QWidget(parent), model_(model) {
+    : EditorPanel(parent), model_(model) {
   auto* layout = new QHBoxLayout(this);
 
   // Hand and digit choice.
@@ -181,11 +181,6 @@ QRadioButton* HandConfigurationPanel::sideButton(Side side) const {
 
 QCheckBox* HandConfigurationPanel::constraintSwitch(ConstraintGroup group) const {
   return constraints_[static_cast<std::size_t>(group) - 1];
-}
-
-void HandConfigurationPanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
 }
 
 void HandConfigurationPanel::retranslate() {

@@ -4,11 +4,10 @@
 // only; greyed for fingers), exact numeric inputs, a table of the whole hand in which the joints
 // that followed the last edit light up, the constraint group switches, and saving to the lexicon.
 
-#include <QWidget>
-
 #include <array>
 #include <functional>
 
+#include "editor_panel.hpp"
 #include "signwright/kernel/constraint_groups.hpp"
 #include "signwright/kernel/posture.hpp"
 
@@ -27,7 +26,7 @@ namespace signwright::editor {
 class DofControl;
 class HandConfigurationModel;
 
-class HandConfigurationPanel : public QWidget {
+class HandConfigurationPanel : public EditorPanel {
   Q_OBJECT
 
  public:
@@ -48,14 +47,8 @@ class HandConfigurationPanel : public QWidget {
   QLineEdit* nameEdit() const { return name_; }
   QPushButton* saveButton() const { return save_; }
 
- signals:
-  void message(const QString& text);
-
- protected:
-  void changeEvent(QEvent* event) override;
-
  private:
-  void retranslate();
+  void retranslate() override;
   void refresh();
   void save();
 

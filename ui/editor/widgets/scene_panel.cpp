@@ -32,7 +32,7 @@ QString frameFile(const QString& directory, std::size_t frame) {
 
 }  // namespace
 
-ScenePanel::ScenePanel(SceneModel& model, QWidget* parent) : QWidget(parent), model_(model) {
+ScenePanel::ScenePanel(SceneModel& model, QWidget* parent) : EditorPanel(parent), model_(model) {
   auto* layout = new QHBoxLayout(this);
 
   cameraBox_ = new QGroupBox(this);
@@ -180,11 +180,6 @@ void ScenePanel::setFrameRenderer(FrameRenderer renderer) {
 
 ViewId ScenePanel::chosenView() const {
   return static_cast<ViewId>(view_->currentData().toInt());
-}
-
-void ScenePanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
 }
 
 void ScenePanel::retranslate() {

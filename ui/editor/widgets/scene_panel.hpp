@@ -4,10 +4,10 @@
 // gesture or the sign as a numbered PNG image sequence.
 
 #include <QImage>
-#include <QWidget>
 
 #include <functional>
 
+#include "editor_panel.hpp"
 #include "scene_model.hpp"
 #include "scene_settings.hpp"
 #include "signwright/kernel/posture.hpp"
@@ -27,7 +27,7 @@ namespace signwright::editor {
 
 class SceneModel;
 
-class ScenePanel : public QWidget {
+class ScenePanel : public EditorPanel {
   Q_OBJECT
 
  public:
@@ -42,14 +42,8 @@ class ScenePanel : public QWidget {
   QLineEdit* directoryEdit() const { return directory_; }
   QPushButton* recordButton() const { return record_; }
 
- signals:
-  void message(const QString& text);
-
- protected:
-  void changeEvent(QEvent* event) override;
-
  private:
-  void retranslate();
+  void retranslate() override;
   void refresh();
   ViewId chosenView() const;
   void chooseBackground();

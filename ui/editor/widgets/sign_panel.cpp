@@ -38,7 +38,7 @@ constexpr lexicon::WordRelation kRelations[] = {
 
 SignPanel::SignPanel(SignModel& model, LexiconSession* session, SignWritingPictures* pictures,
                      QWidget* parent)
-    : QWidget(parent), model_(model), session_(session), pictures_(pictures) {
+    : EditorPanel(parent), model_(model), session_(session), pictures_(pictures) {
   auto* layout = new QHBoxLayout(this);
 
   // What the sign is called and how it is found.
@@ -262,11 +262,6 @@ SignPanel::SignPanel(SignModel& model, LexiconSession* session, SignWritingPictu
   refreshLexicon();
   retranslate();
   refresh();
-}
-
-void SignPanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
-  QWidget::changeEvent(event);
 }
 
 void SignPanel::report(const Status& status, const QString& done) {

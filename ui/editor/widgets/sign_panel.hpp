@@ -5,8 +5,7 @@
 // signs by keyword (with autocomplete) and opening them. The sign's SignWriting is drawn as it is
 // edited, and the signs found show theirs as thumbnails (SignWritingPictures).
 
-#include <QWidget>
-
+#include "editor_panel.hpp"
 #include "signwright/kernel/result.hpp"
 
 class QComboBox;
@@ -25,7 +24,7 @@ class LexiconSession;
 class SignModel;
 class SignWritingPictures;
 
-class SignPanel : public QWidget {
+class SignPanel : public EditorPanel {
   Q_OBJECT
 
  public:
@@ -56,14 +55,8 @@ class SignPanel : public QWidget {
   // Height in pixels of the search results' SignWriting thumbnails.
   static constexpr int kThumbnailHeight = 48;
 
- signals:
-  void message(const QString& text);
-
- protected:
-  void changeEvent(QEvent* event) override;
-
  private:
-  void retranslate();
+  void retranslate() override;
   void refresh();
   void refreshLexicon();
   void runSearch();

@@ -1,0 +1,134 @@
+#pragma once
+// The renderer's OpenGL objects, shared by gl_renderer.cpp and the style passes: programs, the
+// buffers of a level of detail, framebuffers and the set of them that each context has.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "signwright/kernel/plugin/body_model.hpp"
+#include "signwright/kernel/plugin/renderer.hpp"
+#include "signwright/kernel/result.hpp"
+
+namespace signwright::render {
+
+// ---- Small GL helpers --------------------------------------------------------------------------
+
+std::string glErrorText(GLenum error);
+
+// A linear colour channel (clamped to [0, 1]) in sRGB.
+float encodeSrgb(float c);
+glm::vec3 encodeSrgb(glm::vec3 c);
+
+struct Program {
+  GLuint id = 0;
+  std::map<std::string, GLint, std::less<>> uniforms;
+  GLint operator[](std::string_view name) {
+    auto found = uniforms.find(name);
+    if (found != uniforms.end()) return found->second;
+    const GLint location = glGetUniformLocation(id, std::string(name).c_str());
+    uniforms.emplace(std::string(name), location);
+    return location;
+  }
+};
+
+// Compiles and links a program; attributes 0 to 4 are inPosition, inNormal, inColour, inLit and
+// inShade.
+Result<Program> link(std::string_view vertexSource, std::string_view fragmentSource,
+                     const char* name);
+
+// The context current on this thread, as a key: EGL's, else GLX's (looked up at run time so that
+// the renderer needs no X11 headers), else null.
+void* currentContextKey();
+
+// ---- GPU-side objects ------------------------------------------------------------------------
+
+// The buffers of a whole level of detail: its meshes' vertices one after another in one buffer
+// and the triangles that face the camera in another (both rewritten every pose, with one upload
+// each), so that a scene is drawn with a few draw calls (llvmpipe spends tens of microseconds on
+// each call and upload); or the environment box's.
+struct MeshBuffers {
+  GLuint vao = 0, dynamicBuffer = 0, colourBuffer = 0, indexBuffer = 0;
+  GLuint toneBuffer = 0;   // the outline's two tones per vertex (attributes 3 and 4)
+  GLsizei indexCount = 0;  // the environment box's (a level draws its parts)
+  std::size_t vertexCount = 0;
+  std::uint64_t generation = 0;
+  // Where each mesh's indices are (this pose's), and its material (0 cloth, 1 skin, 2 eye).
+  struct Part {
+    GLsizei firstIndex = 0, indexCount = 0;
+    int material = 0;
+  };
+  std::vector<Part> parts;
+};
+
+struct Framebuffer {
+  GLuint framebuffer = 0;
+  GLuint colour = 0;  // renderbuffer (multisampled, readback) or texture (outline)
+  GLuint depth = 0;   // renderbuffer
+  int width = 0, height = 0, samples = 0;
+};
+
+void destroy(Framebuffer& f, bool textures);
+
+struct ContextResources {
+  void* key = nullptr;
+  GLuint sentinel = 0;  // a buffer that exists while these objects do
+  Program lifelike, outlineFill, outlineLines, outlineResolve, wireframe;
+  GLuint emptyVao = 0;
+  GLuint lineVao = 0, lineBuffer = 0;  // the outline's segments, two points each
+  GLuint lineCorners = 0;              // the six corner indices of a segment's two triangles
+  MeshBuffers box;
+  std::map<std::uint64_t, MeshBuffers> meshes;  // per posed id
+  Framebuffer multisampled, outline, readback;
+  int maxSamples = 1;
+
+  void release() {
+    for (auto& entry : meshes) releaseMesh(entry.second);
+    meshes.clear();
+    releaseMesh(box);
+    for (Program* program : {&lifelike, &outlineFill, &outlineLines, &outlineResolve, &wireframe}) {
+      if (program->id) glDeleteProgram(program->id);
+      *program = Program{};
+    }
+    for (GLuint* vao : {&emptyVao, &lineVao}) {
+      if (*vao) glDeleteVertexArrays(1, vao);
+      *vao = 0;
+    }
+    for (GLuint* buffer : {&lineBuffer, &lineCorners}) {
+      if (*buffer) glDeleteBuffers(1, buffer);
+      *buffer = 0;
+    }
+    destroy(multisampled, false);
+    destroy(outline, true);
+    destroy(readback, false);
+    if (sentinel) glDeleteBuffers(1, &sentinel);
+    sentinel = 0;
+  }
+  static void releaseMesh(MeshBuffers& mesh) {
+    if (mesh.vao) glDeleteVertexArrays(1, &mesh.vao);
+    GLuint buffers[4] = {mesh.dynamicBuffer, mesh.colourBuffer, mesh.indexBuffer, mesh.toneBuffer};
+    glDeleteBuffers(4, buffers);
+    mesh = MeshBuffers{};
+  }
+};
+
+// Vertex arrays: attribute 0 position, 1 normal (interleaved, rewritten every frame), 2 colour,
+// 3 and 4 the outline's tones.
+void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level);
+// The environment box's inner faces (wound to face inward), coloured per face.
+void makeBox(MeshBuffers& box, const plugin::EnvironmentBox& environment);
+
+Status checkFramebuffer(const char* what);
+Status ensureMultisampled(Framebuffer& f, int width, int height, int samples);
+// Grows only: a batch uses the corner it needs (the edge pass reads within each cell).
+Status ensureOutline(Framebuffer& f, int width, int height);
+Status ensureReadback(Framebuffer& f, int width, int height);
+
+}  // namespace signwright::render

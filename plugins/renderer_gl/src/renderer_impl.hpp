@@ -1,0 +1,113 @@
+#pragma once
+// GlRenderer's implementation, shared by gl_renderer.cpp (contexts, posing, the shaded styles'
+// framebuffer) and the style passes: lifelike_pass.cpp, wireframe_pass.cpp, outline_pass.cpp.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "gl_objects.hpp"
+#include "signwright/kernel/plugin/plugin_interface.hpp"
+#include "signwright/renderer_gl/contours.hpp"
+#include "signwright/renderer_gl/gl_renderer.hpp"
+#include "signwright/renderer_gl/posed_body.hpp"
+
+namespace signwright::render {
+
+struct ViewSetup {
+  glm::mat4 view{1.0f};
+  glm::mat4 viewProjection{1.0f};
+  glm::vec3 viewUp{0.0f, 1.0f, 0.0f};
+  glm::vec3 background{1.0f};  // sRGB
+};
+
+// A posed body per (model, level), the most recently used first; a few are kept.
+struct PosedEntry {
+  const plugin::BodyModel* model = nullptr;
+  std::size_t level = 0;
+  std::uint64_t id = 0;
+  std::unique_ptr<PosedBody> posed;
+  // The outline's connectivity of each mesh, for the level of detail of `contourGeneration`.
+  std::vector<ContourMesh> contours;
+  std::uint64_t contourGeneration = 0;
+};
+// One scene's place in the outline style's framebuffer, in its pixels.
+struct OutlineCell {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct GlRenderer::Impl {
+  GlRendererOptions options;
+  std::vector<PosedEntry> posed;
+  std::uint64_t nextPosedId = 1;
+  std::vector<std::unique_ptr<ContextResources>> contexts;
+
+  // The posed body of (model, level), made the most recently used (a new one in place of the
+  // least recently used when the cache is full).
+  PosedEntry& posedFor(const plugin::BodyModel* model, std::size_t level);
+  // The current context's GL objects, made (programs compiled) on first use.
+  Result<ContextResources*> resources();
+
+  Status draw(const plugin::Scene& scene, const plugin::RenderTarget& target);
+  Status drawMany(std::span<const plugin::Scene> scenes,
+                  std::span<const plugin::RenderTarget> targets);
+
+ private:
+  // Poses the scene's body and writes its vertices into the mesh buffers (made when the level of
+  // detail is new). The vertex data is consumed when a draw call is made, so the next scene may
+  // overwrite the buffers right after drawing. With a `grid` (a single-sampled view), triangles
+  // that cover none of its samples are left out of the index buffer too.
+  Result<PosedEntry*> poseAndUpload(ContextResources& gl, const plugin::Scene& scene,
+                                    std::size_t level, const SampleGrid* grid = nullptr);
+  // The scene's level of detail; an automatic one from the body's size in a framebuffer
+  // `pixelHeight` pixels tall.
+  Result<std::size_t> levelFor(const plugin::Scene& scene, int pixelHeight);
+  // Frees the buffers of posed bodies that left the cache.
+  void forgetStale(ContextResources& gl);
+  Status drawOutlines(ContextResources& gl, std::span<const plugin::Scene> scenes,
+                      std::span<const plugin::RenderTarget> targets);
+  Status drawShaded(ContextResources& gl, const plugin::Scene& scene,
+                    const plugin::RenderTarget& target);
+  // The shaded styles' draws into the bound multisampled framebuffer (lifelike_pass.cpp,
+  // wireframe_pass.cpp).
+  void drawLifelike(ContextResources& gl, const plugin::Scene& scene, const PosedEntry& entry,
+                    const ViewSetup& setup);
+  void drawWireframe(ContextResources& gl, const plugin::Scene& scene, const PosedEntry& entry,
+                     const ViewSetup& setup);
+  // The outline style's steps for one batch of scenes (outline_pass.cpp): every scene's fills in
+  // its cell, gathering its contours; then every scene's lines.
+  Status drawOutlineFills(ContextResources& gl, std::span<const plugin::Scene> scenes,
+                          std::span<const plugin::RenderTarget> targets,
+                          std::span<const OutlineCell> cells, bool oneBackground);
+  void drawOutlineLines(ContextResources& gl, std::span<const plugin::Scene> scenes,
+                        std::span<const plugin::RenderTarget> targets,
+                        std::span<const OutlineCell> cells, int scale);
+  // Draws the posed meshes that can be in view (a hand close-up leaves the head and the other
+  // hand out: most of the fine level's triangles).
+  void drawSurfaces(ContextResources& gl, Program& program, const PosedEntry& entry,
+                    const glm::mat4& viewProjection);
+
+  std::vector<float> interleaved_;
+  std::vector<std::uint32_t> facing_;  // this pose's triangles that face the camera
+  std::vector<glm::vec3> projected_;   // a mesh's vertices in window coordinates
+  // The outline's batch: segments (two points each), each scene's (first, count) and view.
+  std::vector<glm::vec3> segments_;
+  std::vector<std::pair<std::size_t, std::size_t>> segmentRanges_;
+  std::vector<ViewSetup> setups_;
+  plugin::LevelOfDetailSpacings spacings_;
+};
+
+ViewSetup viewFor(const plugin::Scene& scene, int width, int height);
+// Uses the program and sets its view matrices.
+void setCommon(Program& program, const ViewSetup& setup);
+void drawBox(const MeshBuffers& box);
+// Whether a world-space box lies wholly outside one plane of the view volume.
+bool outsideView(const glm::mat4& viewProjection, glm::vec3 minimum, glm::vec3 maximum);
+
+}  // namespace signwright::render
