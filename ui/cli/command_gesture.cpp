@@ -108,37 +108,51 @@ int runFrames(CommandContext& ctx) {
   return kExitOk;
 }
 
-int runSample(CommandContext& ctx) {
-  Arguments args(ctx.args, {}, {"--time"});
-  if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
-  if (args.positionals().size() != 1)
-    return ctx.fail(kExitBadInput, "takes one gesture file (or -)");
-  int exitCode = kExitOk;
+// The gesture FILE|- of `args` sampled at --time (required): what `sample` prints and `promote`
+// edits. Reports and sets exitCode on failure.
+struct SampledGesture {
+  Gesture gesture;
+  double time = 0.0;
+  Posture posture;
+};
+std::optional<SampledGesture> sampleArgument(const CommandContext& ctx, const Arguments& args,
+                                             int& exitCode) {
+  if (!args.ok()) {
+    exitCode = ctx.fail(kExitBadInput, args.error());
+    return std::nullopt;
+  }
+  if (args.positionals().size() != 1) {
+    exitCode = ctx.fail(kExitBadInput, "takes one gesture file (or -)");
+    return std::nullopt;
+  }
   const auto time = number(ctx, args, "--time", 0.0, true, exitCode);
-  if (!time) return exitCode;
+  if (!time) return std::nullopt;
   auto gesture = loadGesture(ctx, args.positionals()[0], exitCode);
-  if (!gesture) return exitCode;
+  if (!gesture) return std::nullopt;
   auto track = GestureTrack::build(*gesture);
-  if (!track) return ctx.fail(kExitBadInput, track.error().message);
+  if (!track) {
+    exitCode = ctx.fail(kExitBadInput, track.error().message);
+    return std::nullopt;
+  }
   Posture posture = sampleGesture(*track, *time);
-  fillComputedFields(posture);
-  ctx.out << postureToJson(posture).dump(2) << '\n';
+  return SampledGesture{std::move(gesture).value(), *time, std::move(posture)};
+}
+
+int runSample(CommandContext& ctx) {
+  int exitCode = kExitOk;
+  auto sampled = sampleArgument(ctx, Arguments(ctx.args, {}, {"--time"}), exitCode);
+  if (!sampled) return exitCode;
+  fillComputedFields(sampled->posture);
+  ctx.out << postureToJson(sampled->posture).dump(2) << '\n';
   return kExitOk;
 }
 
 int runPromote(CommandContext& ctx) {
-  Arguments args(ctx.args, {}, {"--time", "--set"});
-  if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
-  if (args.positionals().size() != 1)
-    return ctx.fail(kExitBadInput, "takes one gesture file (or -)");
+  const Arguments args(ctx.args, {}, {"--time", "--set"});
   int exitCode = kExitOk;
-  const auto time = number(ctx, args, "--time", 0.0, true, exitCode);
-  if (!time) return exitCode;
-  auto gesture = loadGesture(ctx, args.positionals()[0], exitCode);
-  if (!gesture) return exitCode;
-  auto track = GestureTrack::build(*gesture);
-  if (!track) return ctx.fail(kExitBadInput, track.error().message);
-  Posture posture = sampleGesture(*track, *time);
+  auto sampled = sampleArgument(ctx, args, exitCode);
+  if (!sampled) return exitCode;
+  Posture& posture = sampled->posture;
   // --set PATH=VALUE edits the in-between before it becomes a keyframe.
   for (const std::string& assignment : args.all("--set")) {
     const auto equals = assignment.find('=');
@@ -158,9 +172,9 @@ int runPromote(CommandContext& ctx) {
     }
     posture[*dof] = v;
   }
-  auto undo = promoteInBetween(*gesture, *time, posture);
+  auto undo = promoteInBetween(sampled->gesture, sampled->time, posture);
   if (!undo) return ctx.fail(kExitBadInput, undo.error().message);
-  ctx.out << gestureToJson(*gesture).dump(2) << '\n';
+  ctx.out << gestureToJson(sampled->gesture).dump(2) << '\n';
   return kExitOk;
 }
 

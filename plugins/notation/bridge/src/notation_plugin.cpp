@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "signwright/lexicon/lexicon.hpp"
-#include "signwright/lexicon/user_lexicon.hpp"
 
 namespace signwright::notation {
 
@@ -28,20 +27,14 @@ class NotationLexicon {
 };
 
 Result<std::unique_ptr<NotationLexicon>> openNotationLexicon(const std::string& path) {
-  std::filesystem::path file = path;
-  if (file.empty()) {
-    auto user = lexicon::userLexiconPath();
-    std::error_code error;
-    if (user && std::filesystem::exists(*user, error)) {
-      file = *user;
-    } else if (auto bundled = lexicon::bundledLexiconPath()) {
-      file = *bundled;
-    } else {
-      return Error{
-          "no lexicon: neither the user lexicon nor the bundled default lexicon exists (give one "
-          "with --db)"};
-    }
+  // Which lexicon is the host's choice (Signwright's session rule, ui/app/session.hpp): the
+  // plugin has no rule of its own.
+  if (path.empty()) {
+    return Error{
+        "no lexicon was given to the notation system (its \"lexicon\" setting); hand shapes "
+        "and names come from the host's lexicon"};
   }
+  const std::filesystem::path file = path;
   lexicon::OpenOptions options;
   options.readOnly = true;
   auto opened = lexicon::Lexicon::open(file, options);

@@ -17,7 +17,8 @@ namespace signwright::notation {
 
 // A lexicon opened read only for a notation system: its hand configurations as a catalog, and
 // its names (postures, hand configurations, facial signals, gestures, signs) for the signs it
-// transcribes. `path` empty: the user's lexicon when it exists, else the bundled default lexicon.
+// transcribes. `path` is the host's choice (an empty one is refused: the plugin has no rule of
+// its own for which lexicon a person works on).
 // Nothing is written.
 class NotationLexicon;
 Result<std::unique_ptr<NotationLexicon>> openNotationLexicon(const std::string& path);
