@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include "signwright/kernel/utf8.hpp"
+
 namespace signwright::hamnosys {
 
 enum class Group : std::uint8_t {
@@ -96,7 +98,7 @@ inline constexpr char32_t kAltSeparator = 0x7C;
 inline constexpr char32_t kAltEnd = 0x7D;
 }  // namespace code
 
-// UTF-8 of a code point.
-void appendUtf8(std::string& out, char32_t code);
+// UTF-8 of a code point (the kernel's encoder).
+using signwright::appendUtf8;
 
 }  // namespace signwright::hamnosys
