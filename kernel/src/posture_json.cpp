@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "signwright/kernel/constraint_groups.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/posture_reference.hpp"
 
@@ -66,47 +67,24 @@ const std::map<std::string, Node, std::less<>>& documentNodes() {
   return nodes;
 }
 
-std::string typeName(const Json& value) {
-  if (value.is_object()) return "an object";
-  if (value.is_array()) return "an array";
-  if (value.is_string()) return "a string";
-  if (value.is_boolean()) return "a boolean";
-  if (value.is_null()) return "null";
-  return "a number";
-}
-
 class Reader {
  public:
   Reader(const PostureJsonOptions& options, Posture& posture)
-      : options_(options), posture_(posture) {}
+      : options_(options), posture_(posture), problems_(text_, options.pathPrefix) {}
 
-  void problem(const std::string& path, const std::string& why) {
-    if (!problems_.empty()) problems_ += '\n';
-    problems_ += options_.pathPrefix + path + ": " + why;
+  void problem(const std::string& path, std::string_view why) { problems_.add(path, why); }
+  template <typename Value>
+  void expected(const std::string& path, std::string_view what, const Value& value) {
+    problems_.expected(path, what, value);
   }
-  const std::string& problems() const { return problems_; }
+  const std::string& problems() const { return text_; }
 
   void readDof(const std::string& path, const Json& value, Dof dof) {
-    if (!value.is_number()) {
-      problem(path, "expected a number, found " + typeName(value));
-      return;
-    }
-    const double number = value.get<double>();
-    const DofInfo& info = dofInfo(dof);
+    // constraintsOff is read first: with static limits off, an angle may leave its range.
     const bool limitsOff =
         (posture_.constraintsOff & constraintBit(ConstraintGroup::StaticLimits)) != 0;
-    // With static limits switched off, a joint may leave its anatomical range but stays within a
-    // full turn, so that a file cannot hold an absurd angle.
-    const bool angle = info.unit == Unit::Degree;
-    const double lo = (limitsOff && angle) ? -360.0 : info.min;
-    const double hi = (limitsOff && angle) ? 360.0 : info.max;
-    if (!insideLimits(number, lo, hi)) {
-      problem(path, formatFloat(static_cast<float>(number)) + " is outside [" +
-                        formatFloat(static_cast<float>(lo)) + ", " +
-                        formatFloat(static_cast<float>(hi)) + "]");
-      return;
-    }
-    posture_.dofs[index(dof)] = static_cast<float>(number);
+    if (auto number = readDofValue(value, dof, path, problems_, limitsOff))
+      posture_.dofs[index(dof)] = *number;
   }
 
   void readObject(const std::string& prefix, const Json& object) {
@@ -127,7 +105,7 @@ class Reader {
       switch (node.kind) {
         case Node::Kind::Object:
           if (!value.is_object()) {
-            problem(path, "expected an object, found " + typeName(value));
+            expected(path, "an object", value);
           } else {
             readObject(path, value);
           }
@@ -137,9 +115,10 @@ class Reader {
           break;
         case Node::Kind::Vector:
           if (!value.is_array() || value.size() != 3) {
-            problem(path, "expected an array of 3 numbers, found " +
-                              (value.is_array() ? "an array of " + std::to_string(value.size())
-                                                : typeName(value)));
+            problem(path, JsonProblems::expectedMessage(
+                              "an array of 3 numbers",
+                              value.is_array() ? "an array of " + std::to_string(value.size())
+                                               : std::string(jsonTypeName(value))));
           } else {
             for (std::size_t k = 0; k < 3; ++k)
               readDof(path + "[" + std::to_string(k) + "]", value[k], node.vector[k]);
@@ -147,17 +126,8 @@ class Reader {
           break;
         case Node::Kind::Field: {
           const FieldInfo& info = fieldInfo(node.field);
-          if (!value.is_number_integer()) {
-            problem(path, "expected an integer, found " +
-                              (value.is_number() ? std::string("a fraction") : typeName(value)));
-          } else {
-            const auto number = value.get<std::int64_t>();
-            if (number < info.min || number > info.max) {
-              problem(path, std::to_string(number) + " is outside [" + std::to_string(info.min) +
-                                ", " + std::to_string(info.max) + "]");
-            } else {
-              posture_.fields[index(node.field)] = number;
-            }
+          if (const auto number = readJsonInteger(value, path, problems_, info.min, info.max)) {
+            posture_.fields[index(node.field)] = *number;
           }
           break;
         }
@@ -171,15 +141,14 @@ class Reader {
     const auto it = document.find("constraintsOff");
     if (it == document.end()) return;
     if (!it->is_array()) {
-      problem("constraintsOff",
-              "expected an array of constraint group names, found " + typeName(*it));
+      expected("constraintsOff", "an array of constraint group names", *it);
       return;
     }
     for (std::size_t k = 0; k < it->size(); ++k) {
       const Json& name = (*it)[k];
       const std::string path = "constraintsOff[" + std::to_string(k) + "]";
       if (!name.is_string()) {
-        problem(path, "expected a constraint group name, found " + typeName(name));
+        expected(path, "a constraint group name", name);
         continue;
       }
       const auto group = findConstraintGroup(name.get<std::string>());
@@ -199,24 +168,26 @@ class Reader {
     const auto it = document.find("contacts");
     if (it == document.end()) return;
     if (!it->is_object()) {
-      problem("contacts", "expected an object of hands (rHand, lHand), found " + typeName(*it));
+      expected("contacts", "an object of hands (rHand, lHand)", *it);
       return;
     }
     for (auto hand = it->begin(); hand != it->end(); ++hand) {
-      const std::string path = options_.pathPrefix + "contacts." + hand.key();
+      const std::string path = "contacts." + hand.key();
       if (hand.key() != "rHand" && hand.key() != "lHand") {
-        appendProblem(problems_, path + ": unknown hand (expected rHand or lHand)");
+        problems_.add(path, "unknown hand (expected rHand or lHand)");
         continue;
       }
       const Side side = hand.key() == "rHand" ? Side::Right : Side::Left;
-      posture_.thumbContacts[sideIndex(side)] = readThumbContacts(hand.value(), path, problems_);
+      posture_.thumbContacts[sideIndex(side)] =
+          readThumbContacts(hand.value(), options_.pathPrefix + path, text_);
     }
   }
 
  private:
   const PostureJsonOptions& options_;
   Posture& posture_;
-  std::string problems_;
+  std::string text_;
+  JsonProblems problems_;
 };
 
 }  // namespace
@@ -225,7 +196,7 @@ Result<Posture> postureFromJson(const Json& document, const PostureJsonOptions& 
   Posture posture = Posture::neutral();
   Reader reader(options, posture);
   if (!document.is_object()) {
-    reader.problem("(document)", "expected a posture object, found " + typeName(document));
+    reader.expected("(document)", "a posture object", document);
     return Error{reader.problems()};
   }
   const auto format = document.find("format");
@@ -336,50 +307,49 @@ Json postureToJson(const Posture& posture, const PostureWriteOptions& options) {
 }
 
 ThumbContacts readThumbContacts(const Json& list, const std::string& path, std::string& problems) {
+  JsonProblems found(problems);
   if (!list.is_array()) {
-    appendProblem(problems, path + ": expected a list of contacts, found " + typeName(list));
+    found.expected(path, "a list of contacts", list);
     return 0;
   }
   ThumbContacts contacts = 0;
   for (std::size_t k = 0; k < list.size(); ++k) {
     const Json& entry = list[k];
-    const std::string at = path + "[" + std::to_string(k) + "]";
+    const std::string at = jsonItemPath(path, k);
     if (!entry.is_object()) {
-      appendProblem(problems, at + ": expected a contact object, found " + typeName(entry));
+      found.expected(at, "a contact object", entry);
       continue;
     }
     bool ok = true;
     for (auto it = entry.begin(); it != entry.end(); ++it) {
       if (it.key() != "thumb" && it.key() != "finger" && it.key() != "at") {
-        appendProblem(problems, at + "." + it.key() + ": unknown field (thumb, finger, at)");
+        found.add(at + "." + it.key(), "unknown field (thumb, finger, at)");
         ok = false;
       }
     }
     for (const char* part : {"thumb", "at"}) {
       const auto it = entry.find(part);
       if (it != entry.end() && !(it->is_string() && it->get<std::string>() == "tip")) {
-        appendProblem(problems, at + "." + part + ": " + it->dump() +
-                                    " is not a part that can touch (only \"tip\")");
+        found.add(at + "." + part, it->dump() + " is not a part that can touch (only \"tip\")");
         ok = false;
       }
     }
     const auto finger = entry.find("finger");
     std::optional<Digit> digit;
     if (finger == entry.end()) {
-      appendProblem(problems, at + ".finger: missing (index, middle, ring or pinky)");
+      found.add(at + ".finger", "missing (index, middle, ring or pinky)");
       continue;
     }
     for (Digit d : {Digit::Index, Digit::Middle, Digit::Ring, Digit::Pinky}) {
       if (finger->is_string() && finger->get<std::string>() == digitName(d)) digit = d;
     }
     if (!digit) {
-      appendProblem(problems,
-                    at + ".finger: " + finger->dump() + " is not index, middle, ring or pinky");
+      found.add(at + ".finger", finger->dump() + " is not index, middle, ring or pinky");
       continue;
     }
     if ((contacts & thumbContactBit(*digit)) != 0) {
-      appendProblem(problems, at + ".finger: the thumb already touches the " +
-                                  std::string(digitName(*digit)) + " (each finger once)");
+      found.add(at + ".finger", "the thumb already touches the " + std::string(digitName(*digit)) +
+                                    " (each finger once)");
       continue;
     }
     if (ok) contacts |= thumbContactBit(*digit);

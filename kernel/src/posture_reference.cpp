@@ -1,16 +1,12 @@
 #include "signwright/kernel/posture_reference.hpp"
 
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/posture_json.hpp"
 
 namespace signwright {
 
 using Json = nlohmann::ordered_json;
-
-void appendProblem(std::string& problems, const std::string& line) {
-  if (!problems.empty()) problems += '\n';
-  problems += line;
-}
 
 void PostureOverrides::applyTo(Posture& posture) const {
   for (const auto& [dof, value] : dofs) posture[dof] = value;
@@ -24,38 +20,18 @@ PostureOverrides readOverrides(const Json& object, const std::string& path, std:
     appendProblem(problems, path + ": expected an object of {\"DOF path\": value}");
     return overrides;
   }
+  JsonProblems found(problems);
   for (auto it = object.begin(); it != object.end(); ++it) {
     const std::string where = path + "." + it.key();
     if (const auto dof = parseDofPath(it.key())) {
-      if (!it.value().is_number()) {
-        appendProblem(problems, where + ": expected a number");
-        continue;
-      }
-      const DofInfo& info = dofInfo(*dof);
-      const double value = it.value().get<double>();
-      if (!insideLimits(value, info.min, info.max)) {
-        appendProblem(problems, where + ": " + formatFloat(static_cast<float>(value)) +
-                                    " is outside [" + formatFloat(info.min) + ", " +
-                                    formatFloat(info.max) + "]");
-        continue;
-      }
-      overrides.dofs.emplace_back(*dof, static_cast<float>(value));
+      if (const auto value = readDofValue(it.value(), *dof, where, found))
+        overrides.dofs.emplace_back(*dof, *value);
     } else if (const auto field = findField(it.key())) {
       const FieldInfo& info = fieldInfo(*field);
-      if (!it.value().is_number_integer()) {
-        appendProblem(problems, where + ": expected an integer");
-        continue;
-      }
-      const auto value = it.value().get<std::int64_t>();
-      if (value < info.min || value > info.max) {
-        appendProblem(problems, where + ": " + std::to_string(value) + " is outside [" +
-                                    std::to_string(info.min) + ", " + std::to_string(info.max) +
-                                    "]");
-        continue;
-      }
-      overrides.fields.emplace_back(*field, value);
+      if (const auto value = readJsonInteger(it.value(), where, found, info.min, info.max))
+        overrides.fields.emplace_back(*field, *value);
     } else {
-      appendProblem(problems, where + ": unknown DOF or field");
+      found.add(where, "unknown DOF or field");
     }
   }
   return overrides;

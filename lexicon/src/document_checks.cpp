@@ -7,19 +7,6 @@ namespace signwright::lexicon {
 
 using Json = nlohmann::ordered_json;
 
-void addProblem(std::string& problems, const std::string& line) {
-  if (!problems.empty()) problems += '\n';
-  problems += line;
-}
-
-void addProblems(std::string& problems, std::string_view prefix, std::string_view lines) {
-  while (!lines.empty()) {
-    const std::size_t end = std::min(lines.find('\n'), lines.size());
-    addProblem(problems, std::string(prefix) + std::string(lines.substr(0, end)));
-    lines.remove_prefix(std::min(end + 1, lines.size()));
-  }
-}
-
 std::string foldText(std::string_view text) {
   std::string folded(text);
   for (char& c : folded) {
@@ -50,7 +37,7 @@ std::string signListsProblem(const SignEntry& entry) {
   // The lists are stored as JSON, which holds only well-formed UTF-8.
   auto utf8 = [&](const char* list, std::size_t i, std::string_view text) {
     if (plugin::firstInvalidUtf8(text))
-      addProblem(problems, at(list, i) + "\"" + std::string(text) + "\" is not valid UTF-8");
+      appendProblem(problems, at(list, i) + "\"" + std::string(text) + "\" is not valid UTF-8");
   };
   const auto& notations = entry.notations;
   for (std::size_t i = 0; i < notations.size(); ++i) {
@@ -58,8 +45,8 @@ std::string signListsProblem(const SignEntry& entry) {
     utf8("notations", i, notations[i].code);
     for (std::size_t k = 0; k < i; ++k) {
       if (notations[k].system == notations[i].system) {
-        addProblem(problems,
-                   at("notations", i) + "a second code in \"" + notations[i].system + "\"");
+        appendProblem(problems,
+                      at("notations", i) + "a second code in \"" + notations[i].system + "\"");
         break;
       }
     }
@@ -67,14 +54,14 @@ std::string signListsProblem(const SignEntry& entry) {
   const auto& words = entry.words;
   for (std::size_t i = 0; i < words.size(); ++i) {
     const SignWord& w = words[i];
-    if (w.word.empty()) addProblem(problems, at("words", i) + "the word must not be empty");
+    if (w.word.empty()) appendProblem(problems, at("words", i) + "the word must not be empty");
     utf8("words", i, w.word);
     if (!(w.weight > 0.0 && w.weight <= 1.0))
-      addProblem(problems, at("words", i) + "the weight must be in (0, 1]");
+      appendProblem(problems, at("words", i) + "the weight must be in (0, 1]");
     for (std::size_t k = 0; k < i; ++k) {
       if (words[k].relation == w.relation && equalFolded(words[k].word, w.word)) {
-        addProblem(problems, at("words", i) + "\"" + w.word + "\" is listed twice as " +
-                                 std::string(wordRelationName(w.relation)));
+        appendProblem(problems, at("words", i) + "\"" + w.word + "\" is listed twice as " +
+                                    std::string(wordRelationName(w.relation)));
         break;
       }
     }
@@ -92,46 +79,34 @@ bool isNotationSystem(std::string_view system) {
 
 std::optional<HandConfiguration> readHandAngles(const Json& hand, const std::string& path,
                                                 std::string& problems) {
-  const std::size_t before = problems.size();
+  JsonProblems found(problems);
+  const std::size_t before = found.count();
   Posture posture = Posture::neutral();
   for (auto digit = hand.begin(); digit != hand.end(); ++digit) {
     const std::string digitPath = path + "." + digit.key();
     const bool known = digit.key() == "thumb" || digit.key() == "index" ||
                        digit.key() == "middle" || digit.key() == "ring" || digit.key() == "pinky";
     if (!known) {
-      addProblem(
-          problems,
-          digitPath +
-              ": unknown field (a hand configuration has thumb, index, middle, ring, pinky)");
+      found.add(digitPath,
+                "unknown field (a hand configuration has thumb, index, middle, ring, pinky)");
       continue;
     }
     if (!digit.value().is_object()) {
-      addProblem(problems, digitPath + ": expected an object of joint angles");
+      found.expected(digitPath, "an object of joint angles", digit.value());
       continue;
     }
     for (auto joint = digit.value().begin(); joint != digit.value().end(); ++joint) {
       const std::string where = digitPath + "." + joint.key();
       const auto dof = findDof("rHand." + digit.key() + "." + joint.key());
       if (!dof) {
-        addProblem(problems, where + ": unknown joint angle");
+        found.add(where, "unknown joint angle");
         continue;
       }
-      if (!joint.value().is_number()) {
-        addProblem(problems, where + ": expected a number (degrees)");
-        continue;
-      }
-      const double angle = joint.value().get<double>();
-      const DofInfo& info = dofInfo(*dof);
-      if (!insideLimits(angle, info.min, info.max)) {
-        addProblem(problems, where + ": " + formatFloat(static_cast<float>(angle)) +
-                                 " is outside [" + formatFloat(info.min) + ", " +
-                                 formatFloat(info.max) + "]");
-        continue;
-      }
-      posture[*dof] = static_cast<float>(angle);
+      if (const auto angle = readDofValue(joint.value(), *dof, where, found))
+        posture[*dof] = *angle;
     }
   }
-  if (problems.size() != before) return std::nullopt;
+  if (found.count() != before) return std::nullopt;
   return handConfiguration(posture, Side::Right);
 }
 
@@ -140,14 +115,14 @@ namespace {
 bool checkFormat(const Json& document, const std::string& path, std::string_view format,
                  std::string& problems) {
   if (!document.is_object()) {
-    addProblem(problems, path + ": expected a " + std::string(format) + " document");
+    JsonProblems(problems).expected(path, "a " + std::string(format) + " document", document);
     return false;
   }
   const auto it = document.find("format");
   if (it == document.end()) return true;  // optional inside a lexicon document
   if (!it->is_string() || it->get<std::string>() != format) {
-    addProblem(problems, path + ".format: " + it->dump() + " is not supported (expected \"" +
-                             std::string(format) + "\")");
+    appendProblem(problems, path + ".format: " + it->dump() + " is not supported (expected \"" +
+                                std::string(format) + "\")");
     return false;
   }
   return true;
@@ -157,8 +132,8 @@ std::optional<std::string> nonEmptyString(const Json& document, const std::strin
                                           const char* key, std::string& problems) {
   const auto it = document.find(key);
   if (it == document.end() || !it->is_string() || it->get<std::string>().empty()) {
-    addProblem(problems, path + "." + key + ": " +
-                             (it == document.end() ? "missing" : "expected a non-empty string"));
+    appendProblem(problems, path + "." + key + ": " +
+                                (it == document.end() ? "missing" : "expected a non-empty string"));
     return std::nullopt;
   }
   return it->get<std::string>();
@@ -171,7 +146,7 @@ std::optional<std::string> gestureDocumentName(const Json& document, const std::
   if (!checkFormat(document, path, "signwright.gesture/1", problems)) return std::nullopt;
   auto name = nonEmptyString(document, path, "name", problems);
   if (!document.contains("keyframes") || !document["keyframes"].is_array()) {
-    addProblem(problems, path + ".keyframes: expected an array of keyframes");
+    appendProblem(problems, path + ".keyframes: expected an array of keyframes");
     return std::nullopt;
   }
   return name;
@@ -187,13 +162,13 @@ std::optional<std::pair<std::string, std::string>> signDocumentIdentity(const Js
     bool valid = language->size() == 3;
     for (char c : *language) valid = valid && c >= 'a' && c <= 'z';
     if (!valid) {
-      addProblem(problems, path + ".language: \"" + *language +
-                               "\" is not an ISO 639-3 code (three lower-case letters)");
+      appendProblem(problems, path + ".language: \"" + *language +
+                                  "\" is not an ISO 639-3 code (three lower-case letters)");
       language.reset();
     }
   }
   if (!document.contains("parts") || !document["parts"].is_array()) {
-    addProblem(problems, path + ".parts: expected an array of parts");
+    appendProblem(problems, path + ".parts: expected an array of parts");
     return std::nullopt;
   }
   if (!gloss || !language) return std::nullopt;

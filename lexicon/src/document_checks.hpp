@@ -8,15 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "signwright/kernel/json_reader.hpp"  // appendProblem, appendProblems
 #include "signwright/kernel/posture.hpp"
 #include "signwright/lexicon/entries.hpp"
 
 namespace signwright::lexicon {
-
-// Appends one line (or several) to a multi-line problem list.
-void addProblem(std::string& problems, const std::string& line);
-// Appends each line of `lines` after `prefix`.
-void addProblems(std::string& problems, std::string_view prefix, std::string_view lines);
 
 // The form of a word that search and autocomplete compare: ASCII letters in lower case, other
 // characters (HamNoSys symbols, accented letters) as they are.

@@ -192,7 +192,7 @@ class DocumentWork {
     if (thread_.joinable()) thread_.join();
     if (failure_) std::rethrow_exception(failure_);
     std::string problems = gestureProblems_;
-    if (!signProblems_.empty()) addProblem(problems, signProblems_);
+    if (!signProblems_.empty()) appendProblem(problems, signProblems_);
     return problems;
   }
 
@@ -254,14 +254,14 @@ class DocumentWork {
       if (Status valid = checkSignDocument(content_.signs[i].document, resolver,
                                            entryPath("signs", origins.signs, i) + ".");
           !valid) {
-        addProblem(signProblems_, valid.error().message);
+        appendProblem(signProblems_, valid.error().message);
       }
     }
     for (std::size_t i = 0; i < content_.gestures.size(); ++i) {
       if (stop_.load(std::memory_order_relaxed)) return;
       auto gesture = readGestureDocument(content_.gestures[i].document, resolver,
                                          entryPath("gestures", origins.gestures, i) + ".");
-      if (!gesture) addProblem(gestureProblems_, gesture.error().message);
+      if (!gesture) appendProblem(gestureProblems_, gesture.error().message);
     }
   }
 
@@ -301,17 +301,17 @@ void planList(sql::Database& db, EntryKind kind, const std::vector<Entry>& entri
     const std::string name = nameOf(entries[i]);
     const std::string path = entryPath(list, origins, i) + "." + std::string(field);
     if (const auto [it, inserted] = seen.emplace(name, i); !inserted) {
-      addProblem(problems, path + ": " + inQuotes(name) + " is already defined at " +
-                               entryPath(list, origins, it->second));
+      appendProblem(problems, path + ": " + inQuotes(name) + " is already defined at " +
+                                  entryPath(list, origins, it->second));
       continue;
     }
     if (const auto id = store::findId(db, kind, name)) {
       if (options.replace) {
         plan[i] = *id;
       } else {
-        addProblem(problems, path + ": " + inQuotes(name) +
-                                 " already exists in the lexicon (import with replace to "
-                                 "replace it)");
+        appendProblem(problems, path + ": " + inQuotes(name) +
+                                    " already exists in the lexicon (import with replace to "
+                                    "replace it)");
       }
     }
   }
@@ -343,9 +343,10 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
         const SignLanguage& language = content.signLanguages[i];
         const std::string path = entryPath("signLanguages", origins.signLanguages, i) + ".code";
         if (!isLanguageCode(language.code)) {
-          addProblem(problems, path + ": " + inQuotes(language.code) + " is not an ISO 639-3 code");
+          appendProblem(problems,
+                        path + ": " + inQuotes(language.code) + " is not an ISO 639-3 code");
         } else if (!declared.insert(language.code).second) {
-          addProblem(problems, path + ": " + inQuotes(language.code) + " is listed twice");
+          appendProblem(problems, path + ": " + inQuotes(language.code) + " is listed twice");
         }
       }
       languages = declared;
@@ -374,36 +375,36 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       const SignEntry& sign = content.signs[i];
       // The path is made only for a problem (most imports have none).
       auto path = [&] { return entryPath("signs", origins.signs, i); };
-      if (sign.gloss.empty()) addProblem(problems, path() + ".sign.gloss: must not be empty");
+      if (sign.gloss.empty()) appendProblem(problems, path() + ".sign.gloss: must not be empty");
       if (!isLanguageCode(sign.language)) {
-        addProblem(problems, path() + ".sign.language: " + inQuotes(sign.language) +
-                                 " is not an ISO 639-3 code");
+        appendProblem(problems, path() + ".sign.language: " + inQuotes(sign.language) +
+                                    " is not an ISO 639-3 code");
       } else if (languages.count(sign.language) == 0) {
         if (store::languageExists(db, sign.language)) {
           languages.insert(sign.language);
         } else {
-          addProblem(problems, path() + ".sign.language: the sign language " +
-                                   inQuotes(sign.language) +
-                                   " is neither in the lexicon nor in signLanguages");
+          appendProblem(problems, path() + ".sign.language: the sign language " +
+                                      inQuotes(sign.language) +
+                                      " is neither in the lexicon nor in signLanguages");
         }
       }
       if (const std::string lists = signListsProblem(sign); !lists.empty()) {
-        addProblems(problems, path() + ".", lists);
+        appendProblems(problems, path() + ".", lists);
       }
       const SignKey key{sign.gloss, sign.language};
       if (const auto [it, inserted] = signIndex.emplace(key, i); !inserted) {
-        addProblem(problems, path() + ".sign.gloss: " + inQuotes(sign.gloss) + " (" +
-                                 sign.language + ") is already defined at " +
-                                 entryPath("signs", origins.signs, it->second));
+        appendProblem(problems, path() + ".sign.gloss: " + inQuotes(sign.gloss) + " (" +
+                                    sign.language + ") is already defined at " +
+                                    entryPath("signs", origins.signs, it->second));
         continue;
       }
       if (const auto id = store::findId(db, EntryKind::Sign, sign.gloss, sign.language)) {
         if (options.replace) {
           plan.signs[i] = *id;
         } else {
-          addProblem(problems,
-                     path() + ".sign.gloss: " + inQuotes(sign.gloss) + " (" + sign.language +
-                         ") already exists in the lexicon (import with replace to replace it)");
+          appendProblem(problems,
+                        path() + ".sign.gloss: " + inQuotes(sign.gloss) + " (" + sign.language +
+                            ") already exists in the lexicon (import with replace to replace it)");
         }
       }
     }
@@ -419,9 +420,10 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
         } else if (const auto id = store::findId(db, EntryKind::Sign, link.gloss, language)) {
           linkTargets[i].push_back(*id);
         } else {
-          addProblem(problems, entryPath("signs", origins.signs, i) + ".relatedSigns[" +
-                                   std::to_string(k) + "].gloss: no sign " + inQuotes(link.gloss) +
-                                   " (" + language + ") in the lexicon or in this document");
+          appendProblem(problems, entryPath("signs", origins.signs, i) + ".relatedSigns[" +
+                                      std::to_string(k) + "].gloss: no sign " +
+                                      inQuotes(link.gloss) + " (" + language +
+                                      ") in the lexicon or in this document");
           linkTargets[i].push_back(0);
         }
       }
@@ -430,7 +432,8 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
     const std::int64_t firstSignId = store::nextSignId(db);
     documents.planned(db, plan.signs, firstSignId);
     if (!problems.empty()) {
-      if (const std::string found = documents.finish(); !found.empty()) addProblem(problems, found);
+      if (const std::string found = documents.finish(); !found.empty())
+        appendProblem(problems, found);
       return Error{problems};  // the transaction rolls back: nothing changed
     }
 

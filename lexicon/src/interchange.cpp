@@ -19,6 +19,7 @@
 #include "interchange_internal.hpp"
 #include "json_reader.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/posture_json.hpp"
 
@@ -30,181 +31,26 @@ namespace {
 
 constexpr std::uint8_t kPngMagic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
-std::string typeName(const Json& value) {
-  if (value.is_object()) return "an object";
-  if (value.is_array()) return "an array";
-  if (value.is_string()) return "a string";
-  if (value.is_boolean()) return "a boolean";
-  if (value.is_null()) return "null";
-  return "a number";
+using Problems = JsonProblems;
+using EntryReader = JsonObjectReader;
+constexpr auto kRequired = JsonObjectReader::Required;
+constexpr auto kOptional = JsonObjectReader::Optional;
+
+// note, source, approximation: the metadata every entry carries.
+EntryInfo readInfo(EntryReader& reader) {
+  EntryInfo info;
+  if (auto text = reader.string("note", kOptional, false)) info.description = *text;
+  if (auto text = reader.string("source", kOptional, false)) info.source = *text;
+  if (const Json* approximation = reader.find("approximation")) {
+    if (!approximation->is_boolean()) {
+      reader.problems().add(reader.at("approximation"),
+                            "expected true (to be reviewed by signers) or false (reviewed)");
+    } else {
+      info.review = approximation->get<bool>() ? Review::Approximation : Review::Reviewed;
+    }
+  }
+  return info;
 }
-
-// Collects problems for one document; each names its JSON path.
-class Problems {
- public:
-  explicit Problems(std::string& sink) : sink_(sink) {}
-  void add(const std::string& path, const std::string& why) {
-    addProblem(sink_, path + ": " + why);
-  }
-  // Multi-line messages that already carry their paths (from the kernel's readers).
-  void addLines(const std::string& lines) {
-    if (!lines.empty()) addProblem(sink_, lines);
-  }
-  // Grows with every problem: compare two values to see whether problems were added.
-  std::size_t count() const { return sink_.size(); }
-  std::string& sink() { return sink_; }
-
- private:
-  std::string& sink_;
-};
-
-// Reads the fields of one entry object, remembering which were seen so that unknown ones can be
-// reported.
-class EntryReader {
- public:
-  EntryReader(const Json& object, std::string path, Problems& problems)
-      : object_(object), path_(std::move(path)), problems_(problems), before_(problems.count()) {}
-  // Item `index` of the list `parent` read at `key`: its path is made only for a problem (most
-  // items have none).
-  EntryReader(const Json& object, const EntryReader& parent, std::string_view key,
-              std::size_t index, Problems& problems)
-      : object_(object),
-        parent_(&parent),
-        key_(key),
-        index_(index),
-        problems_(problems),
-        before_(problems.count()) {}
-
-  const std::string& path() const {
-    if (parent_ != nullptr && path_.empty()) path_ = parent_->itemAt(key_, index_);
-    return path_;
-  }
-  std::string at(std::string_view key) const { return path() + "." + std::string(key); }
-  std::string itemAt(std::string_view key, std::size_t index) const {
-    return at(key) + "[" + std::to_string(index) + "]";
-  }
-  bool failed() const { return problems_.count() != before_; }
-  Problems& problems() { return problems_; }
-
-  const Json* find(std::string_view key) {
-    if (!known(key)) {
-      if (knownCount_ < known_.size()) {
-        known_[knownCount_++] = key;
-      } else {
-        moreKnown_.push_back(key);
-      }
-    }
-    if (!object_.is_object()) return nullptr;
-    for (const auto& [name, value] : object_.get_ref<const Json::object_t&>()) {
-      if (name == key) return &value;
-    }
-    return nullptr;
-  }
-
-  std::optional<std::string> string(std::string_view key, bool required, bool nonEmpty = true) {
-    const Json* value = find(key);
-    if (value == nullptr) {
-      if (required) problems_.add(at(key), "missing");
-      return std::nullopt;
-    }
-    if (!value->is_string()) {
-      problems_.add(at(key), "expected a string, not " + typeName(*value));
-      return std::nullopt;
-    }
-    std::string text = value->get<std::string>();
-    if (nonEmpty && text.empty()) {
-      problems_.add(at(key), "must not be empty");
-      return std::nullopt;
-    }
-    return text;
-  }
-
-  std::optional<double> number(std::string_view key, double lo, double hi, bool loOpen = false) {
-    const Json* value = find(key);
-    if (value == nullptr) return std::nullopt;
-    if (!value->is_number()) {
-      problems_.add(at(key), "expected a number, not " + typeName(*value));
-      return std::nullopt;
-    }
-    const double number = value->get<double>();
-    // A limit is compared as kernel/number_format.hpp says (as stored floats); an open lower
-    // limit excludes the number that is stored as that limit.
-    const bool inside = insideLimits(number, lo, hi) &&
-                        !(loOpen && static_cast<float>(number) == static_cast<float>(lo));
-    if (!inside) {
-      problems_.add(at(key), formatFloat(static_cast<float>(number)) + " is outside " +
-                                 (loOpen ? "(" : "[") + formatFloat(static_cast<float>(lo)) + ", " +
-                                 formatFloat(static_cast<float>(hi)) + "]");
-      return std::nullopt;
-    }
-    return number;
-  }
-
-  const Json* object(std::string_view key) {
-    const Json* value = find(key);
-    if (value != nullptr && !value->is_object()) {
-      problems_.add(at(key), "expected an object, not " + typeName(*value));
-      return nullptr;
-    }
-    return value;
-  }
-
-  const Json* array(std::string_view key) {
-    const Json* value = find(key);
-    if (value != nullptr && !value->is_array()) {
-      problems_.add(at(key), "expected an array, not " + typeName(*value));
-      return nullptr;
-    }
-    return value;
-  }
-
-  // note, source, approximation: the metadata every entry carries.
-  EntryInfo info() {
-    EntryInfo info;
-    if (auto text = string("note", false, false)) info.description = *text;
-    if (auto text = string("source", false, false)) info.source = *text;
-    if (const Json* approximation = find("approximation")) {
-      if (!approximation->is_boolean()) {
-        problems_.add(at("approximation"),
-                      "expected true (to be reviewed by signers) or false (reviewed)");
-      } else {
-        info.review = approximation->get<bool>() ? Review::Approximation : Review::Reviewed;
-      }
-    }
-    return info;
-  }
-
-  // Every key that was not asked for is an error. `ignored` are computed fields (written on
-  // output, ignored on input).
-  void rejectUnknown(std::initializer_list<std::string_view> ignored = {}) {
-    for (auto it = object_.begin(); it != object_.end(); ++it) {
-      if (known(it.key())) continue;
-      bool skip = false;
-      for (std::string_view name : ignored) skip = skip || name == it.key();
-      if (!skip) problems_.add(at(it.key()), "unknown field");
-    }
-  }
-
- private:
-  bool known(std::string_view key) const {
-    for (std::size_t i = 0; i < knownCount_; ++i) {
-      if (known_[i] == key) return true;
-    }
-    return std::find(moreKnown_.begin(), moreKnown_.end(), key) != moreKnown_.end();
-  }
-
-  const Json& object_;
-  const EntryReader* parent_ = nullptr;  // with key_ and index_: where path_ comes from
-  std::string_view key_;
-  std::size_t index_ = 0;
-  mutable std::string path_;
-  Problems& problems_;
-  std::size_t before_;
-  // The keys asked for: string literals, few per entry (a list in place, no allocation).
-  std::array<std::string_view, 12> known_;
-  std::size_t knownCount_ = 0;
-  std::vector<std::string_view> moreKnown_;
-};
 
 std::vector<Notation> readNotations(EntryReader& reader) {
   std::vector<Notation> notations;
@@ -243,14 +89,14 @@ std::optional<HandConfigurationEntry> readHandConfiguration(const Json& value,
                                                             const std::string& path,
                                                             Problems& problems) {
   if (!value.is_object()) {
-    problems.add(path, "expected an object, not " + typeName(value));
+    problems.expected(path, "an object", value);
     return std::nullopt;
   }
   EntryReader reader(value, path, problems);
   HandConfigurationEntry entry;
-  if (auto name = reader.string("name", true)) entry.name = *name;
+  if (auto name = reader.string("name", kRequired)) entry.name = *name;
   if (const Json* hand = reader.object("hand")) {
-    if (auto angles = readHandAngles(*hand, reader.at("hand"), problems.sink()))
+    if (auto angles = readHandAngles(*hand, reader.at("hand"), problems.text()))
       entry.angles = *angles;
   } else if (reader.find("hand") == nullptr) {
     problems.add(reader.at("hand"), "missing (the joint angles of a right hand)");
@@ -261,7 +107,7 @@ std::optional<HandConfigurationEntry> readHandConfiguration(const Json& value,
     if (!found.empty()) problems.addLines(found);
   }
   entry.notations = readNotations(reader);
-  if (auto icon = reader.string("icon", false)) {
+  if (auto icon = reader.string("icon", kOptional)) {
     auto bytes = base64Decode(*icon);
     if (!bytes) {
       problems.add(reader.at("icon"), "not valid base64");
@@ -271,7 +117,7 @@ std::optional<HandConfigurationEntry> readHandConfiguration(const Json& value,
       entry.icon = std::move(*bytes);
     }
   }
-  entry.info = reader.info();
+  entry.info = readInfo(reader);
   reader.rejectUnknown();
   if (entry.name.empty()) return std::nullopt;
   return entry;
@@ -280,12 +126,12 @@ std::optional<HandConfigurationEntry> readHandConfiguration(const Json& value,
 std::optional<PostureEntry> readPostureEntry(const Json& value, const std::string& path,
                                              Problems& problems) {
   if (!value.is_object()) {
-    problems.add(path, "expected an object, not " + typeName(value));
+    problems.expected(path, "an object", value);
     return std::nullopt;
   }
   EntryReader reader(value, path, problems);
   PostureEntry entry;
-  if (auto name = reader.string("name", true)) entry.name = *name;
+  if (auto name = reader.string("name", kRequired)) entry.name = *name;
   if (const Json* posture = reader.object("posture")) {
     PostureJsonOptions options;
     options.requireFormat = false;
@@ -301,7 +147,7 @@ std::optional<PostureEntry> readPostureEntry(const Json& value, const std::strin
   } else if (reader.find("posture") == nullptr) {
     problems.add(reader.at("posture"), "missing (a posture document)");
   }
-  entry.info = reader.info();
+  entry.info = readInfo(reader);
   reader.rejectUnknown({"locations"});
   if (entry.name.empty()) return std::nullopt;
   return entry;
@@ -310,12 +156,12 @@ std::optional<PostureEntry> readPostureEntry(const Json& value, const std::strin
 std::optional<FacialSignalEntry> readFacialSignal(const Json& value, const std::string& path,
                                                   Problems& problems) {
   if (!value.is_object()) {
-    problems.add(path, "expected an object, not " + typeName(value));
+    problems.expected(path, "an object", value);
     return std::nullopt;
   }
   EntryReader reader(value, path, problems);
   FacialSignalEntry entry;
-  if (auto name = reader.string("name", true)) entry.name = *name;
+  if (auto name = reader.string("name", kRequired)) entry.name = *name;
   if (const Json* expression = reader.find("expression");
       expression != nullptr && !expression->is_null()) {
     if (!expression->is_string()) {
@@ -344,17 +190,7 @@ std::optional<FacialSignalEntry> readFacialSignal(const Json& value, const std::
         continue;
       }
       const FieldInfo& info = fieldInfo(*findField("head." + it.key()));
-      if (!it.value().is_number_integer()) {
-        problems.add(where, "expected an integer feature id");
-        continue;
-      }
-      const auto id = it.value().get<std::int64_t>();
-      if (id < info.min || id > info.max) {
-        problems.add(where, std::to_string(id) + " is outside [" + std::to_string(info.min) + ", " +
-                                std::to_string(info.max) + "]");
-        continue;
-      }
-      *target = id;
+      if (auto id = readJsonInteger(it.value(), where, problems, info.min, info.max)) *target = *id;
     }
   }
   if (const Json* head = reader.object("head")) {
@@ -366,21 +202,11 @@ std::optional<FacialSignalEntry> readFacialSignal(const Json& value, const std::
                      "unknown head angle (expected nodA, tiltA, turnA, gazeTurnA, gazeRaiseA)");
         continue;
       }
-      const DofInfo& info = dofInfo(*dof);
-      if (!it.value().is_number()) {
-        problems.add(where, "expected a number");
-        continue;
-      }
-      const double angle = it.value().get<double>();
-      if (!insideLimits(angle, info.min, info.max)) {
-        problems.add(where, formatFloat(static_cast<float>(angle)) + " is outside [" +
-                                formatFloat(info.min) + ", " + formatFloat(info.max) + "]");
-        continue;
-      }
-      entry.head.emplace_back(*dof, static_cast<float>(angle));
+      if (auto angle = readDofValue(it.value(), *dof, where, problems))
+        entry.head.emplace_back(*dof, *angle);
     }
   }
-  entry.info = reader.info();
+  entry.info = readInfo(reader);
   reader.rejectUnknown();
   if (entry.name.empty()) return std::nullopt;
   return entry;
@@ -418,14 +244,14 @@ Json documentPart(const Json& value, Json* owned, std::span<const std::string_vi
 std::optional<GestureEntry> readGestureEntry(const Json& value, Json* owned,
                                              const std::string& path, Problems& problems) {
   if (!value.is_object()) {
-    problems.add(path, "expected a signwright.gesture/1 document, not " + typeName(value));
+    problems.expected(path, "a signwright.gesture/1 document", value);
     return std::nullopt;
   }
   EntryReader reader(value, path, problems);
   GestureEntry entry;
-  entry.info = reader.info();
+  entry.info = readInfo(reader);
   entry.document = documentPart(value, owned, kGestureMetadata);
-  if (auto name = gestureDocumentName(entry.document, path, problems.sink())) entry.name = *name;
+  if (auto name = gestureDocumentName(entry.document, path, problems.text())) entry.name = *name;
   if (entry.name.empty()) return std::nullopt;
   return entry;
 }
@@ -433,13 +259,13 @@ std::optional<GestureEntry> readGestureEntry(const Json& value, Json* owned,
 std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std::string& path,
                                        Problems& problems) {
   if (!value.is_object()) {
-    problems.add(path, "expected a signwright.sign/1 document, not " + typeName(value));
+    problems.expected(path, "a signwright.sign/1 document", value);
     return std::nullopt;
   }
   EntryReader reader(value, path, problems);
   SignEntry entry;
   entry.document = documentPart(value, owned, kSignMetadata);
-  if (auto identity = signDocumentIdentity(entry.document, path, problems.sink())) {
+  if (auto identity = signDocumentIdentity(entry.document, path, problems.text())) {
     entry.gloss = identity->first;
     entry.language = identity->second;
   }
@@ -458,10 +284,10 @@ std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std
         word.word = item.get<std::string>();
       } else if (item.is_object()) {
         EntryReader wordReader(item, reader, key, i, problems);
-        if (auto text = wordReader.string("word", true)) word.word = *text;
+        if (auto text = wordReader.string("word", kRequired)) word.word = *text;
         if (auto weight = wordReader.number("weight", 0.0, 1.0, true)) word.weight = *weight;
         if (related) {
-          if (auto relation = wordReader.string("relation", true)) {
+          if (auto relation = wordReader.string("relation", kRequired)) {
             auto parsed = parseWordRelation(*relation);
             if (!parsed || *parsed == WordRelation::Keyword) {
               problems.add(wordReader.at("relation"),
@@ -503,8 +329,8 @@ std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std
       }
       EntryReader linkReader((*links)[i], where, problems);
       SignLink link;
-      if (auto gloss = linkReader.string("gloss", true)) link.gloss = *gloss;
-      if (auto language = linkReader.string("language", false)) {
+      if (auto gloss = linkReader.string("gloss", kRequired)) link.gloss = *gloss;
+      if (auto language = linkReader.string("language", kOptional)) {
         if (!isLanguageCode(*language)) {
           problems.add(linkReader.at("language"),
                        "\"" + *language + "\" is not an ISO 639-3 code (three lower-case letters)");
@@ -513,7 +339,7 @@ std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std
       } else {
         link.language = entry.language;
       }
-      if (auto relation = linkReader.string("relation", false)) {
+      if (auto relation = linkReader.string("relation", kOptional)) {
         if (auto parsed = parseLinkRelation(*relation)) {
           link.relation = *parsed;
         } else {
@@ -527,7 +353,7 @@ std::optional<SignEntry> readSignEntry(const Json& value, Json* owned, const std
       if (!linkReader.failed()) entry.links.push_back(std::move(link));
     }
   }
-  entry.info = reader.info();
+  entry.info = readInfo(reader);
   if (entry.gloss.empty() || entry.language.empty()) return std::nullopt;
   return entry;
 }
@@ -540,14 +366,14 @@ std::optional<SignLanguage> readSignLanguage(const Json& value, const std::strin
   }
   EntryReader reader(value, path, problems);
   SignLanguage language;
-  if (auto code = reader.string("code", true)) {
+  if (auto code = reader.string("code", kRequired)) {
     if (!isLanguageCode(*code)) {
       problems.add(reader.at("code"),
                    "\"" + *code + "\" is not an ISO 639-3 code (three lower-case letters)");
     }
     language.code = *code;
   }
-  if (auto name = reader.string("name", false, false)) language.name = *name;
+  if (auto name = reader.string("name", kOptional, false)) language.name = *name;
   reader.rejectUnknown();
   if (reader.failed()) return std::nullopt;
   return language;
@@ -637,7 +463,7 @@ LexiconContent readContent(Document& document, std::string& sink) {
   Problems problems(sink);
   LexiconContent content;
   if (!document.is_object()) {
-    problems.add("(document)", "expected a JSON object, not " + typeName(document));
+    problems.expected("(document)", "a JSON object", document);
     return content;
   }
   checkDocumentFields(document, problems);
@@ -645,7 +471,7 @@ LexiconContent readContent(Document& document, std::string& sink) {
     const auto it = document.find(std::string(kLists[list]));
     if (it == document.end()) continue;
     if (!it->is_array()) {
-      problems.add(std::string(kLists[list]), "expected an array, not " + typeName(*it));
+      problems.expected(std::string(kLists[list]), "an array", *it);
       continue;
     }
     withList(list, content, [n = it->size()](auto& entries, std::vector<std::size_t>& origins) {
@@ -800,7 +626,7 @@ class StreamReader {
   LexiconContent finish(std::string& sink) {
     Problems problems(sink);
     if (!rootType_.empty()) {
-      problems.add("(document)", "expected a JSON object, not " + rootType_);
+      problems.add("(document)", Problems::expectedMessage("a JSON object", rootType_));
       return {};
     }
     if (!part_) checkDocumentFields(fields_, problems);
@@ -842,7 +668,7 @@ class StreamReader {
     if (builder_.building()) {
       if (auto done = builder_.scalar(std::move(value))) complete(std::move(*done));
     } else if (depth_ == 0) {
-      rootType_ = typeName(value);
+      rootType_ = jsonTypeName(value);
     } else if (rootType_.empty()) {
       complete(std::move(value));
     }
@@ -865,8 +691,7 @@ class StreamReader {
       }
       entryStart_ = nullptr;
     } else if (list_) {
-      Problems(listProblems_[*list_])
-          .add(std::string(kLists[*list_]), "expected an array, not " + typeName(value));
+      Problems(listProblems_[*list_]).expected(kLists[*list_], "an array", value);
     } else {
       fields_[key_] = std::move(value);
     }

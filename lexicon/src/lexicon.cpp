@@ -152,7 +152,7 @@ Status checkSign(Lexicon::Impl& impl, const SignEntry& entry) {
   }
   if (const std::string problems = signListsProblem(entry); !problems.empty()) {
     std::string message;
-    addProblems(message, "sign " + inQuotes(entry.gloss) + ": ", problems);
+    appendProblems(message, "sign " + inQuotes(entry.gloss) + ": ", problems);
     return Error{message};
   }
   if (!isLanguageCode(entry.language)) {
@@ -176,8 +176,8 @@ Result<std::vector<std::int64_t>> linkTargets(sql::Database& db, const SignEntry
     if (auto id = store::findId(db, EntryKind::Sign, link.gloss, language)) {
       ids.push_back(*id);
     } else {
-      addProblem(problems, "links[" + std::to_string(i) + "]: no sign " + inQuotes(link.gloss) +
-                               " (" + language + ")");
+      appendProblem(problems, "links[" + std::to_string(i) + "]: no sign " + inQuotes(link.gloss) +
+                                  " (" + language + ")");
     }
   }
   if (!problems.empty()) return Error{problems};

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "signwright/kernel/hand_constraint_solver.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/number_format.hpp"
 
 namespace signwright {
@@ -41,11 +42,11 @@ std::string degrees(double value) {
 
 class Reader {
  public:
-  void problem(const std::string& path, const std::string& why) {
-    if (!problems_.empty()) problems_ += '\n';
-    problems_ += path + ": " + why;
+  void problem(const std::string& path, const std::string& why) { problems_.add(path, why); }
+  void expected(const std::string& path, std::string_view what, const Json& value) {
+    problems_.expected(path, what, value);
   }
-  const std::string& problems() const { return problems_; }
+  const std::string& problems() const { return problems_.text(); }
 
   // The member `key` of `object` (an object), or nullptr after reporting that it is missing.
   const Json* member(const Json& object, const std::string& path, const char* key) {
@@ -61,7 +62,7 @@ class Reader {
   const Json* object(const Json& parent, const std::string& path, const char* key) {
     const Json* value = member(parent, path, key);
     if (value != nullptr && !value->is_object()) {
-      problem(join(path, key), "expected an object");
+      problems_.expected(join(path, key), "an object", *value);
       return nullptr;
     }
     return value;
@@ -69,13 +70,8 @@ class Reader {
 
   // Reports every key of `object` that is not in `allowed` (typos would silently drop a rule).
   void onlyKeys(const Json& object, const std::string& path,
-                std::initializer_list<const char*> allowed) {
-    if (!object.is_object()) return;
-    for (auto it = object.begin(); it != object.end(); ++it) {
-      bool known = false;
-      for (const char* key : allowed) known = known || it.key() == key;
-      if (!known) problem(join(path, it.key()), "unknown field");
-    }
+                std::initializer_list<std::string_view> allowed) {
+    rejectUnknownKeys(object, path, allowed, problems_);
   }
 
   // A number written as a JSON number or as a fraction string "2/3".
@@ -98,7 +94,7 @@ class Reader {
       problem(path, "\"" + text + "\" is not a number or a fraction like \"2/3\"");
       return std::nullopt;
     }
-    problem(path, "expected a number");
+    problems_.expected(path, "a number", value);
     return std::nullopt;
   }
 
@@ -113,8 +109,7 @@ class Reader {
     const auto value = number(parent, path, key);
     if (!value) return static_cast<float>(fallback);
     if (!insideLimits(*value, lo, hi)) {
-      problem(join(path, key),
-              degrees(*value) + " is outside [" + degrees(lo) + ", " + degrees(hi) + "]");
+      problem(join(path, key), outsideMessage(*value, lo, hi));
       return static_cast<float>(fallback);
     }
     return static_cast<float>(*value);
@@ -124,7 +119,7 @@ class Reader {
     const Json* value = member(parent, path, key);
     if (value == nullptr) return {};
     if (!value->is_string()) {
-      problem(join(path, key), "expected a string");
+      problems_.expected(join(path, key), "a string", *value);
       return {};
     }
     return value->get<std::string>();
@@ -141,7 +136,7 @@ class Reader {
   }
 
   static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
+    return jsonMemberPath(path, key);
   }
 
  private:
@@ -153,7 +148,7 @@ class Reader {
     return value;
   }
 
-  std::string problems_;
+  JsonProblems problems_;
 };
 
 void readStatic(HandConstraintTables& tables) {
@@ -183,7 +178,7 @@ void readInterFinger(Reader& reader, const Json& section, const std::string& pat
   const Json* lines = reader.member(section, path, "lines");
   if (lines == nullptr) return;
   if (!lines->is_array()) {
-    reader.problem(path + ".lines", "expected an array");
+    reader.expected(path + ".lines", "an array", *lines);
     return;
   }
   bool seen[kFingerCount][2] = {};
@@ -191,7 +186,7 @@ void readInterFinger(Reader& reader, const Json& section, const std::string& pat
     const Json& line = (*lines)[k];
     const std::string at = path + ".lines[" + std::to_string(k) + "]";
     if (!line.is_object()) {
-      reader.problem(at, "expected an object");
+      reader.expected(at, "an object", line);
       continue;
     }
     reader.onlyKeys(line, at, {"finger", "limit", "terms", "published", "source", "note"});
@@ -311,7 +306,7 @@ void readInfluence(Reader& reader, const Json& section, const std::string& path,
   const Json* rows = reader.member(section, path, "rows");
   if (rows == nullptr) return;
   if (!rows->is_array()) {
-    reader.problem(path + ".rows", "expected an array");
+    reader.expected(path + ".rows", "an array", *rows);
     return;
   }
   bool seen[kFingerCount][kInfluenceSubrangeCount] = {};

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "signwright/kernel/json_reader.hpp"  // appendProblem
 #include "signwright/kernel/posture.hpp"
 #include "signwright/kernel/result.hpp"
 
@@ -68,8 +69,5 @@ nlohmann::ordered_json postureSpecToJson(const PostureSpec& spec);
 // inline). The error names `path` and the unknown entry.
 Result<Posture> resolvePosture(const PostureSpec& spec, const LexiconResolver* resolver,
                                const std::string& path);
-
-// Appends "line" to a multi-line problem list.
-void appendProblem(std::string& problems, const std::string& line);
 
 }  // namespace signwright
