@@ -18,18 +18,6 @@ namespace signwright::lexicon {
 
 namespace {
 
-template <typename Function>
-auto guarded(Lexicon::Impl& impl, Function&& function) -> decltype(function()) {
-  try {
-    return function();
-  } catch (const sql::SqliteError& error) {
-    return Error{impl.describe(error)};
-  } catch (const nlohmann::json::exception& error) {
-    return Error{impl.path.string() + ": the lexicon holds a document that does not read back (" +
-                 std::string(error.what()) + ")"};
-  }
-}
-
 Status requireWritable(const Lexicon::Impl& impl) {
   if (impl.readOnly) return Error{impl.path.string() + ": opened read-only"};
   return {};

@@ -13,15 +13,6 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-template <typename Function>
-auto guarded(Lexicon::Impl& impl, Function&& function) -> decltype(function()) {
-  try {
-    return function();
-  } catch (const sql::SqliteError& error) {
-    return Error{impl.describe(error)};
-  }
-}
-
 // How many of the best bm25 matches are re-ranked with word weights and uses.
 constexpr int kSearchPool = 200;
 
