@@ -5,9 +5,7 @@
 
 #include <sqlite3.h>
 
-#include <chrono>
-#include <ctime>
-
+#include "signwright/kernel/iso_time.hpp"
 #include "sqlite.hpp"
 
 namespace signwright::lexicon {
@@ -23,15 +21,6 @@ CREATE TABLE IF NOT EXISTS device_calibration (
   PRIMARY KEY (user, device)
 ) WITHOUT ROWID;
 )sql";
-
-std::string nowIso8601() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
 
 sql::Database connect(const Lexicon& lexicon) {
   sql::Database db = sql::Database::open(lexicon.path().string(),
@@ -79,7 +68,7 @@ Status saveCalibration(Lexicon& lexicon, const CalibrationRecord& record) {
         .bind(1, record.user)
         .bind(2, record.device)
         .bind(3, record.profile.dump())
-        .bind(4, record.updated.empty() ? nowIso8601() : record.updated)
+        .bind(4, record.updated.empty() ? isoTimeNow() : record.updated)
         .run();
     transaction.commit();
   } catch (const sql::SqliteError& error) {

@@ -50,36 +50,22 @@ constexpr std::pair<LinkRelation, std::string_view> kLinkRelations[] = {
 
 }  // namespace
 
-std::string_view entryKindName(EntryKind kind) {
-  return nameOf(kind, kKinds);
-}
-std::optional<EntryKind> parseEntryKind(std::string_view name) {
-  return findName(name, kKinds);
-}
-std::string_view reviewName(Review review) {
-  return nameOf(review, kReviews);
-}
-std::optional<Review> parseReview(std::string_view name) {
-  return findName(name, kReviews);
-}
-std::string_view expressionName(FacialExpression expression) {
-  return nameOf(expression, kExpressions);
-}
-std::optional<FacialExpression> parseExpression(std::string_view name) {
-  return findName(name, kExpressions);
-}
-std::string_view wordRelationName(WordRelation relation) {
-  return nameOf(relation, kWordRelations);
-}
-std::optional<WordRelation> parseWordRelation(std::string_view name) {
-  return findName(name, kWordRelations);
-}
-std::string_view linkRelationName(LinkRelation relation) {
-  return nameOf(relation, kLinkRelations);
-}
-std::optional<LinkRelation> parseLinkRelation(std::string_view name) {
-  return findName(name, kLinkRelations);
-}
+// The name of each value of an enumeration, and the value of a name, from its table.
+#define SW_NAMES(Type, nameFunction, parseFunction, table)   \
+  std::string_view nameFunction(Type value) {                \
+    return nameOf(value, table);                             \
+  }                                                          \
+  std::optional<Type> parseFunction(std::string_view name) { \
+    return findName(name, table);                            \
+  }
+
+SW_NAMES(EntryKind, entryKindName, parseEntryKind, kKinds)
+SW_NAMES(Review, reviewName, parseReview, kReviews)
+SW_NAMES(FacialExpression, expressionName, parseExpression, kExpressions)
+SW_NAMES(WordRelation, wordRelationName, parseWordRelation, kWordRelations)
+SW_NAMES(LinkRelation, linkRelationName, parseLinkRelation, kLinkRelations)
+
+#undef SW_NAMES
 
 bool isLanguageCode(std::string_view code) {
   if (code.size() != 3) return false;
