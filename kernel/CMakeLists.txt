@@ -26,3 +26,8 @@ add_subdirectory(plugin_host)
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake)
 signwright_embed_text(signwright_kernel ${CMAKE_CURRENT_SOURCE_DIR}/data/hand_constraints.json
                       ${generated_dir}/hand_constraints_json.cpp signwright::detail handConstraintsJsonText)
+# The canonical body's proportions and the sentence defaults, reviewable data read once likewise.
+signwright_embed_text(signwright_kernel ${CMAKE_CURRENT_SOURCE_DIR}/data/canonical_body.json
+                      ${generated_dir}/canonical_body_json.cpp signwright::detail canonicalBodyJsonText)
+signwright_embed_text(signwright_kernel ${CMAKE_CURRENT_SOURCE_DIR}/data/sentence_defaults.json
+                      ${generated_dir}/sentence_defaults_json.cpp signwright::detail sentenceDefaultsJsonText)

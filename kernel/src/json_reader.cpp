@@ -1,5 +1,8 @@
 #include "signwright/kernel/json_reader.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace signwright {
 
 std::string_view jsonTypeName(nlohmann::json::value_t type) {
@@ -65,6 +68,40 @@ std::optional<std::string> checkDofValue(Dof dof, double value, bool staticLimit
   const double max = turn ? 360.0 : info.max;
   if (insideLimits(value, min, max)) return std::nullopt;
   return outsideMessage(value, min, max);
+}
+
+std::vector<std::string> readDataFileHeader(JsonObjectReader& document, std::string_view format) {
+  JsonProblems& problems = document.problems();
+  if (auto found = document.string("format", JsonObjectReader::Required); found && *found != format)
+    problems.add("format", "expected \"" + std::string(format) + "\"");
+  document.string("about", JsonObjectReader::Optional);
+  std::vector<std::string> sources;
+  if (const auto* list = document.object("sources", JsonObjectReader::Required)) {
+    for (auto it = list->begin(); it != list->end(); ++it) {
+      if (!it->is_string() || it->get<std::string>().empty()) {
+        problems.add(jsonMemberPath("sources", it.key()), "expected the source's description");
+      } else {
+        sources.push_back(it.key());
+      }
+    }
+  }
+  return sources;
+}
+
+std::optional<std::string> readDataSource(JsonObjectReader& group,
+                                          const std::vector<std::string>& sources) {
+  group.string("note", JsonObjectReader::Optional);
+  auto source = group.string("source", JsonObjectReader::Required);
+  if (source && std::find(sources.begin(), sources.end(), *source) == sources.end()) {
+    group.problems().add(group.at("source"), "\"" + *source + "\" is not in \"sources\"");
+    return std::nullopt;
+  }
+  return source;
+}
+
+void stopOnBundledData(const char* file, const Error& error) {
+  std::fprintf(stderr, "signwright: %s: %s\n", file, error.message.c_str());
+  std::abort();
 }
 
 void JsonProblems::add(std::string_view path, std::string_view why) {

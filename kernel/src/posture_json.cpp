@@ -216,13 +216,11 @@ Result<Posture> postureFromJson(const Json& document, const PostureJsonOptions& 
 }
 
 Result<Posture> parsePosture(std::string_view text, const PostureJsonOptions& options) {
-  Json document;
-  try {
-    document = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& error) {
-    return Error{options.pathPrefix + "(document): not valid JSON: " + error.what()};
-  }
-  return postureFromJson(document, options);
+  std::string notJson;
+  JsonProblems problems(notJson, options.pathPrefix);
+  const auto document = parseJsonDocument(text, problems);
+  if (!document) return Error{notJson};
+  return postureFromJson(*document, options);
 }
 
 Json postureToJson(const Posture& posture, const PostureWriteOptions& options) {

@@ -2,7 +2,6 @@
 // (kernel/data/hand_constraints.json).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
 #include <limits>
@@ -511,12 +510,10 @@ float HandConstraintTables::influenceFactor(std::size_t active, std::size_t pass
 }
 
 Result<HandConstraintTables> parseHandConstraintTables(std::string_view text) {
-  Json document;
-  try {
-    document = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& error) {
-    return Error{std::string("(document): not valid JSON: ") + error.what()};
-  }
+  JsonProblems notJson;
+  const auto parsed = parseJsonDocument<Json>(text, notJson);
+  if (!parsed) return Error{notJson.text()};
+  const Json& document = *parsed;
   Reader reader;
   HandConstraintTables tables;
   readStatic(tables);
@@ -588,16 +585,8 @@ std::string_view bundledHandConstraintsJson() {
 }
 
 const HandConstraintTables& handConstraintTables() {
-  static const HandConstraintTables tables = [] {
-    auto parsed = parseHandConstraintTables(bundledHandConstraintsJson());
-    if (!parsed) {
-      // The bundled file is checked by the kernel tests; reaching this is a build defect.
-      std::fprintf(stderr, "signwright: kernel/data/hand_constraints.json: %s\n",
-                   parsed.error().message.c_str());
-      std::abort();
-    }
-    return std::move(parsed).value();
-  }();
+  static const HandConstraintTables tables = bundledData(
+      parseHandConstraintTables(bundledHandConstraintsJson()), "kernel/data/hand_constraints.json");
   return tables;
 }
 

@@ -7,11 +7,14 @@
 // parameters", New York University, Technical Report 1166.03 (as tabulated in Winter, Biomechanics
 // and Motor Control of Human Movement, fig. 4.1), and fractions of hand length from Buchholz,
 // Armstrong & Goldstein (1992), "Anthropometric data for describing the kinematics of the human
-// hand", Ergonomics 35(3):261-273. The numbers live in canonical_body.cpp, each with its source.
+// hand", Ergonomics 35(3):261-273. The numbers live in kernel/data/canonical_body.json, each group
+// with its source, embedded at build time and read once.
 
 #include <array>
+#include <string_view>
 
 #include "signwright/kernel/dof.hpp"
+#include "signwright/kernel/result.hpp"
 #include "signwright/kernel/skeleton.hpp"
 
 namespace signwright {
@@ -100,6 +103,48 @@ constexpr CanonicalJoint sideJoint(Side side, SideJoint joint) {
 }
 static_assert(index(CanonicalJoint::lCollar) - index(CanonicalJoint::rCollar) == kSideJointCount);
 static_assert(sideJoint(Side::Left, SideJoint::PinkyTip) == CanonicalJoint::lPinkyTip);
+
+// The proportions the canonical body is built from (kernel/data/canonical_body.json): heights
+// above the floor and lengths as fractions of the standing height H, hand parts as fractions of
+// the hand length.
+struct CanonicalBodyProportions {
+  // Drillis & Contini (1966).
+  float bodyCentreHeight = 0.0f;  // near the standing centre of mass; the body frame origin
+  float hipHeight = 0.0f;         // greater trochanter
+  float kneeHeight = 0.0f;
+  float ankleHeight = 0.0f;
+  float footLength = 0.0f;
+  float shoulderHeight = 0.0f;  // acromion
+  float chinHeight = 0.0f;
+  float eyeHeight = 0.0f;
+  float navelHeight = 0.0f;
+  float upperArmLength = 0.0f;
+  float forearmLength = 0.0f;
+  float handLength = 0.0f;
+  float shoulderWidth = 0.0f;  // biacromial
+  // Design estimates (no tabulated source).
+  float hipJointHalfSpacing = 0.0f;
+  float glenohumeralInset = 0.0f;  // joint centre medial of the acromion
+  float atlasHeight = 0.0f;        // the head's nod/tilt/turn pivot
+  float eyeForward = 0.0f;
+  float eyeHalfSpacing = 0.0f;
+  float chestFront = 0.0f;
+  // Fractions of hand length (Buchholz, Armstrong & Goldstein 1992): metacarpal, proximal and
+  // distal for the thumb; proximal, middle and distal for the fingers (index to pinky).
+  std::array<float, 3> thumbSegments{};
+  std::array<std::array<float, 3>, 4> fingerSegments{};
+  // Joint centres in the right wrist's frame, fractions of hand length: x palmar, y along the
+  // hand (negative toward the fingers), z toward the thumb.
+  std::array<std::array<float, 3>, 4> mcpPositions{};  // index to pinky
+  std::array<float, 3> thumbCmcPosition{};
+  std::array<float, 3> palmCenterPosition{};
+};
+
+// Reads a signwright.canonicalbody/1 document; every problem is reported with its JSON path.
+Result<CanonicalBodyProportions> parseCanonicalBodyProportions(std::string_view text);
+std::string_view bundledCanonicalBodyJson();
+// The bundled proportions, read once.
+const CanonicalBodyProportions& canonicalBodyProportions();
 
 struct CanonicalBodyOptions {
   float height = 1.75f;  // metres, standing height; every segment scales with it

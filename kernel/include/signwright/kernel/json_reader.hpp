@@ -122,7 +122,8 @@ void rejectUnknownKeys(const Json& object, std::string_view path,
 // Reads the members of one object, remembering which were asked for, so that the others can be
 // refused (a typo would otherwise drop a value silently). Its path is made only for a problem when
 // the reader is an item of a list (most items have none). Missing members take the caller's
-// default: a typed read gives nullopt for them, after reporting one that is `Required`.
+// default: a typed read gives nullopt for them, after reporting one that is `Required`. The keys
+// asked for are kept as views: they must outlive the reader (string literals do).
 template <typename Json>
 class BasicJsonObjectReader {
  public:
@@ -261,6 +262,35 @@ class BasicJsonObjectReader {
 };
 
 using JsonObjectReader = BasicJsonObjectReader<nlohmann::ordered_json>;
+
+// `text` read as JSON, or nullopt after reporting "(document): not valid JSON: ..." (where the
+// parser stopped).
+template <typename Json = nlohmann::ordered_json>
+std::optional<Json> parseJsonDocument(std::string_view text, JsonProblems& problems) {
+  try {
+    return Json::parse(text.begin(), text.end());
+  } catch (const typename Json::parse_error& error) {
+    problems.add("(document)", std::string("not valid JSON: ") + error.what());
+    return std::nullopt;
+  }
+}
+
+// The members every reviewed data file of the kernel (kernel/data/*.json) starts with: its
+// "format", which must be `format`, an "about" for people, and "sources", each key naming where
+// values come from. The keys of the sources.
+std::vector<std::string> readDataFileHeader(JsonObjectReader& document, std::string_view format);
+// A group's "source", which must be one of `sources`, and its "note" for people.
+std::optional<std::string> readDataSource(JsonObjectReader& group,
+                                          const std::vector<std::string>& sources);
+
+// What a bundled data file held, read once at startup: the kernel tests check every bundled file,
+// so one that does not read is a build defect, and the program stops naming it.
+template <typename T>
+T bundledData(Result<T> read, const char* file) {
+  if (!read) stopOnBundledData(file, read.error());
+  return std::move(read).value();
+}
+[[noreturn]] void stopOnBundledData(const char* file, const Error& error);
 
 template <typename Json>
 std::optional<double> readJsonNumber(const Json& value, const std::string& path,

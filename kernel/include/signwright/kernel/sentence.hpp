@@ -11,8 +11,10 @@
 // Border edits change the result at one border without touching the stored signs.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "signwright/kernel/result.hpp"
 #include "signwright/kernel/sign_document.hpp"
 
 namespace signwright {
@@ -25,14 +27,28 @@ enum class Articulator : std::uint8_t {
   LeftLocation = 4,
 };
 
+// The default numbers of the processes, from kernel/data/sentence_defaults.json (embedded at build
+// time, read once): first estimates that approximate the transition times measured between ASL
+// signs (roughly 0.1 to 0.5 s); review with signers.
+struct SentenceDefaults {
+  double transitionBaseSeconds = 0.0;
+  double transitionSpeedMetresPerSecond = 0.0;
+  double transitionMinimumSeconds = 0.0;
+  double transitionMaximumSeconds = 0.0;
+  double assimilationDegree = 0.0;
+};
+// Reads a signwright.sentencedefaults/1 document; every problem is reported with its JSON path.
+Result<SentenceDefaults> parseSentenceDefaults(std::string_view text);
+std::string_view bundledSentenceDefaultsJson();
+const SentenceDefaults& sentenceDefaults();
+
 // Duration of a transition: base + distance / speed, clamped to [minimum, maximum], where distance
-// is the farther of the two palm centres' straight-line travel. Defaults approximate the
-// transition times measured between ASL signs (roughly 0.1 to 0.5 s); review with signers.
+// is the farther of the two palm centres' straight-line travel.
 struct EpenthesisModel {
-  double baseSeconds = 0.08;
-  double speedMetresPerSecond = 0.9;
-  double minimumSeconds = 0.12;
-  double maximumSeconds = 0.6;
+  double baseSeconds = sentenceDefaults().transitionBaseSeconds;
+  double speedMetresPerSecond = sentenceDefaults().transitionSpeedMetresPerSecond;
+  double minimumSeconds = sentenceDefaults().transitionMinimumSeconds;
+  double maximumSeconds = sentenceDefaults().transitionMaximumSeconds;
 };
 
 struct BorderEdit {
@@ -55,7 +71,8 @@ struct SentenceOptions {
   bool assimilation = true;
   bool metathesis = true;
   std::vector<Articulator> assimilated = {Articulator::RightHandShape, Articulator::LeftHandShape};
-  double assimilationDegree = 0.5;  // 0: none, 1: the next sign's value reached at the border
+  // 0: none, 1: the next sign's value reached at the border.
+  double assimilationDegree = sentenceDefaults().assimilationDegree;
   EpenthesisModel epenthesis;
   // Without epenthesis the next sign starts one frame (1/24 s) after the previous one ends.
   double abuttingGapSeconds = 1.0 / 24.0;
