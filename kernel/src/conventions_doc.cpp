@@ -44,7 +44,7 @@ std::string conventionsMarkdown() {
   md += "## The canonical body (height " + formatFloat(l.height) + " m)\n\n";
   md +=
       "Proportions from Drillis & Contini (1966) for the body and Buchholz, Armstrong & Goldstein "
-      "(1992) for the hand; see kernel/src/canonical_body.cpp. Heights in the body frame:\n\n";
+      "(1992) for the hand; see kernel/data/canonical_body.json. Heights in the body frame:\n\n";
   md += "| landmark | y (m) |\n|---|---|\n";
   md += "| floor | " + formatFloat(l.groundY) + " |\n";
   md += "| hip joints | " + formatFloat(l.hipY) + " |\n";

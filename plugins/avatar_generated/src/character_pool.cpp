@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "signwright/kernel/json_reader.hpp"
+
 namespace signwright::avatar {
 namespace {
 
@@ -22,38 +24,41 @@ int hexDigit(char c) {
 }
 
 struct Reader {
-  std::string problems;
-  void problem(const std::string& line) {
-    if (!problems.empty()) problems += '\n';
-    problems += line;
+  JsonProblems problems;
+  // Member `key` of `object` at `path`, reporting it missing ("a number is required" and the like
+  // name what it should have been).
+  const nlohmann::json* member(const nlohmann::json& object, const std::string& key,
+                               const std::string& path, std::string_view what) {
+    const auto it = object.is_object() ? object.find(key) : object.end();
+    if (!object.is_object() || it == object.end()) {
+      problems.add(jsonMemberPath(path, key), std::string(what) + " is required");
+      return nullptr;
+    }
+    return &*it;
   }
   float number(const nlohmann::json& object, const std::string& key, const std::string& path,
                float minimum, float maximum) {
-    if (!object.contains(key) || !object[key].is_number()) {
-      problem(path + "." + key + ": a number is required");
-      return minimum;
-    }
-    const float value = object[key].get<float>();
-    if (!(value >= minimum && value <= maximum)) {
-      problem(path + "." + key + ": " + std::to_string(value) + " is outside [" +
-              std::to_string(minimum) + ", " + std::to_string(maximum) + "]");
-    }
-    return value;
+    const nlohmann::json* value = member(object, key, path, "a number");
+    if (value == nullptr) return minimum;
+    const auto number =
+        readJsonNumber(*value, jsonMemberPath(path, key), problems, minimum, maximum);
+    return number ? static_cast<float>(*number) : minimum;
   }
   std::string text(const nlohmann::json& object, const std::string& key, const std::string& path) {
-    if (!object.contains(key) || !object[key].is_string() ||
-        object[key].get<std::string>().empty()) {
-      problem(path + "." + key + ": a non-empty string is required");
+    const nlohmann::json* value = member(object, key, path, "a non-empty string");
+    if (value == nullptr) return {};
+    if (!value->is_string() || value->get<std::string>().empty()) {
+      problems.expected(jsonMemberPath(path, key), "a non-empty string", *value);
       return {};
     }
-    return object[key].get<std::string>();
+    return value->get<std::string>();
   }
   glm::vec3 colour(const nlohmann::json& object, const std::string& key, const std::string& path) {
     const std::string hex = text(object, key, path);
     if (hex.empty()) return glm::vec3(0.5f);
     bool ok = false;
     const glm::vec3 c = srgbHexToLinear(hex, ok);
-    if (!ok) problem(path + "." + key + ": '" + hex + "' is not a colour #rrggbb");
+    if (!ok) problems.add(jsonMemberPath(path, key), "'" + hex + "' is not a colour #rrggbb");
     return c;
   }
 };
@@ -80,7 +85,7 @@ BodyShape readBody(Reader& r, const nlohmann::json& body, const std::string& pat
   } else if (hair == "bob") {
     s.hair = HairStyle::Bob;
   } else if (!hair.empty()) {
-    r.problem(path + ".hair: '" + hair + "' is not one of 'short', 'bob'");
+    r.problems.add(path + ".hair", "'" + hair + "' is not one of 'short', 'bob'");
   }
   return s;
 }
@@ -112,7 +117,7 @@ Result<std::vector<Character>> parseCharacterPool(std::string_view text) {
   Reader r;
   std::map<std::string, glm::vec3> tones;
   if (!document.contains("skinTones") || !document["skinTones"].is_array()) {
-    r.problem("skinTones: an array is required");
+    r.problems.add("skinTones", "an array is required");
   } else {
     for (std::size_t i = 0; i < document["skinTones"].size(); ++i) {
       const auto& tone = document["skinTones"][i];
@@ -123,7 +128,7 @@ Result<std::vector<Character>> parseCharacterPool(std::string_view text) {
   }
   std::map<std::string, BodyShape> bodies;
   if (!document.contains("bodies") || !document["bodies"].is_object()) {
-    r.problem("bodies: an object is required");
+    r.problems.add("bodies", "an object is required");
   } else {
     for (const auto& [name, body] : document["bodies"].items()) {
       bodies[name] = readBody(r, body, "bodies." + name);
@@ -132,7 +137,7 @@ Result<std::vector<Character>> parseCharacterPool(std::string_view text) {
   std::vector<Character> characters;
   if (!document.contains("characters") || !document["characters"].is_array() ||
       document["characters"].empty()) {
-    r.problem("characters: a non-empty array is required");
+    r.problems.add("characters", "a non-empty array is required");
   } else {
     for (std::size_t i = 0; i < document["characters"].size(); ++i) {
       const auto& entry = document["characters"][i];
@@ -145,12 +150,12 @@ Result<std::vector<Character>> parseCharacterPool(std::string_view text) {
       if (auto body = bodies.find(c.body); body != bodies.end()) {
         c.shape = body->second;
       } else if (!c.body.empty()) {
-        r.problem(path + ".body: '" + c.body + "' is not one of the bodies");
+        r.problems.add(path + ".body", "'" + c.body + "' is not one of the bodies");
       }
       if (auto tone = tones.find(c.skinTone); tone != tones.end()) {
         c.palette.skin = tone->second;
       } else if (!c.skinTone.empty()) {
-        r.problem(path + ".skinTone: '" + c.skinTone + "' is not one of the skin tones");
+        r.problems.add(path + ".skinTone", "'" + c.skinTone + "' is not one of the skin tones");
       }
       c.palette.hair = r.colour(entry, "hair", path);
       c.palette.eyes = r.colour(entry, "eyes", path);
@@ -160,12 +165,12 @@ Result<std::vector<Character>> parseCharacterPool(std::string_view text) {
       c.description = "A generated " + c.body + " signer with " + c.skinTone +
                       " skin (the same skeleton and proportions as the canonical body)";
       for (const Character& other : characters) {
-        if (other.id == c.id) r.problem(path + ".id: '" + c.id + "' is used twice");
+        if (other.id == c.id) r.problems.add(path + ".id", "'" + c.id + "' is used twice");
       }
       characters.push_back(std::move(c));
     }
   }
-  if (!r.problems.empty()) return Error{r.problems};
+  if (!r.problems.empty()) return Error{r.problems.text()};
   return characters;
 }
 
