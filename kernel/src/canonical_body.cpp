@@ -16,55 +16,53 @@ namespace {
 constexpr std::string_view kProportionsFormat = "signwright.canonicalbody/1";
 
 using Json = nlohmann::ordered_json;
+using Proportions = CanonicalBodyProportions;
 
-const Json& groupIn(JsonObjectReader& document, std::string_view key) {
-  static const Json kMissing = Json::object();
-  const Json* group = document.object(key, JsonObjectReader::Required);
-  return group != nullptr ? *group : kMissing;
-}
-
-// A group of kernel/data/canonical_body.json: its numbers, and its source and words for people.
-class Group {
- public:
-  Group(JsonObjectReader& document, const std::vector<std::string>& sources, std::string_view key)
-      : present_(document.json().contains(key)),
-        reader_(groupIn(document, key), std::string(key), document.problems()) {
-    if (!present_) return;
-    reader_.string("about", JsonObjectReader::Optional);
-    readDataSource(reader_, sources);
-  }
-
-  // A fraction in (0, 1].
-  void fraction(std::string_view key, float& out) {
-    if (!present_) return;
-    if (auto value = reader_.number(key, 0.0, 1.0, /*minOpen=*/true, JsonObjectReader::Required))
-      out = static_cast<float>(*value);
-  }
-  // Three lengths in (0, 1], or a position [x, y, z] in [-1, 1].
-  void triple(std::string_view key, std::array<float, 3>& out, bool lengths) {
-    if (!present_) return;
-    const Json* list = reader_.array(key, JsonObjectReader::Required);
-    if (list == nullptr) return;
-    const std::string path = reader_.at(key);
-    if (list->size() != 3) {
-      reader_.problems().add(path, "expected 3 numbers, found " + std::to_string(list->size()));
-      return;
-    }
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (auto value = readJsonNumber((*list)[i], jsonItemPath(path, i), reader_.problems(),
-                                      lengths ? 0.0 : -1.0, 1.0, /*minOpen=*/lengths))
-        out[i] = static_cast<float>(*value);
-    }
-  }
-  // Every other key is refused.
-  void finish() {
-    if (present_) reader_.rejectUnknown();
-  }
-
- private:
-  bool present_;
-  JsonObjectReader reader_;
+// The single fractions of canonical_body.json: group, key, where they go.
+struct Fraction {
+  const char* group;
+  const char* key;
+  float Proportions::*member;
 };
+constexpr Fraction kFractions[] = {
+    {"heightFractions", "bodyCentre", &Proportions::bodyCentreHeight},
+    {"heightFractions", "hip", &Proportions::hipHeight},
+    {"heightFractions", "knee", &Proportions::kneeHeight},
+    {"heightFractions", "ankle", &Proportions::ankleHeight},
+    {"heightFractions", "footLength", &Proportions::footLength},
+    {"heightFractions", "shoulder", &Proportions::shoulderHeight},
+    {"heightFractions", "chin", &Proportions::chinHeight},
+    {"heightFractions", "eye", &Proportions::eyeHeight},
+    {"heightFractions", "navel", &Proportions::navelHeight},
+    {"heightFractions", "upperArmLength", &Proportions::upperArmLength},
+    {"heightFractions", "forearmLength", &Proportions::forearmLength},
+    {"heightFractions", "handLength", &Proportions::handLength},
+    {"heightFractions", "shoulderWidth", &Proportions::shoulderWidth},
+    {"designFractions", "hipJointHalfSpacing", &Proportions::hipJointHalfSpacing},
+    {"designFractions", "glenohumeralInset", &Proportions::glenohumeralInset},
+    {"designFractions", "atlas", &Proportions::atlasHeight},
+    {"designFractions", "eyeForward", &Proportions::eyeForward},
+    {"designFractions", "eyeHalfSpacing", &Proportions::eyeHalfSpacing},
+    {"designFractions", "chestFront", &Proportions::chestFront},
+};
+
+// Three lengths in (0, 1], or a position [x, y, z] in [-1, 1], of a group.
+void readTriple(DataGroup& group, std::string_view key, std::array<float, 3>& out, bool lengths) {
+  if (!group.present()) return;
+  JsonObjectReader& members = group.members();
+  const Json* list = members.array(key, JsonObjectReader::Required);
+  if (list == nullptr) return;
+  const std::string path = members.at(key);
+  if (list->size() != 3) {
+    members.problems().add(path, "expected 3 numbers, found " + std::to_string(list->size()));
+    return;
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (auto value = readJsonNumber((*list)[i], jsonItemPath(path, i), members.problems(),
+                                    lengths ? 0.0 : -1.0, 1.0, /*minOpen=*/lengths))
+      out[i] = static_cast<float>(*value);
+  }
+}
 
 constexpr const char* kFingerNames[4] = {"index", "middle", "ring", "pinky"};
 
@@ -292,57 +290,32 @@ CanonicalLandmarks canonicalLandmarks(const CanonicalBodyOptions& options) {
 }
 
 Result<CanonicalBodyProportions> parseCanonicalBodyProportions(std::string_view text) {
-  JsonProblems problems;
-  const auto document = parseJsonDocument(text, problems);
-  if (!document) return Error{problems.text()};
-  JsonObjectReader reader(*document, "", problems);
-  const std::vector<std::string> sources = readDataFileHeader(reader, kProportionsFormat);
-  CanonicalBodyProportions p;
-  {
-    Group g(reader, sources, "heightFractions");
-    g.fraction("bodyCentre", p.bodyCentreHeight);
-    g.fraction("hip", p.hipHeight);
-    g.fraction("knee", p.kneeHeight);
-    g.fraction("ankle", p.ankleHeight);
-    g.fraction("footLength", p.footLength);
-    g.fraction("shoulder", p.shoulderHeight);
-    g.fraction("chin", p.chinHeight);
-    g.fraction("eye", p.eyeHeight);
-    g.fraction("navel", p.navelHeight);
-    g.fraction("upperArmLength", p.upperArmLength);
-    g.fraction("forearmLength", p.forearmLength);
-    g.fraction("handLength", p.handLength);
-    g.fraction("shoulderWidth", p.shoulderWidth);
-    g.finish();
-  }
-  {
-    Group g(reader, sources, "designFractions");
-    g.fraction("hipJointHalfSpacing", p.hipJointHalfSpacing);
-    g.fraction("glenohumeralInset", p.glenohumeralInset);
-    g.fraction("atlas", p.atlasHeight);
-    g.fraction("eyeForward", p.eyeForward);
-    g.fraction("eyeHalfSpacing", p.eyeHalfSpacing);
-    g.fraction("chestFront", p.chestFront);
-    g.finish();
-  }
-  {
-    Group g(reader, sources, "phalanges");
-    g.triple("thumb", p.thumbSegments, /*lengths=*/true);
-    for (std::size_t f = 0; f < 4; ++f) g.triple(kFingerNames[f], p.fingerSegments[f], true);
-    g.finish();
-  }
-  {
-    Group g(reader, sources, "handPositions");
-    constexpr const char* kMcpNames[4] = {"indexMCP", "middleMCP", "ringMCP", "pinkyMCP"};
-    for (std::size_t f = 0; f < 4; ++f)
-      g.triple(kMcpNames[f], p.mcpPositions[f], /*lengths=*/false);
-    g.triple("thumbCMC", p.thumbCmcPosition, false);
-    g.triple("palmCenter", p.palmCenterPosition, false);
-    g.finish();
-  }
-  reader.rejectUnknown();
-  if (!problems.empty()) return Error{problems.text()};
-  return p;
+  return readDataFile<Proportions>(
+      text, kProportionsFormat,
+      [](JsonObjectReader& document, const auto& sources, Proportions& p) {
+        for (const char* name : {"heightFractions", "designFractions"}) {
+          DataGroup group(document, sources, name);
+          for (const Fraction& fraction : kFractions) {
+            if (std::string_view(fraction.group) == name)
+              group.number(fraction.key, 0.0, 1.0, /*minOpen=*/true, p.*fraction.member);
+          }
+          group.finish();
+        }
+        {
+          DataGroup group(document, sources, "phalanges");
+          readTriple(group, "thumb", p.thumbSegments, /*lengths=*/true);
+          for (std::size_t f = 0; f < 4; ++f)
+            readTriple(group, kFingerNames[f], p.fingerSegments[f], true);
+          group.finish();
+        }
+        DataGroup group(document, sources, "handPositions");
+        constexpr const char* kMcpNames[4] = {"indexMCP", "middleMCP", "ringMCP", "pinkyMCP"};
+        for (std::size_t f = 0; f < 4; ++f)
+          readTriple(group, kMcpNames[f], p.mcpPositions[f], false);
+        readTriple(group, "thumbCMC", p.thumbCmcPosition, false);
+        readTriple(group, "palmCenter", p.palmCenterPosition, false);
+        group.finish();
+      });
 }
 
 std::string_view bundledCanonicalBodyJson() {

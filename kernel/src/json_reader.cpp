@@ -99,6 +99,26 @@ std::optional<std::string> readDataSource(JsonObjectReader& group,
   return source;
 }
 
+namespace {
+
+const nlohmann::ordered_json& groupIn(JsonObjectReader& document, std::string_view key) {
+  static const nlohmann::ordered_json kMissing = nlohmann::ordered_json::object();
+  const auto* group = document.object(key, JsonObjectReader::Required);
+  return group != nullptr ? *group : kMissing;
+}
+
+}  // namespace
+
+DataGroup::DataGroup(JsonObjectReader& document, const std::vector<std::string>& sources,
+                     std::string_view key)
+    : present_(document.json().is_object() && document.json().contains(key) &&
+               document.json()[std::string(key)].is_object()),
+      members_(groupIn(document, key), std::string(key), document.problems()) {
+  if (!present_) return;
+  members_.string("about", JsonObjectReader::Optional);
+  readDataSource(members_, sources);
+}
+
 void stopOnBundledData(const char* file, const Error& error) {
   std::fprintf(stderr, "signwright: %s: %s\n", file, error.message.c_str());
   std::abort();

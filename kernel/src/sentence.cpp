@@ -274,43 +274,27 @@ Result<SentenceTimeline> composeSentence(const std::vector<SignTimeline>& signs,
 }
 
 Result<SentenceDefaults> parseSentenceDefaults(std::string_view text) {
-  using Json = nlohmann::ordered_json;
-  JsonProblems problems;
-  const auto document = parseJsonDocument(text, problems);
-  if (!document) return Error{problems.text()};
-  JsonObjectReader reader(*document, "", problems);
-  const std::vector<std::string> sources =
-      readDataFileHeader(reader, "signwright.sentencedefaults/1");
-  SentenceDefaults defaults;
-  // One group of numbers, read by `read`, with its source.
-  auto group = [&](std::string_view key, auto read) {
-    const Json* object = reader.object(key, JsonObjectReader::Required);
-    if (object == nullptr) return;
-    JsonObjectReader members(*object, std::string(key), problems);
-    auto number = [&members](std::string_view name, double min, double max, bool minOpen,
-                             double& out) {
-      if (auto value = members.number(name, min, max, minOpen, JsonObjectReader::Required))
-        out = *value;
-    };
-    read(number);
-    if (!members.failed() && key == "epenthesis" &&
-        defaults.transitionMinimumSeconds > defaults.transitionMaximumSeconds) {
-      problems.add(members.path(), "expected minimumSeconds <= maximumSeconds");
-    }
-    readDataSource(members, sources);
-    members.rejectUnknown();
-  };
-  group("epenthesis", [&](auto number) {
-    number("baseSeconds", 0.0, 10.0, false, defaults.transitionBaseSeconds);
-    number("speedMetresPerSecond", 0.0, 100.0, true, defaults.transitionSpeedMetresPerSecond);
-    number("minimumSeconds", 0.0, 10.0, false, defaults.transitionMinimumSeconds);
-    number("maximumSeconds", 0.0, 10.0, false, defaults.transitionMaximumSeconds);
-  });
-  group("assimilation",
-        [&](auto number) { number("degree", 0.0, 1.0, false, defaults.assimilationDegree); });
-  reader.rejectUnknown();
-  if (!problems.empty()) return Error{problems.text()};
-  return defaults;
+  return readDataFile<SentenceDefaults>(
+      text, "signwright.sentencedefaults/1",
+      [](JsonObjectReader& document, const auto& sources, SentenceDefaults& defaults) {
+        {
+          DataGroup group(document, sources, "epenthesis");
+          group.number("baseSeconds", 0.0, 10.0, false, defaults.transitionBaseSeconds);
+          group.number("speedMetresPerSecond", 0.0, 100.0, /*minOpen=*/true,
+                       defaults.transitionSpeedMetresPerSecond);
+          group.number("minimumSeconds", 0.0, 10.0, false, defaults.transitionMinimumSeconds);
+          group.number("maximumSeconds", 0.0, 10.0, false, defaults.transitionMaximumSeconds);
+          if (group.present() && !group.members().failed() &&
+              defaults.transitionMinimumSeconds > defaults.transitionMaximumSeconds) {
+            group.members().problems().add("epenthesis",
+                                           "expected minimumSeconds <= maximumSeconds");
+          }
+          group.finish();
+        }
+        DataGroup group(document, sources, "assimilation");
+        group.number("degree", 0.0, 1.0, false, defaults.assimilationDegree);
+        group.finish();
+      });
 }
 
 std::string_view bundledSentenceDefaultsJson() {

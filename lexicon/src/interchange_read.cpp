@@ -1,6 +1,7 @@
 // Reading a lexicon document that is a JSON value: each entry of its lists, and the document's own
 // fields (interchange_stream.cpp reads a document's text with the same entry readers).
 #include <algorithm>
+#include <initializer_list>
 #include <optional>
 #include <set>
 #include <span>
@@ -64,131 +65,130 @@ std::vector<Notation> readNotations(JsonObjectReader& reader) {
   return notations;
 }
 
-std::optional<HandConfigurationEntry> readHandConfiguration(const Json& value,
-                                                            const std::string& path,
-                                                            JsonProblems& problems) {
+// Reads a named entry (a hand configuration, posture or facial signal): an object with a "name",
+// the members `read` reads, and the metadata every entry carries. `ignored` are computed fields.
+template <typename Entry, typename Read>
+std::optional<Entry> readNamedEntry(const Json& value, const std::string& path,
+                                    JsonProblems& problems, Read read,
+                                    std::initializer_list<std::string_view> ignored = {}) {
   if (!value.is_object()) {
     problems.expected(path, "an object", value);
     return std::nullopt;
   }
   JsonObjectReader reader(value, path, problems);
-  HandConfigurationEntry entry;
+  Entry entry;
   if (auto name = reader.string("name", kRequired)) entry.name = *name;
-  if (const Json* hand = reader.object("hand")) {
-    if (auto angles = readHandAngles(*hand, reader.at("hand"), problems.text()))
-      entry.angles = *angles;
-  } else if (reader.find("hand") == nullptr) {
-    problems.add(reader.at("hand"), "missing (the joint angles of a right hand)");
-  }
-  if (const Json* contacts = reader.find("contacts")) {
-    std::string found;
-    entry.contacts = readThumbContacts(*contacts, reader.at("contacts"), found);
-    if (!found.empty()) problems.addLines(found);
-  }
-  entry.notations = readNotations(reader);
-  if (auto icon = reader.string("icon", kOptional)) {
-    auto bytes = base64Decode(*icon);
-    if (!bytes) {
-      problems.add(reader.at("icon"), "not valid base64");
-    } else if (bytes->size() < 8 || !std::equal(kPngMagic, kPngMagic + 8, bytes->begin())) {
-      problems.add(reader.at("icon"), "not a PNG image");
-    } else {
-      entry.icon = std::move(*bytes);
-    }
-  }
+  read(reader, entry);
   entry.info = readInfo(reader);
-  reader.rejectUnknown();
+  reader.rejectUnknown(ignored);
   if (entry.name.empty()) return std::nullopt;
   return entry;
+}
+
+std::optional<HandConfigurationEntry> readHandConfiguration(const Json& value,
+                                                            const std::string& path,
+                                                            JsonProblems& problems) {
+  return readNamedEntry<HandConfigurationEntry>(
+      value, path, problems, [&](JsonObjectReader& reader, HandConfigurationEntry& entry) {
+        if (const Json* hand = reader.object("hand")) {
+          if (auto angles = readHandAngles(*hand, reader.at("hand"), problems.text()))
+            entry.angles = *angles;
+        } else if (reader.find("hand") == nullptr) {
+          problems.add(reader.at("hand"), "missing (the joint angles of a right hand)");
+        }
+        if (const Json* contacts = reader.find("contacts")) {
+          std::string found;
+          entry.contacts = readThumbContacts(*contacts, reader.at("contacts"), found);
+          if (!found.empty()) problems.addLines(found);
+        }
+        entry.notations = readNotations(reader);
+        if (auto icon = reader.string("icon", kOptional)) {
+          auto bytes = base64Decode(*icon);
+          if (!bytes) {
+            problems.add(reader.at("icon"), "not valid base64");
+          } else if (bytes->size() < 8 || !std::equal(kPngMagic, kPngMagic + 8, bytes->begin())) {
+            problems.add(reader.at("icon"), "not a PNG image");
+          } else {
+            entry.icon = std::move(*bytes);
+          }
+        }
+      });
 }
 
 std::optional<PostureEntry> readPostureEntry(const Json& value, const std::string& path,
                                              JsonProblems& problems) {
-  if (!value.is_object()) {
-    problems.expected(path, "an object", value);
-    return std::nullopt;
-  }
-  JsonObjectReader reader(value, path, problems);
-  PostureEntry entry;
-  if (auto name = reader.string("name", kRequired)) entry.name = *name;
-  if (const Json* posture = reader.object("posture")) {
-    PostureJsonOptions options;
-    options.requireFormat = false;
-    options.pathPrefix = reader.at("posture") + ".";
-    auto parsed = postureFromJson(*posture, options);
-    if (parsed) {
-      entry.posture = std::move(parsed).value();
-      fillComputedFields(entry.posture);
-      entry.locations = classifyLocations(entry.posture.computed);
-    } else {
-      problems.addLines(parsed.error().message);
-    }
-  } else if (reader.find("posture") == nullptr) {
-    problems.add(reader.at("posture"), "missing (a posture document)");
-  }
-  entry.info = readInfo(reader);
-  reader.rejectUnknown({"locations"});
-  if (entry.name.empty()) return std::nullopt;
-  return entry;
+  return readNamedEntry<PostureEntry>(
+      value, path, problems,
+      [&](JsonObjectReader& reader, PostureEntry& entry) {
+        if (const Json* posture = reader.object("posture")) {
+          PostureJsonOptions options;
+          options.requireFormat = false;
+          options.pathPrefix = reader.at("posture") + ".";
+          auto parsed = postureFromJson(*posture, options);
+          if (parsed) {
+            entry.posture = std::move(parsed).value();
+            fillComputedFields(entry.posture);
+            entry.locations = classifyLocations(entry.posture.computed);
+          } else {
+            problems.addLines(parsed.error().message);
+          }
+        } else if (reader.find("posture") == nullptr) {
+          problems.add(reader.at("posture"), "missing (a posture document)");
+        }
+      },
+      {"locations"});
 }
 
 std::optional<FacialSignalEntry> readFacialSignal(const Json& value, const std::string& path,
                                                   JsonProblems& problems) {
-  if (!value.is_object()) {
-    problems.expected(path, "an object", value);
-    return std::nullopt;
-  }
-  JsonObjectReader reader(value, path, problems);
-  FacialSignalEntry entry;
-  if (auto name = reader.string("name", kRequired)) entry.name = *name;
-  if (const Json* expression = reader.find("expression");
-      expression != nullptr && !expression->is_null()) {
-    if (!expression->is_string()) {
-      problems.add(reader.at("expression"), "expected a string or null");
-    } else if (auto parsed = parseExpression(expression->get<std::string>())) {
-      entry.expression = parsed;
-    } else {
-      problems.add(reader.at("expression"),
-                   "\"" + expression->get<std::string>() +
-                       "\" is not a basic expression (expected anger, disgust, fear, "
-                       "happiness, sadness or surprise)");
-    }
-  }
-  const DofInfo& degreeInfo = dofInfo(Dof::head_facialDegree);
-  if (auto degree = reader.number("degree", degreeInfo.min, degreeInfo.max))
-    entry.degree = static_cast<float>(*degree);
-  if (const Json* features = reader.object("features")) {
-    for (auto it = features->begin(); it != features->end(); ++it) {
-      const std::string where = reader.at("features") + "." + it.key();
-      std::int64_t* target = it.key() == "rEyeID"    ? &entry.rEyeId
-                             : it.key() == "lEyeID"  ? &entry.lEyeId
-                             : it.key() == "mouthID" ? &entry.mouthId
-                                                     : nullptr;
-      if (target == nullptr) {
-        problems.add(where, "unknown feature (expected rEyeID, lEyeID, mouthID)");
-        continue;
-      }
-      const FieldInfo& info = fieldInfo(*findField("head." + it.key()));
-      if (auto id = readJsonInteger(it.value(), where, problems, info.min, info.max)) *target = *id;
-    }
-  }
-  if (const Json* head = reader.object("head")) {
-    for (auto it = head->begin(); it != head->end(); ++it) {
-      const std::string where = reader.at("head") + "." + it.key();
-      const auto dof = findDof("head." + it.key());
-      if (!dof || *dof == Dof::head_facialDegree) {
-        problems.add(where,
-                     "unknown head angle (expected nodA, tiltA, turnA, gazeTurnA, gazeRaiseA)");
-        continue;
-      }
-      if (auto angle = readDofValue(it.value(), *dof, where, problems))
-        entry.head.emplace_back(*dof, *angle);
-    }
-  }
-  entry.info = readInfo(reader);
-  reader.rejectUnknown();
-  if (entry.name.empty()) return std::nullopt;
-  return entry;
+  return readNamedEntry<FacialSignalEntry>(
+      value, path, problems, [&](JsonObjectReader& reader, FacialSignalEntry& entry) {
+        if (const Json* expression = reader.find("expression");
+            expression != nullptr && !expression->is_null()) {
+          if (!expression->is_string()) {
+            problems.add(reader.at("expression"), "expected a string or null");
+          } else if (auto parsed = parseExpression(expression->get<std::string>())) {
+            entry.expression = parsed;
+          } else {
+            problems.add(reader.at("expression"),
+                         "\"" + expression->get<std::string>() +
+                             "\" is not a basic expression (expected anger, disgust, fear, "
+                             "happiness, sadness or surprise)");
+          }
+        }
+        const DofInfo& degreeInfo = dofInfo(Dof::head_facialDegree);
+        if (auto degree = reader.number("degree", degreeInfo.min, degreeInfo.max))
+          entry.degree = static_cast<float>(*degree);
+        if (const Json* features = reader.object("features")) {
+          for (auto it = features->begin(); it != features->end(); ++it) {
+            const std::string where = reader.at("features") + "." + it.key();
+            std::int64_t* target = it.key() == "rEyeID"    ? &entry.rEyeId
+                                   : it.key() == "lEyeID"  ? &entry.lEyeId
+                                   : it.key() == "mouthID" ? &entry.mouthId
+                                                           : nullptr;
+            if (target == nullptr) {
+              problems.add(where, "unknown feature (expected rEyeID, lEyeID, mouthID)");
+              continue;
+            }
+            const FieldInfo& info = fieldInfo(*findField("head." + it.key()));
+            if (auto id = readJsonInteger(it.value(), where, problems, info.min, info.max))
+              *target = *id;
+          }
+        }
+        if (const Json* head = reader.object("head")) {
+          for (auto it = head->begin(); it != head->end(); ++it) {
+            const std::string where = reader.at("head") + "." + it.key();
+            const auto dof = findDof("head." + it.key());
+            if (!dof || *dof == Dof::head_facialDegree) {
+              problems.add(
+                  where, "unknown head angle (expected nodA, tiltA, turnA, gazeTurnA, gazeRaiseA)");
+              continue;
+            }
+            if (auto angle = readDofValue(it.value(), *dof, where, problems))
+              entry.head.emplace_back(*dof, *angle);
+          }
+        }
+      });
 }
 
 // The members of a gesture entry that are the lexicon's, not its document's.

@@ -20,25 +20,50 @@ HandConfiguration anglesFromText(const std::string& text) {
   return angles;
 }
 
+// The row of entry `id` that an SQL statement selects (its ?1), reset when this goes: also when
+// what it holds does not read back.
+class EntryRow {
+ public:
+  EntryRow(sql::Database& db, std::string_view sql, std::int64_t id)
+      : select_(db.cached(sql)), reset_(select_) {
+    select_.bind(1, id);
+    found_ = select_.step();
+  }
+  bool found() const { return found_; }
+  sql::Statement& select() { return select_; }
+  // The entry's description, review and source: columns `first` to `first` + 2.
+  EntryInfo info(int first);
+
+ private:
+  sql::Statement& select_;
+  sql::ResetOnExit reset_;
+  bool found_ = false;
+};
+
 Review reviewFrom(const std::string& text) {
   return parseReview(text).value_or(Review::Approximation);
+}
+
+EntryInfo EntryRow::info(int first) {
+  return {select_.text(first), reviewFrom(select_.text(first + 1)), select_.text(first + 2)};
 }
 
 }  // namespace
 
 std::optional<HandConfigurationEntry> readHandConfiguration(sql::Database& db, std::int64_t id) {
-  sql::Statement& select = db.cached(
+  EntryRow row(
+      db,
       "SELECT name, angles, icon, description, review, source, contacts FROM hand_configuration "
-      "WHERE id = ?1");
-  const sql::ResetOnExit reset(select);
-  select.bind(1, id);
-  if (!select.step()) return std::nullopt;
+      "WHERE id = ?1",
+      id);
+  if (!row.found()) return std::nullopt;
+  sql::Statement& select = row.select();
   HandConfigurationEntry entry;
   entry.id = id;
   entry.name = select.text(0);
   entry.angles = anglesFromText(select.text(1));
   entry.icon = select.blob(2);
-  entry.info = {select.text(3), reviewFrom(select.text(4)), select.text(5)};
+  entry.info = row.info(3);
   entry.contacts = static_cast<ThumbContacts>(select.integer(6) & kAllThumbContacts);
   select.reset();
   entry.notations = readNotations(db,
@@ -49,12 +74,13 @@ std::optional<HandConfigurationEntry> readHandConfiguration(sql::Database& db, s
 }
 
 std::optional<PostureEntry> readPosture(sql::Database& db, std::int64_t id) {
-  sql::Statement& select = db.cached(
+  EntryRow row(
+      db,
       "SELECT name, document, location_key, description, review, source FROM posture WHERE id = "
-      "?1");
-  const sql::ResetOnExit reset(select);
-  select.bind(1, id);
-  if (!select.step()) return std::nullopt;
+      "?1",
+      id);
+  if (!row.found()) return std::nullopt;
+  sql::Statement& select = row.select();
   PostureEntry entry;
   entry.id = id;
   entry.name = select.text(0);
@@ -69,19 +95,20 @@ std::optional<PostureEntry> readPosture(sql::Database& db, std::int64_t id) {
   entry.posture[Field::ID] = id;
   fillComputedFields(entry.posture);
   entry.locations = locationFromKey(static_cast<int>(select.integer(2)));
-  entry.info = {select.text(3), reviewFrom(select.text(4)), select.text(5)};
+  entry.info = row.info(3);
   select.reset();
   return entry;
 }
 
 std::optional<FacialSignalEntry> readFacialSignal(sql::Database& db, std::int64_t id) {
-  sql::Statement& select = db.cached(
+  EntryRow row(
+      db,
       "SELECT name, expression, degree, r_eye_id, l_eye_id, mouth_id, head, description, review, "
       "source "
-      "FROM facial_signal WHERE id = ?1");
-  const sql::ResetOnExit reset(select);
-  select.bind(1, id);
-  if (!select.step()) return std::nullopt;
+      "FROM facial_signal WHERE id = ?1",
+      id);
+  if (!row.found()) return std::nullopt;
+  sql::Statement& select = row.select();
   FacialSignalEntry entry;
   entry.id = id;
   entry.name = select.text(0);
@@ -96,39 +123,39 @@ std::optional<FacialSignalEntry> readFacialSignal(sql::Database& db, std::int64_
   for (auto it = head.begin(); it != head.end(); ++it) {
     if (const auto dof = findDof(it.key())) entry.head.emplace_back(*dof, it.value().get<float>());
   }
-  entry.info = {select.text(7), reviewFrom(select.text(8)), select.text(9)};
+  entry.info = row.info(7);
   select.reset();
   return entry;
 }
 
 std::optional<GestureEntry> readGesture(sql::Database& db, std::int64_t id) {
-  sql::Statement& select =
-      db.cached("SELECT name, document, description, review, source FROM gesture WHERE id = ?1");
-  const sql::ResetOnExit reset(select);
-  select.bind(1, id);
-  if (!select.step()) return std::nullopt;
+  EntryRow row(db, "SELECT name, document, description, review, source FROM gesture WHERE id = ?1",
+               id);
+  if (!row.found()) return std::nullopt;
+  sql::Statement& select = row.select();
   GestureEntry entry;
   entry.id = id;
   entry.name = select.text(0);
   entry.document = Json::parse(select.text(1));
-  entry.info = {select.text(2), reviewFrom(select.text(3)), select.text(4)};
+  entry.info = row.info(2);
   select.reset();
   return entry;
 }
 
 std::optional<SignEntry> readSign(sql::Database& db, std::int64_t id) {
-  sql::Statement& select = db.cached(
+  EntryRow row(
+      db,
       "SELECT gloss, language, document, description, review, source, uses, notations, words FROM "
-      "sign WHERE id = ?1");
-  const sql::ResetOnExit reset(select);  // also when the stored JSON does not read back
-  select.bind(1, id);
-  if (!select.step()) return std::nullopt;
+      "sign WHERE id = ?1",
+      id);
+  if (!row.found()) return std::nullopt;
+  sql::Statement& select = row.select();
   SignEntry entry;
   entry.id = id;
   entry.gloss = select.text(0);
   entry.language = select.text(1);
   entry.document = Json::parse(select.text(2));
-  entry.info = {select.text(3), reviewFrom(select.text(4)), select.text(5)};
+  entry.info = row.info(3);
   entry.uses = select.integer(6);
   entry.notations = notationsFromColumn(select.text(7));
   entry.words = wordsFromColumn(select.text(8));

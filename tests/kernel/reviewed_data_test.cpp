@@ -69,11 +69,26 @@ struct Damage {
   const char* message;
 };
 
+// Each damaged copy of the bundled file is refused with the message of its damage.
+template <typename T, std::size_t N>
+void expectRefused(Result<T> (*read)(std::string_view), std::string_view bundled,
+                   const Damage (&damages)[N]) {
+  for (const Damage& damage : damages) {
+    Json document = Json::parse(bundled);
+    damage.edit(document);
+    const auto result = read(document.dump());
+    ASSERT_FALSE(result.ok()) << damage.name;
+    EXPECT_NE(result.error().message.find(damage.message), std::string::npos)
+        << damage.name << ": " << result.error().message;
+  }
+}
+
 TEST(ReviewedData, DamagedFilesAreRefusedNamingThePlace) {
   const Damage bodies[] = {
       {"OutOfRange", [](Json& d) { d["heightFractions"]["hip"] = 1.5; },
        "heightFractions.hip: 1.5 is outside (0, 1]"},
       {"Missing", [](Json& d) { d["phalanges"].erase("ring"); }, "phalanges.ring: missing"},
+      {"MissingGroup", [](Json& d) { d.erase("designFractions"); }, "designFractions: missing"},
       {"NotThree",
        [](Json& d) {
          d["handPositions"]["thumbCMC"] = Json::array({0, 1});
@@ -84,14 +99,7 @@ TEST(ReviewedData, DamagedFilesAreRefusedNamingThePlace) {
       {"UnknownSource", [](Json& d) { d["phalanges"]["source"] = "folklore"; },
        "phalanges.source: \"folklore\" is not in \"sources\""},
   };
-  for (const Damage& damage : bodies) {
-    Json document = Json::parse(bundledCanonicalBodyJson());
-    damage.edit(document);
-    const auto read = parseCanonicalBodyProportions(document.dump());
-    ASSERT_FALSE(read.ok()) << damage.name;
-    EXPECT_NE(read.error().message.find(damage.message), std::string::npos)
-        << damage.name << ": " << read.error().message;
-  }
+  expectRefused(parseCanonicalBodyProportions, bundledCanonicalBodyJson(), bodies);
   const Damage sentences[] = {
       {"Order", [](Json& d) { d["epenthesis"]["minimumSeconds"] = 0.7; },
        "epenthesis: expected minimumSeconds <= maximumSeconds"},
@@ -102,14 +110,7 @@ TEST(ReviewedData, DamagedFilesAreRefusedNamingThePlace) {
       {"Type", [](Json& d) { d["assimilation"]["degree"] = "half"; },
        "assimilation.degree: expected a number, found a string"},
   };
-  for (const Damage& damage : sentences) {
-    Json document = Json::parse(bundledSentenceDefaultsJson());
-    damage.edit(document);
-    const auto read = parseSentenceDefaults(document.dump());
-    ASSERT_FALSE(read.ok()) << damage.name;
-    EXPECT_NE(read.error().message.find(damage.message), std::string::npos)
-        << damage.name << ": " << read.error().message;
-  }
+  expectRefused(parseSentenceDefaults, bundledSentenceDefaultsJson(), sentences);
   EXPECT_FALSE(parseSentenceDefaults("{").ok());
 }
 

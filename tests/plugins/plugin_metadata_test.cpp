@@ -47,23 +47,23 @@ TEST(PluginMetadata, OptionalFieldsMayBeLeftOut) {
 TEST(PluginMetadata, EveryProblemIsNamed) {
   EXPECT_EQ(
       errorOf(R"({"format": "signwright.plugin/2", "id": "a b", "kind": "avatar", "vers": 1})"),
-      "vers: unknown field\nformat: expected \"signwright.plugin/1\", got "
+      "vers: unknown field\nformat: expected \"signwright.plugin/1\", found "
       "\"signwright.plugin/2\"\nid: 'a b' is not a plugin id (letters, digits, '.', '-', "
       "'_')\nkind: 'avatar' is not one of body-model, renderer, notation-system, "
       "input-device, exporter, importer\nversion: missing");
   EXPECT_EQ(errorOf(R"({"id": 3, "kind": "renderer", "version": ""})"),
-            "format: missing\nid: expected a string, got a number\nversion: empty");
+            "format: missing\nid: expected a string, found a number\nversion: empty");
   EXPECT_EQ(errorOf(R"({"format": "signwright.plugin/1", "id": "x", "kind": "renderer",
                         "version": "1", "depends": ["x", 4, "no way"]})"),
-            "depends[1]: expected a string, got a number\ndepends[2]: 'no way' is not a plugin "
+            "depends[1]: expected a string, found a number\ndepends[2]: 'no way' is not a plugin "
             "id\ndepends: a plugin cannot depend on itself");
   EXPECT_EQ(errorOf(R"({"format": "signwright.plugin/1", "id": "x", "kind": "renderer",
                         "version": "1", "configuration": {"a": 1, "b": {"value": 2},
                         "c": {"default": 1, "description": 5}}})"),
-            "configuration.a: expected {\"default\": ..., \"description\": ...}, got a "
+            "configuration.a: expected {\"default\": ..., \"description\": ...}, found a "
             "number\nconfiguration.b.value: unknown field\nconfiguration.b.default: "
-            "missing\nconfiguration.c.description: expected a string, got a number");
-  EXPECT_EQ(errorOf("[1, 2]"), "expected a JSON object, got an array");
+            "missing\nconfiguration.c.description: expected a string, found a number");
+  EXPECT_EQ(errorOf("[1, 2]"), "expected a JSON object, found an array");
   EXPECT_EQ(errorOf("{").rfind("not valid JSON: [json.exception.parse_error.101]", 0), 0u);
 }
 
@@ -75,10 +75,10 @@ TEST(PluginConfiguration, OverridesReplaceDefaultsOfTheSameType) {
   EXPECT_EQ(*configuration,
             (ordered_json{{"rate", 90.5}, {"port", "/dev/ttyUSB0"}, {"extra", {1, 2}}}));
   EXPECT_EQ(applyConfiguration(metadata, {{"rate", "fast"}, {"baud", 9600}}).error().message,
-            "configuration.rate: expected a number like its default, got a string\n"
+            "configuration.rate: expected a number like its default, found a string\n"
             "configuration.baud: unknown key (known: 'rate', 'port', 'extra')");
   EXPECT_EQ(applyConfiguration(metadata, ordered_json::array()).error().message,
-            "configuration: expected an object, got an array");
+            "configuration: expected an object, found an array");
 }
 
 }  // namespace

@@ -190,7 +190,7 @@ TEST_F(ZooPlugin, ConfigurationReachesTheFactory) {
             "'left'");
   EXPECT_EQ(
       registry->create<NotationSystem>("org.signwright.zoo.flex", {{"hand", 3}}).error().message,
-      "configuration.hand: expected a string like its default, got a number");
+      "configuration.hand: expected a string like its default, found a number");
   EXPECT_EQ(registry->create<NotationSystem>("org.signwright.zoo.flex", {{"foot", "left"}})
                 .error()
                 .message,

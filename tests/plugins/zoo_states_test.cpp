@@ -69,7 +69,7 @@ std::vector<Expected> expectedStates() {
       {"sw_zoo_bad_metadata", PluginState::BadMetadata,
        "metadata sw_zoo_bad_metadata.json: licence: unknown field; kind: 'avatar' is not one of "
        "body-model, renderer, notation-system, input-device, exporter, importer; version: missing; "
-       "depends: expected an array of plugin ids, got a string"},
+       "depends: expected an array of plugin ids, found a string"},
       {"sw_zoo_garbage", PluginState::NotAPlugin,
        "cannot be loaded: " + zooPath("sw_zoo_garbage.so") + ": invalid ELF header"},
   };

@@ -3,32 +3,17 @@
 #include <algorithm>
 #include <string>
 
+#include "signwright/kernel/json_reader.hpp"
+
 namespace signwright::plugin {
 namespace {
 
 using nlohmann::ordered_json;
 
-class Problems {
- public:
-  void add(std::string line) { lines_.push_back(std::move(line)); }
-  bool empty() const { return lines_.empty(); }
-  Error error() const {
-    std::string message;
-    for (const std::string& line : lines_) message += (message.empty() ? "" : "\n") + line;
-    return Error{message};
-  }
-
- private:
-  std::vector<std::string> lines_;
-};
+using Problems = JsonProblems;
 
 std::string typeName(const ordered_json& value) {
-  if (value.is_number()) return "a number";
-  if (value.is_string()) return "a string";
-  if (value.is_boolean()) return "a boolean";
-  if (value.is_array()) return "an array";
-  if (value.is_object()) return "an object";
-  return "null";
+  return std::string(jsonTypeName(value));
 }
 
 bool isIdCharacter(char c) {
@@ -53,15 +38,15 @@ void readString(const ordered_json& document, const char* key, bool required, st
                 Problems& problems) {
   const auto found = document.find(key);
   if (found == document.end()) {
-    if (required) problems.add(std::string(key) + ": missing");
+    if (required) problems.add(key, "missing");
     return;
   }
   if (!found->is_string()) {
-    problems.add(std::string(key) + ": expected a string, got " + typeName(*found));
+    problems.expected(key, "a string", *found);
     return;
   }
   out = found->get<std::string>();
-  if (required && out.empty()) problems.add(std::string(key) + ": empty");
+  if (required && out.empty()) problems.add(key, "empty");
 }
 
 void readIdList(const ordered_json& document, const char* key, std::vector<std::string>& out,
@@ -69,16 +54,16 @@ void readIdList(const ordered_json& document, const char* key, std::vector<std::
   const auto found = document.find(key);
   if (found == document.end()) return;
   if (!found->is_array()) {
-    problems.add(std::string(key) + ": expected an array of plugin ids, got " + typeName(*found));
+    problems.expected(key, "an array of plugin ids", *found);
     return;
   }
   for (std::size_t i = 0; i < found->size(); ++i) {
     const ordered_json& item = (*found)[i];
-    const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
+    const std::string where = jsonItemPath(key, i);
     if (!item.is_string()) {
-      problems.add(where + ": expected a string, got " + typeName(item));
+      problems.expected(where, "a string", item);
     } else if (!isValidId(item.get<std::string>())) {
-      problems.add(where + ": '" + item.get<std::string>() + "' is not a plugin id");
+      problems.add(where, "'" + item.get<std::string>() + "' is not a plugin id");
     } else {
       out.push_back(item.get<std::string>());
     }
@@ -94,7 +79,7 @@ Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
   } catch (const ordered_json::parse_error& error) {
     return Error{std::string("not valid JSON: ") + error.what()};
   }
-  if (!document.is_object()) return Error{"expected a JSON object, got " + typeName(document)};
+  if (!document.is_object()) return Error{"expected a JSON object, found " + typeName(document)};
 
   Problems problems;
   PluginMetadata metadata;
@@ -103,18 +88,18 @@ Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
                                             "depends", "provides",    "configuration"};
   for (const auto& [key, value] : document.items()) {
     if (std::find(std::begin(kFields), std::end(kFields), key) == std::end(kFields)) {
-      problems.add(key + ": unknown field");
+      problems.add(key, "unknown field");
     }
   }
   std::string format;
   readString(document, "format", true, format, problems);
   if (!format.empty() && format != kPluginMetadataFormat) {
-    problems.add("format: expected \"" + std::string(kPluginMetadataFormat) + "\", got \"" +
-                 format + "\"");
+    problems.add("format", "expected \"" + std::string(kPluginMetadataFormat) + "\", found \"" +
+                               format + "\"");
   }
   readString(document, "id", true, metadata.id, problems);
   if (!metadata.id.empty() && !isValidId(metadata.id)) {
-    problems.add("id: '" + metadata.id + "' is not a plugin id (letters, digits, '.', '-', '_')");
+    problems.add("id", "'" + metadata.id + "' is not a plugin id (letters, digits, '.', '-', '_')");
   }
   std::string kind;
   readString(document, "kind", true, kind, problems);
@@ -122,7 +107,7 @@ Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
     if (auto known = kindFromName(kind)) {
       metadata.kind = *known;
     } else {
-      problems.add("kind: '" + kind + "' is not one of " + kindList());
+      problems.add("kind", "'" + kind + "' is not one of " + kindList());
     }
   }
   readString(document, "version", true, metadata.version, problems);
@@ -132,34 +117,33 @@ Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
   readIdList(document, "provides", metadata.provides, problems);
   if (std::find(metadata.depends.begin(), metadata.depends.end(), metadata.id) !=
       metadata.depends.end()) {
-    problems.add("depends: a plugin cannot depend on itself");
+    problems.add("depends", "a plugin cannot depend on itself");
   }
 
   if (auto found = document.find("configuration"); found != document.end()) {
     if (!found->is_object()) {
-      problems.add("configuration: expected an object, got " + typeName(*found));
+      problems.expected("configuration", "an object", *found);
     } else {
       for (const auto& [key, entry] : found->items()) {
         const std::string where = "configuration." + key;
         if (!entry.is_object()) {
-          problems.add(where + ": expected {\"default\": ..., \"description\": ...}, got " +
-                       typeName(entry));
+          problems.expected(where, "{\"default\": ..., \"description\": ...}", entry);
           continue;
         }
         for (const auto& [field, value] : entry.items()) {
           if (field != "default" && field != "description") {
-            problems.add(where + "." + field + ": unknown field");
+            problems.add(where + "." + field, "unknown field");
           }
         }
         const auto value = entry.find("default");
         if (value == entry.end()) {
-          problems.add(where + ".default: missing");
+          problems.add(where + ".default", "missing");
           continue;
         }
         metadata.configuration[key] = *value;
         const auto description = entry.find("description");
         if (description != entry.end() && !description->is_string()) {
-          problems.add(where + ".description: expected a string, got " + typeName(*description));
+          problems.expected(where + ".description", "a string", *description);
         } else {
           metadata.configurationDescriptions[key] =
               description == entry.end() ? std::string() : description->get<std::string>();
@@ -167,14 +151,14 @@ Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
       }
     }
   }
-  if (!problems.empty()) return problems.error();
+  if (!problems.empty()) return Error{problems.text()};
   return metadata;
 }
 
 Result<ordered_json> applyConfiguration(const PluginMetadata& metadata,
                                         const ordered_json& overrides) {
   if (!overrides.is_object()) {
-    return Error{"configuration: expected an object, got " + typeName(overrides)};
+    return Error{"configuration: expected an object, found " + typeName(overrides)};
   }
   ordered_json configuration = metadata.configuration;
   Problems problems;
@@ -185,19 +169,20 @@ Result<ordered_json> applyConfiguration(const PluginMetadata& metadata,
       for (const auto& [name, unused] : metadata.configuration.items()) {
         known += (known.empty() ? "'" : ", '") + name + "'";
       }
-      problems.add("configuration." + key +
-                   ": unknown key (known: " + (known.empty() ? std::string("none") : known) + ")");
+      problems.add("configuration." + key,
+                   "unknown key (known: " + (known.empty() ? std::string("none") : known) + ")");
       continue;
     }
     const bool sameType = current->is_null() || typeName(*current) == typeName(value);
     if (!sameType) {
-      problems.add("configuration." + key + ": expected " + typeName(*current) +
-                   " like its default, got " + typeName(value));
+      problems.add(
+          "configuration." + key,
+          Problems::expectedMessage(typeName(*current) + " like its default", jsonTypeName(value)));
       continue;
     }
     *current = value;
   }
-  if (!problems.empty()) return problems.error();
+  if (!problems.empty()) return Error{problems.text()};
   return configuration;
 }
 

@@ -10,25 +10,18 @@
 #include <glm/vec4.hpp>
 
 #include "signwright/kernel/dof.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/posture.hpp"
 #include "signwright/kernel/result.hpp"
 
 namespace signwright::plugin {
 
-// Collects "where: why" lines into one Error.
-class Problems {
+// Collects "where: why" lines into one Error: the kernel's problem list (json_reader.hpp), given
+// whole lines.
+class Problems : public JsonProblems {
  public:
-  void add(std::string line) { lines_.push_back(std::move(line)); }
-  bool empty() const { return lines_.empty(); }
-  Status status() const {
-    if (lines_.empty()) return {};
-    std::string message;
-    for (const std::string& line : lines_) message += (message.empty() ? "" : "\n") + line;
-    return Error{message};
-  }
-
- private:
-  std::vector<std::string> lines_;
+  using JsonProblems::add;
+  void add(std::string_view line) { addLines(line); }
 };
 
 inline bool isFinite(glm::vec3 v) {

@@ -108,27 +108,16 @@ static_assert(sideJoint(Side::Left, SideJoint::PinkyTip) == CanonicalJoint::lPin
 // above the floor and lengths as fractions of the standing height H, hand parts as fractions of
 // the hand length.
 struct CanonicalBodyProportions {
-  // Drillis & Contini (1966).
-  float bodyCentreHeight = 0.0f;  // near the standing centre of mass; the body frame origin
-  float hipHeight = 0.0f;         // greater trochanter
-  float kneeHeight = 0.0f;
-  float ankleHeight = 0.0f;
-  float footLength = 0.0f;
-  float shoulderHeight = 0.0f;  // acromion
-  float chinHeight = 0.0f;
-  float eyeHeight = 0.0f;
-  float navelHeight = 0.0f;
-  float upperArmLength = 0.0f;
-  float forearmLength = 0.0f;
-  float handLength = 0.0f;
-  float shoulderWidth = 0.0f;  // biacromial
-  // Design estimates (no tabulated source).
-  float hipJointHalfSpacing = 0.0f;
-  float glenohumeralInset = 0.0f;  // joint centre medial of the acromion
-  float atlasHeight = 0.0f;        // the head's nod/tilt/turn pivot
-  float eyeForward = 0.0f;
-  float eyeHalfSpacing = 0.0f;
-  float chestFront = 0.0f;
+  // Drillis & Contini (1966): heights above the floor and lengths. The body centre is near the
+  // standing centre of mass (the body frame's origin), the hip is the greater trochanter, the
+  // shoulder the acromion; the shoulder width is biacromial.
+  float bodyCentreHeight = 0, hipHeight = 0, kneeHeight = 0, ankleHeight = 0, footLength = 0;
+  float shoulderHeight = 0, chinHeight = 0, eyeHeight = 0, navelHeight = 0;
+  float upperArmLength = 0, forearmLength = 0, handLength = 0, shoulderWidth = 0;
+  // Design estimates (no tabulated source): the shoulder joint centre medial of the acromion
+  // (glenohumeralInset) and the height of the head's nod/tilt/turn pivot (atlasHeight) among them.
+  float hipJointHalfSpacing = 0, glenohumeralInset = 0, atlasHeight = 0;
+  float eyeForward = 0, eyeHalfSpacing = 0, chestFront = 0;
   // Fractions of hand length (Buchholz, Armstrong & Goldstein 1992): metacarpal, proximal and
   // distal for the thumb; proximal, middle and distal for the fingers (index to pinky).
   std::array<float, 3> thumbSegments{};

@@ -283,6 +283,51 @@ std::vector<std::string> readDataFileHeader(JsonObjectReader& document, std::str
 std::optional<std::string> readDataSource(JsonObjectReader& group,
                                           const std::vector<std::string>& sources);
 
+// A group of a reviewed data file: a required object member whose numbers the caller reads, with
+// its source (readDataSource) and an "about" for people. A group that is missing or not an object
+// is reported once, and then reads nothing.
+class DataGroup {
+ public:
+  DataGroup(JsonObjectReader& document, const std::vector<std::string>& sources,
+            std::string_view key);
+  DataGroup(const DataGroup&) = delete;
+  DataGroup& operator=(const DataGroup&) = delete;
+
+  bool present() const { return present_; }
+  JsonObjectReader& members() { return members_; }
+  // A required number in [min, max] ((min, max] with `minOpen`) into `out`.
+  template <typename T>
+  void number(std::string_view key, double min, double max, bool minOpen, T& out) {
+    if (!present_) return;
+    if (auto value = members_.number(key, min, max, minOpen, JsonObjectReader::Required))
+      out = static_cast<T>(*value);
+  }
+  // Refuses the keys not read.
+  void finish() {
+    if (present_) members_.rejectUnknown();
+  }
+
+ private:
+  bool present_;
+  JsonObjectReader members_;
+};
+
+// Reads a reviewed data file: its header, then `read(reader, sources, value)` for the rest, and
+// refuses unknown keys. What `read` filled in, or every problem.
+template <typename T, typename Read>
+Result<T> readDataFile(std::string_view text, std::string_view format, Read read) {
+  JsonProblems problems;
+  const auto document = parseJsonDocument(text, problems);
+  if (!document) return Error{problems.text()};
+  JsonObjectReader reader(*document, "", problems);
+  const std::vector<std::string> sources = readDataFileHeader(reader, format);
+  T value{};
+  read(reader, sources, value);
+  reader.rejectUnknown();
+  if (!problems.empty()) return Error{problems.text()};
+  return value;
+}
+
 // What a bundled data file held, read once at startup: the kernel tests check every bundled file,
 // so one that does not read is a build defect, and the program stops naming it.
 template <typename T>
