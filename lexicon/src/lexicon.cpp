@@ -18,18 +18,6 @@ namespace signwright::lexicon {
 
 namespace {
 
-template <typename Function>
-auto guarded(Lexicon::Impl& impl, Function&& function) -> decltype(function()) {
-  try {
-    return function();
-  } catch (const sql::SqliteError& error) {
-    return Error{impl.describe(error)};
-  } catch (const nlohmann::json::exception& error) {
-    return Error{impl.path.string() + ": the lexicon holds a document that does not read back (" +
-                 std::string(error.what()) + ")"};
-  }
-}
-
 Status requireWritable(const Lexicon::Impl& impl) {
   if (impl.readOnly) return Error{impl.path.string() + ": opened read-only"};
   return {};
@@ -152,7 +140,7 @@ Status checkSign(Lexicon::Impl& impl, const SignEntry& entry) {
   }
   if (const std::string problems = signListsProblem(entry); !problems.empty()) {
     std::string message;
-    addProblems(message, "sign " + inQuotes(entry.gloss) + ": ", problems);
+    appendProblems(message, "sign " + inQuotes(entry.gloss) + ": ", problems);
     return Error{message};
   }
   if (!isLanguageCode(entry.language)) {
@@ -176,8 +164,8 @@ Result<std::vector<std::int64_t>> linkTargets(sql::Database& db, const SignEntry
     if (auto id = store::findId(db, EntryKind::Sign, link.gloss, language)) {
       ids.push_back(*id);
     } else {
-      addProblem(problems, "links[" + std::to_string(i) + "]: no sign " + inQuotes(link.gloss) +
-                               " (" + language + ")");
+      appendProblem(problems, "links[" + std::to_string(i) + "]: no sign " + inQuotes(link.gloss) +
+                                  " (" + language + ")");
     }
   }
   if (!problems.empty()) return Error{problems};
