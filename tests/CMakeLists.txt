@@ -1,4 +1,7 @@
-# Test suites mirror the source tree; CTest labels: unit, integration, gui, render, device, slow.
+# Test suites mirror the source tree (tests/kernel/plugin_host tests kernel/plugin_host,
+# tests/ui/cli tests ui/cli, ...); support/ holds the helpers of more than one folder;
+# architecture/, bench/ and fuzz/ cut across the tree. CTest labels: unit, integration, gui,
+# render, device, slow.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -21,13 +24,21 @@ function(signwright_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${test_dirs})
-  get_filename_component(leaf ${dir} NAME)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT leaf STREQUAL "bench")
-    add_subdirectory(${leaf})
-  endif()
-endforeach()
+# signwright_add_test_folders([EXCEPT <folder>...]): every direct subfolder of the calling folder
+# that has a CMakeLists.txt, so a folder of tests mirroring one of the source tree is found as it is
+# added (tests/plugins, tests/ui call it too).
+function(signwright_add_test_folders)
+  cmake_parse_arguments(ARG "" "" "EXCEPT" ${ARGN})
+  file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  foreach(dir ${test_dirs})
+    get_filename_component(leaf ${dir} NAME)
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT leaf IN_LIST ARG_EXCEPT)
+      add_subdirectory(${leaf})
+    endif()
+  endforeach()
+endfunction()
+
+signwright_add_test_folders(EXCEPT bench)
 
 if(SIGNWRIGHT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -35,8 +35,9 @@ endif()
 # The editor under its own Xvfb, with the real widgets and plugins (as the GUI tests run it).
 if(TARGET signwright_editor_widgets)
   find_package(Qt6 REQUIRED COMPONENTS Test)
-  add_executable(bench_editor bench_editor.cpp ${PROJECT_SOURCE_DIR}/tests/gui/gui_environment.cpp)
-  target_include_directories(bench_editor PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
+  add_executable(bench_editor bench_editor.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/support/gui_environment.cpp)
+  target_include_directories(bench_editor PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(bench_editor PRIVATE benchmark::benchmark signwright_editor_widgets Qt6::Test)
   signwright_warnings(bench_editor)
   foreach(needed sw_input_mouse_keyboard sw_renderer_gl sw_avatar_generated signwright_default_lexicon)

@@ -12,9 +12,9 @@ add_dependencies(device_tests ${device_plugins})
 # The commands, through the real executable.
 file(GLOB device_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command_test.cpp)
 signwright_add_test(device_command_tests
-                    SOURCES ${device_command_sources} ${PROJECT_SOURCE_DIR}/tests/cli/run_command.cpp
+                    SOURCES ${device_command_sources} ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
                     LIBS signwright_devices LABELS device)
-target_include_directories(device_command_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_include_directories(device_command_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 if(TARGET signwright_lexicon)
   target_link_libraries(device_command_tests PRIVATE signwright_lexicon)
 endif()

@@ -67,7 +67,8 @@ std::vector<std::string> corpus() {
 }  // namespace
 
 TEST(ReferenceImplementation, AgreesOnEverySignOfTheCorpus) {
-  const fs::path dir = fs::path(SIGNWRIGHT_BINARY_DIR) / "tests" / "notation" / "reference";
+  const fs::path dir =
+      fs::path(SIGNWRIGHT_BINARY_DIR) / "tests" / "plugins" / "notation" / "reference";
   fs::create_directories(dir);
   const auto signs = corpus();
   {
@@ -78,8 +79,8 @@ TEST(ReferenceImplementation, AgreesOnEverySignOfTheCorpus) {
   const std::string output = signwright::test::runShellCommand(
       "NODE_PATH='" SIGNWRIGHT_SUTTON_NPM_DIR "/node_modules' '" SIGNWRIGHT_NODE "' '" +
           std::string(SIGNWRIGHT_SOURCE_DIR) +
-          "/tests/notation/signwriting/reference_core.mjs' < '" + (dir / "signs.txt").string() +
-          "'",
+          "/tests/plugins/notation/signwriting/reference_core.mjs' < '" +
+          (dir / "signs.txt").string() + "'",
       status);
   ASSERT_EQ(status, 0) << output;
   std::istringstream lines(output);

@@ -17,7 +17,7 @@ namespace {
 notation::HandShapeCatalog fixtureCatalog() {
   return notation::HandShapeCatalog(
       test::readLexiconFile(fs::path(SIGNWRIGHT_SOURCE_DIR) /
-                            "tests/notation/fixtures/notation_lexicon.json")
+                            "tests/plugins/notation/fixtures/notation_lexicon.json")
           .handConfigurations);
 }
 }  // namespace

@@ -61,7 +61,8 @@ TEST(FontTtfReference, SignBoxesPositionsAndColoursAreTheSame) {
   const std::string output = signwright::test::runShellCommand(
       "NODE_PATH='" SIGNWRIGHT_SUTTON_NPM_DIR "/node_modules' '" SIGNWRIGHT_NODE "' '" +
           std::string(SIGNWRIGHT_SOURCE_DIR) +
-          "/tests/notation/signwriting_drawing/reference_font_ttf.mjs' < '" + input.string() + "'",
+          "/tests/plugins/notation/signwriting_drawing/reference_font_ttf.mjs' < '" +
+          input.string() + "'",
       status);
   fs::remove(input);
   ASSERT_EQ(status, 0) << output;

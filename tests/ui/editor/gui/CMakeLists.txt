@@ -5,10 +5,12 @@ if(NOT TARGET signwright_editor_widgets)
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
 signwright_add_test(editor_gui_tests
-  SOURCES editor_gui_test.cpp gui_main.cpp gui_environment.cpp ${PROJECT_SOURCE_DIR}/tests/cli/run_command.cpp
+  SOURCES editor_gui_test.cpp gui_main.cpp ${PROJECT_SOURCE_DIR}/tests/support/gui_environment.cpp
+          ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
   LIBS signwright_editor_widgets Qt6::Test
   LABELS gui)
-target_include_directories(editor_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/cli)
+target_include_directories(editor_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tests/support)
 set_target_properties(editor_gui_tests PROPERTIES AUTOMOC ON)
 # The tests use the real plugins and the bundled lexicon from the build tree, and the executable.
 add_dependencies(editor_gui_tests signwright signwright_editor)

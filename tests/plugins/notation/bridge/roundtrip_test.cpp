@@ -39,8 +39,8 @@ Rate rateOf(const test::NotationCodec& codec, const lexicon::LexiconContent& con
 }  // namespace
 
 TEST(NotationRoundTrip, KeepsHandShapeAndLocationOfEveryFixtureSign) {
-  const auto content = test::readLexiconFile(fs::path(SIGNWRIGHT_SOURCE_DIR) /
-                                             "tests/notation/fixtures/notation_lexicon.json");
+  const auto content = test::readLexiconFile(
+      fs::path(SIGNWRIGHT_SOURCE_DIR) / "tests/plugins/notation/fixtures/notation_lexicon.json");
   ASSERT_EQ(content.signs.size(), 5u);
   for (const auto& codec : test::notationCodecs()) {
     const Rate rate = rateOf(codec, content);

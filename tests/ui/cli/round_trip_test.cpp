@@ -2,8 +2,8 @@
 // every command that reads that kind of document, with the same meaning. One table of writers, one
 // of readers per kind; each writer's output goes to each reader of its kind. Values exactly on the
 // schema's limits and every entry exported from the default lexicon are among the documents.
-// Rendering is a reader too: tests/cli/round_trip_render_test.cpp (label render) feeds it the same
-// documents.
+// Rendering is a reader too: tests/ui/cli/round_trip_render_test.cpp (label render) feeds it the
+// same documents.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 

@@ -1,3 +1,6 @@
+# The editor's widgets under Xvfb (gui/, label gui).
+add_subdirectory(gui)
+
 # The editor's models and services without a window (label unit; Qt's offscreen platform).
 if(NOT TARGET signwright_editor_services)
   return()

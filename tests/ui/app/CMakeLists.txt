@@ -7,7 +7,7 @@ target_compile_definitions(app_tests PRIVATE
   SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}"
   SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}"
   SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo")
-# The zoo is declared later (tests/plugins): a dependency may name a target made afterwards.
+# The zoo is declared in tests/kernel/plugin_host (a dependency may name a target made afterwards).
 add_dependencies(app_tests signwright_plugin_zoo)
 foreach(needed signwright_default_lexicon sw_avatar_generated sw_renderer_gl)
   if(TARGET ${needed})

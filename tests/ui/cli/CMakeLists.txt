@@ -7,10 +7,12 @@ endif()
 # The tests that draw with OpenGL are a program of their own (label render, left out of the
 # sanitizer run like the other render tests).
 list(FILTER cli_test_sources EXCLUDE REGEX "_render_test.cpp$")
-signwright_add_test(cli_tests SOURCES ${cli_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cpp
+signwright_add_test(cli_tests SOURCES ${cli_test_sources}
+                    ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/round_trip_documents.cpp
                     LIBS Signwright::kernel SQLite::SQLite3 LABELS integration)
-target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(cli_tests signwright)
 foreach(needed sw_notation_signwriting sw_notation_hamnosys sw_notation_stokoe sw_device_5dt
                signwright_default_lexicon signwright_sutton_fonts)
@@ -23,10 +25,11 @@ endforeach()
 # README.md and docs/ (some of which render).
 file(GLOB cli_render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_render_test.cpp)
 signwright_add_test(cli_render_tests SOURCES ${cli_render_test_sources}
-                    ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cpp
+                    ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/round_trip_documents.cpp
                     LIBS Signwright::kernel LABELS render)
-target_include_directories(cli_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(cli_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(cli_render_tests signwright)
 foreach(needed sw_notation_signwriting sw_notation_hamnosys sw_notation_stokoe sw_device_5dt
                sw_device_opengloves sw_avatar_generated sw_renderer_gl signwright_default_lexicon
