@@ -24,21 +24,26 @@ function(signwright_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# signwright_add_test_folders([EXCEPT <folder>...]): every direct subfolder of the calling folder
-# that has a CMakeLists.txt, so a folder of tests mirroring one of the source tree is found as it is
-# added (tests/plugins, tests/ui call it too).
-function(signwright_add_test_folders)
-  cmake_parse_arguments(ARG "" "" "EXCEPT" ${ARGN})
-  file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-  foreach(dir ${test_dirs})
-    get_filename_component(leaf ${dir} NAME)
-    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT leaf IN_LIST ARG_EXCEPT)
-      add_subdirectory(${leaf})
+# The folders of tests/ that have a CMakeLists.txt, except bench (below). A folder without one
+# only groups others (tests/plugins: one folder per plugin; tests/ui: app, cli, editor), and its
+# subfolders are added the same way; a folder with one adds its own subfolders
+# (tests/kernel/plugin_host, tests/ui/editor/gui).
+function(signwright_add_test_folders under)
+  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+       ${CMAKE_CURRENT_SOURCE_DIR}/${under}*)
+  foreach(child ${children})
+    if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} OR child STREQUAL "bench")
+      continue()
+    endif()
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    else()
+      signwright_add_test_folders(${child}/)
     endif()
   endforeach()
 endfunction()
 
-signwright_add_test_folders(EXCEPT bench)
+signwright_add_test_folders("")
 
 if(SIGNWRIGHT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
