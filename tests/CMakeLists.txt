@@ -1,4 +1,7 @@
-# Test suites mirror the source tree; CTest labels: unit, integration, gui, render, device, slow.
+# Test suites mirror the source tree (tests/kernel/plugin_host tests kernel/plugin_host,
+# tests/ui/cli tests ui/cli, ...); support/ holds the helpers of more than one folder;
+# architecture/, bench/ and fuzz/ cut across the tree. CTest labels: unit, integration, gui,
+# render, device, slow.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -21,13 +24,26 @@ function(signwright_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${test_dirs})
-  get_filename_component(leaf ${dir} NAME)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT leaf STREQUAL "bench")
-    add_subdirectory(${leaf})
-  endif()
-endforeach()
+# The folders of tests/ that have a CMakeLists.txt, except bench (below). A folder without one
+# only groups others (tests/plugins: one folder per plugin; tests/ui: app, cli, editor), and its
+# subfolders are added the same way; a folder with one adds its own subfolders
+# (tests/kernel/plugin_host, tests/ui/editor/gui).
+function(signwright_add_test_folders under)
+  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+       ${CMAKE_CURRENT_SOURCE_DIR}/${under}*)
+  foreach(child ${children})
+    if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} OR child STREQUAL "bench")
+      continue()
+    endif()
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    else()
+      signwright_add_test_folders(${child}/)
+    endif()
+  endforeach()
+endfunction()
+
+signwright_add_test_folders("")
 
 if(SIGNWRIGHT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,5 +1,6 @@
-# The plugin kernel's tests. The zoo of tiny plugins (zoo/) is built into a test-only folder,
-# build/tests/plugin_zoo, never into bin/plugins, so `signwright plugins` lists only real plugins.
+# The plugin host's tests (kernel/plugin_host). The zoo of tiny plugins (zoo/) is built into a
+# test-only folder, build/tests/plugin_zoo, never into bin/plugins, so `signwright plugins` lists
+# only real plugins.
 include(${PROJECT_SOURCE_DIR}/cmake/SignwrightPlugin.cmake)
 
 set(zoo_source ${CMAKE_CURRENT_SOURCE_DIR}/zoo)
@@ -82,8 +83,8 @@ add_dependencies(plugin_zoo_tests signwright_plugin_zoo)
 
 # `signwright plugins` run as a real process.
 signwright_add_test(plugins_command_tests
-  SOURCES plugins_command_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/run_command.cpp
+  SOURCES plugins_command_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
   LIBS Signwright::kernel LABELS integration)
-target_include_directories(plugins_command_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_include_directories(plugins_command_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(plugins_command_tests PRIVATE ${zoo_definitions})
 add_dependencies(plugins_command_tests signwright signwright_plugin_zoo)
