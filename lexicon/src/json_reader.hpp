@@ -18,6 +18,8 @@
 #include <system_error>
 #include <vector>
 
+#include "signwright/kernel/utf8.hpp"
+
 namespace signwright::lexicon::json {
 
 // A handler that declares `static constexpr bool kNumberText = false` is given an empty text with
@@ -201,23 +203,6 @@ class Reader {
     }
     return unit;
   }
-  void appendUtf8(long code) {
-    if (code < 0x80) {
-      buffer_ += static_cast<char>(code);
-    } else if (code < 0x800) {
-      buffer_ += static_cast<char>(0xC0 | (code >> 6));
-      buffer_ += static_cast<char>(0x80 | (code & 0x3F));
-    } else if (code < 0x10000) {
-      buffer_ += static_cast<char>(0xE0 | (code >> 12));
-      buffer_ += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      buffer_ += static_cast<char>(0x80 | (code & 0x3F));
-    } else {
-      buffer_ += static_cast<char>(0xF0 | (code >> 18));
-      buffer_ += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-      buffer_ += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      buffer_ += static_cast<char>(0x80 | (code & 0x3F));
-    }
-  }
   // The length of the well-formed UTF-8 sequence (RFC 3629) of two or more bytes at p, 0 if there
   // is none.
   std::size_t utf8(const char* p) const {
@@ -292,7 +277,7 @@ class Reader {
               p += 6;
               code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
             }
-            appendUtf8(code);
+            appendUtf8(buffer_, static_cast<char32_t>(code));
             break;
           }
           default:

@@ -17,8 +17,4 @@ target_compile_definitions(lexicon_tests PRIVATE
   SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}")
 if(TARGET signwright_default_lexicon)
   add_dependencies(lexicon_tests signwright_default_lexicon)
-  # The command's tests copy the bundled default on first use.
-  if(TARGET cli_tests)
-    add_dependencies(cli_tests signwright_default_lexicon)
-  endif()
 endif()
