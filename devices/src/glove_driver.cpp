@@ -109,11 +109,16 @@ Result<SimulationOptions> GloveDriver::simulationOptions(const nlohmann::ordered
   });
 }
 
-nlohmann::ordered_json GloveDriver::settings(const nlohmann::ordered_json& options) const {
+Result<nlohmann::ordered_json> GloveDriver::settings(const nlohmann::ordered_json& options) const {
   nlohmann::ordered_json merged =
       configuration_.is_object() ? configuration_ : nlohmann::ordered_json::object();
-  if (options.is_object()) {
-    for (const auto& [key, value] : options.items()) merged[key] = value;
+  if (!options.is_object()) return merged;
+  for (const auto& [key, value] : options.items()) {
+    if (const auto rule = rules_.find(key); rule != rules_.end()) {
+      if (auto problem = plugin::settingProblem(rule->second, value))
+        return Error{key + ": " + *problem};
+    }
+    merged[key] = value;
   }
   return merged;
 }

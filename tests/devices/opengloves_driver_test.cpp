@@ -206,6 +206,22 @@ TEST(OpenGlovesSimulatedDevice, IsListedAndOpensThroughThePlugin) {
       << bad.error().message;
 }
 
+// The metadata's rules check the open options: the driver keeps no range of its own.
+TEST(OpenGlovesSettings, OpenOptionsAreCheckedByTheMetadata) {
+  auto driver = test::makeDriver(kDriver);
+  const std::pair<ordered_json, std::string> cases[] = {
+      {{{"baud", 10}}, "baud: an integer in [50, 4e+06]"},
+      {{{"maxAnalog", 1023.5}}, "maxAnalog: an integer in [1, 65535]"},
+      {{{"lockStep", "yes"}}, "lockStep: true or false"},
+      {{{"hand", "middle"}}, "hand: \"right\" or \"left\""},
+  };
+  for (const auto& [options, message] : cases) {
+    auto opened = driver->open("sim:opengloves", options);
+    ASSERT_FALSE(opened.ok()) << options.dump();
+    EXPECT_EQ(opened.error().message, message) << options.dump();
+  }
+}
+
 TEST(OpenGlovesTrace, RecordedSessionReplaysAsFastAsPossible) {
   test::TemporaryDirectory directory;
   const std::string trace = (directory.path() / "glove.trace").string();

@@ -81,5 +81,68 @@ TEST(PluginConfiguration, OverridesReplaceDefaultsOfTheSameType) {
             "configuration: expected an object, got an array");
 }
 
+TEST(PluginConfiguration, DeclaredRulesCheckDefaultsAndOverrides) {
+  auto metadata = parsePluginMetadata(R"({
+    "format": "signwright.plugin/1", "id": "a.b", "kind": "input-device", "version": "1",
+    "configuration": {
+      "baud": {"default": 115200, "type": "integer", "min": 50, "max": 4000000},
+      "rate": {"default": 100, "min": 1},
+      "hand": {"default": "right", "values": ["right", "left"]},
+      "lockStep": {"default": true, "type": "boolean"},
+      "name": {"default": ""}
+    }})");
+  ASSERT_TRUE(metadata.ok()) << metadata.error().message;
+  EXPECT_EQ(metadata->configurationRules.size(), 4u);
+  EXPECT_EQ(metadata->configurationRules.at("rate").type, SettingType::Number);
+  EXPECT_EQ(metadata->configurationRules.at("hand").values,
+            (std::vector<std::string>{"right", "left"}));
+  auto configuration = applyConfiguration(*metadata, {{"baud", 9600}, {"hand", "left"}});
+  ASSERT_TRUE(configuration.ok()) << configuration.error().message;
+  EXPECT_EQ((*configuration)["baud"], 9600);
+  EXPECT_EQ((*configuration)["rate"], 100);
+  EXPECT_EQ(applyConfiguration(
+                *metadata,
+                {{"baud", 9600.5}, {"rate", 0}, {"hand", "middle"}, {"lockStep", 1}, {"name", 2}})
+                .error()
+                .message,
+            "configuration.baud: expected an integer in [50, 4e+06], got 9600.5\n"
+            "configuration.rate: expected a number >= 1, got 0\n"
+            "configuration.hand: expected \"right\" or \"left\", got \"middle\"\n"
+            "configuration.lockStep: expected true or false, got 1\n"
+            "configuration.name: expected a string like its default, got a number");
+}
+
+TEST(PluginConfiguration, WrongRulesAreNamed) {
+  EXPECT_EQ(errorOf(R"({"format": "signwright.plugin/1", "id": "x", "kind": "renderer",
+                        "version": "1", "configuration": {
+                        "a": {"default": 1, "type": "float"},
+                        "b": {"default": "x", "min": 0},
+                        "c": {"default": 5, "min": 10, "max": 1},
+                        "d": {"default": 1, "values": ["1"]},
+                        "e": {"default": "up", "values": ["left", "right"]},
+                        "f": {"default": 0, "max": "ten"}}})"),
+            "configuration.a.type: expected one of any, number, integer, string, boolean, array, "
+            "object, got \"float\"\n"
+            "configuration.b.min: only a number or integer setting has one\n"
+            "configuration.c: min is above max\n"
+            "configuration.d.values: only a string setting has them\n"
+            "configuration.e.default: expected \"left\" or \"right\", got \"up\"\n"
+            "configuration.f.max: expected a number, got a string");
+}
+
+TEST(SettingRule, SaysWhatAValueShouldHaveBeen) {
+  const SettingRule baud{SettingType::Integer, 50, 4000000, {}};
+  EXPECT_FALSE(settingProblem(baud, 9600));
+  EXPECT_EQ(settingProblem(baud, 10), "an integer in [50, 4e+06]");
+  EXPECT_EQ(settingProblem(baud, "fast"), "an integer in [50, 4e+06]");
+  const SettingRule mode{SettingType::String, {}, {}, {"auto", "libusb", "poll"}};
+  EXPECT_FALSE(settingProblem(mode, "poll"));
+  EXPECT_EQ(settingProblem(mode, "usb"), "\"auto\", \"libusb\" or \"poll\"");
+  EXPECT_FALSE(settingProblem(SettingRule{}, nullptr));
+  EXPECT_EQ(settingTypeFromName("integer"), SettingType::Integer);
+  EXPECT_EQ(settingTypeName(SettingType::Boolean), "boolean");
+  EXPECT_FALSE(settingTypeFromName("float"));
+}
+
 }  // namespace
 }  // namespace signwright::plugin

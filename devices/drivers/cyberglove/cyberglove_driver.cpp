@@ -38,8 +38,7 @@ std::string gloveName(std::uint8_t sensors, Side side) {
 
 class CyberGloveDriver final : public GloveDriver {
  public:
-  explicit CyberGloveDriver(const PluginContext& context)
-      : GloveDriver(context.id, context.configuration) {
+  explicit CyberGloveDriver(const PluginContext& context) : GloveDriver(context) {
     simulated_.add({"sim:cyberglove", gloveName(22, Side::Right) + " (simulated)", "simulated",
                     cyberGloveChannels(22, Side::Right), 100.0});
     simulated_.add({"sim:cyberglove-18", gloveName(18, Side::Right) + " (simulated)", "simulated",
@@ -48,25 +47,22 @@ class CyberGloveDriver final : public GloveDriver {
 
  private:
   static Side handOf(const ordered_json& s) {
-    return valueOr(text(s, "hand", "right"), std::string("right")) == "left" ? Side::Left
-                                                                             : Side::Right;
+    return s.at("hand").get<std::string>() == "left" ? Side::Left : Side::Right;
   }
 
   std::vector<DeviceDescription> doEnumerate() noexcept override {
     return valueOr(guarded("enumerate",
                            [&]() -> Result<std::vector<DeviceDescription>> {
                              auto devices = simulated_.present(steadyNow());
-                             const ordered_json s = settings(ordered_json::object());
                              for (const SerialPortInfo& port : listSerialPorts())
-                               devices.push_back(portDescription(port, s));
+                               devices.push_back(portDescription(port, configuration()));
                              return devices;
                            }),
                    std::vector<DeviceDescription>{});
   }
 
   static DeviceDescription portDescription(const SerialPortInfo& port, const ordered_json& s) {
-    const auto sensors =
-        static_cast<std::uint8_t>(valueOr(number(s, "sensors", 0, 0, 22), 0.0) == 18 ? 18 : 22);
+    const auto sensors = static_cast<std::uint8_t>(s.at("sensors").get<int>() == 18 ? 18 : 22);
     std::string name = "CyberGlove on " + port.path;
     if (!port.product.empty()) name += " (" + port.product + ")";
     return {port.path, name, "serial", cyberGloveChannels(sensors, handOf(s)), 0.0};
@@ -80,24 +76,17 @@ class CyberGloveDriver final : public GloveDriver {
   }
 
   Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    const ordered_json s = settings(options);
-    auto baud = number(s, "baud", 115200, 50, 4000000);
-    if (!baud.ok()) return baud.error();
-    auto mode = text(s, "mode", "stream");
-    if (!mode.ok()) return mode.error();
-    if (*mode != "stream" && *mode != "poll") return Error{"mode: \"stream\" or \"poll\""};
-    auto rate = number(s, "rate", 100, 1, 1000);
-    if (!rate.ok()) return rate.error();
-    auto sensors = number(s, "sensors", 0, 0, 22);
-    if (!sensors.ok()) return sensors.error();
-    if (*sensors != 0 && *sensors != 18 && *sensors != 22)
+    auto checked = settings(options);
+    if (!checked.ok()) return checked.error();
+    const ordered_json s = std::move(checked).value();
+    const auto baud = s.at("baud").get<std::uint32_t>();
+    const int sensors = s.at("sensors").get<int>();
+    if (sensors != 0 && sensors != 18 && sensors != 22)
       return Error{"sensors: 18, 22, or 0 to ask the glove"};
-    auto hand = text(s, "hand", "right");
-    if (!hand.ok() || (*hand != "right" && *hand != "left"))
-      return Error{"hand: \"right\" or \"left\""};
-    Side side = *hand == "left" ? Side::Left : Side::Right;
-    poll_ = *mode == "poll";
-    pollPeriod_ = static_cast<std::int64_t>(1e9 / *rate);
+    Side side = handOf(s);
+    const double rate = s.at("rate").get<double>();
+    poll_ = s.at("mode").get<std::string>() == "poll";
+    pollPeriod_ = static_cast<std::int64_t>(1e9 / rate);
 
     simulatedId_.clear();
     auto replay = replayTransport(s, signwright::devices::TransportKind::Serial);
@@ -123,15 +112,14 @@ class CyberGloveDriver final : public GloveDriver {
           {.deviceBaud = deviceBaud, .paceToBaud = true});
       if (!bridge.ok()) return bridge.error();
       bridge_ = std::move(bridge).value();
-      auto serial = SerialTransport::open(
-          {.path = bridge_->devicePath(), .baud = static_cast<std::uint32_t>(*baud)});
+      auto serial = SerialTransport::open({.path = bridge_->devicePath(), .baud = baud});
       if (!serial.ok()) return serial.error();
       transport = std::move(serial).value();
       simulatedId_ = id;
       name = "Simulated " + gloveName(count, side) + " on " + bridge_->devicePath();
       kind = "simulated";
     } else {
-      auto serial = SerialTransport::open({.path = id, .baud = static_cast<std::uint32_t>(*baud)});
+      auto serial = SerialTransport::open({.path = id, .baud = baud});
       if (!serial.ok()) return serial.error();
       transport = std::move(serial).value();
       name = "CyberGlove on " + id;
@@ -141,7 +129,7 @@ class CyberGloveDriver final : public GloveDriver {
     sequence_ = 0;
     pendingError_.reset();
     framer_.reset();
-    std::uint8_t count = static_cast<std::uint8_t>(*sensors);
+    std::uint8_t count = static_cast<std::uint8_t>(sensors);
     if (!replaying) {
       // Stop a stream a previous program may have left running, then ask the glove what it is.
       if (Status stopped = send({kCyberGloveStopStream}); !stopped) return stopped.error();
@@ -156,7 +144,7 @@ class CyberGloveDriver final : public GloveDriver {
           transport_.reset();
           bridge_.reset();
           return Error{"no CyberGlove answered \"?S\" on " + id + " within 500 ms (is it on, at " +
-                       std::to_string(static_cast<int>(*baud)) + " baud?)"};
+                       std::to_string(baud) + " baud?)"};
         }
         count = answeredSensors_;
       }
@@ -175,8 +163,8 @@ class CyberGloveDriver final : public GloveDriver {
       }
     }
     DeviceDescription description{id, name, kind, cyberGloveChannels(count, side),
-                                  poll_ ? *rate : 0.0};
-    if (!simulatedId_.empty()) description.sampleRate = poll_ ? *rate : 100.0;
+                                  poll_ ? rate : 0.0};
+    if (!simulatedId_.empty()) description.sampleRate = poll_ ? rate : 100.0;
     prepareChannels(description.channels);
     return description;
   }
@@ -283,16 +271,16 @@ class CyberGloveDriver final : public GloveDriver {
   }
 
   std::vector<HotplugEvent> doPollHotplug() noexcept override {
-    return valueOr(guarded("pollHotplug",
-                           [&]() -> Result<std::vector<HotplugEvent>> {
-                             auto events = simulated_.poll(steadyNow());
-                             const ordered_json s = settings(ordered_json::object());
-                             for (const SerialPortEvent& event : pollSerialPorts(ports_)) {
-                               events.push_back({event.kind, portDescription(event.port, s)});
-                             }
-                             return events;
-                           }),
-                   std::vector<HotplugEvent>{});
+    return valueOr(
+        guarded("pollHotplug",
+                [&]() -> Result<std::vector<HotplugEvent>> {
+                  auto events = simulated_.poll(steadyNow());
+                  for (const SerialPortEvent& event : pollSerialPorts(ports_)) {
+                    events.push_back({event.kind, portDescription(event.port, configuration())});
+                  }
+                  return events;
+                }),
+        std::vector<HotplugEvent>{});
   }
 
   std::unique_ptr<PtyBridge> bridge_;

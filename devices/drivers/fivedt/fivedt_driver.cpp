@@ -38,8 +38,7 @@ DeviceDescription describe(std::string id, const FiveDtProduct& product, std::st
 
 class FiveDtDriver final : public GloveDriver {
  public:
-  explicit FiveDtDriver(const PluginContext& context)
-      : GloveDriver(context.id, context.configuration) {
+  explicit FiveDtDriver(const PluginContext& context) : GloveDriver(context) {
     simulated_.add(
         describe("sim:5dt", {Side::Right, 14, FiveDtLink::Wired}, "simulated", " (simulated)"));
     simulated_.add(
@@ -49,9 +48,8 @@ class FiveDtDriver final : public GloveDriver {
   }
 
  private:
-  HidBackend backend(const ordered_json& s) const {
-    auto name = text(s, "hidBackend", "hidraw");
-    return name.ok() ? parseHidBackend(*name).value_or(HidBackend::Hidraw) : HidBackend::Hidraw;
+  static HidBackend backend(const ordered_json& s) {
+    return parseHidBackend(s.at("hidBackend").get<std::string>()).value_or(HidBackend::Hidraw);
   }
 
   std::vector<DeviceDescription> hidGloves(HidBackend which) {
@@ -69,8 +67,7 @@ class FiveDtDriver final : public GloveDriver {
     return valueOr(guarded("enumerate",
                            [&]() -> Result<std::vector<DeviceDescription>> {
                              auto devices = simulated_.present(steadyNow());
-                             for (DeviceDescription& glove :
-                                  hidGloves(backend(settings(ordered_json::object())))) {
+                             for (DeviceDescription& glove : hidGloves(backend(configuration()))) {
                                devices.push_back(std::move(glove));
                              }
                              return devices;
@@ -86,11 +83,10 @@ class FiveDtDriver final : public GloveDriver {
   }
 
   Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    const ordered_json s = settings(options);
-    auto backendName = text(s, "hidBackend", "hidraw");
-    if (!backendName.ok()) return backendName.error();
-    const auto which = parseHidBackend(*backendName);
-    if (!which) return Error{"hidBackend: \"hidraw\" or \"libusb\""};
+    auto checked = settings(options);
+    if (!checked.ok()) return checked.error();
+    const ordered_json s = std::move(checked).value();
+    const HidBackend which = backend(s);
     simulatedId_.clear();
     auto replay = replayTransport(s, signwright::devices::TransportKind::Hid);
     if (!replay.ok()) return replay.error();
@@ -119,7 +115,7 @@ class FiveDtDriver final : public GloveDriver {
           "simulated 5DT glove " + id, signwright::devices::TransportKind::Hid);
       simulatedId_ = id;
     } else {
-      auto devices = enumerateHid(*which, kFiveDtVendorId);
+      auto devices = enumerateHid(which, kFiveDtVendorId);
       if (!devices.ok()) return devices.error();
       const auto found = std::find_if(devices->begin(), devices->end(),
                                       [&](const HidDeviceInfo& d) { return d.path == id; });
@@ -127,7 +123,7 @@ class FiveDtDriver final : public GloveDriver {
         return Error{"no 5DT glove at '" + id +
                      "' (vendor 0x5d70); `signwright devices` lists them"};
       product_ = decodeFiveDtProduct(found->productId);
-      auto opened = openHid(*which, id);
+      auto opened = openHid(which, id);
       if (!opened.ok()) return opened.error();
       transport = std::move(opened).value();
       description = describe(id, product_, "hid",
@@ -183,8 +179,8 @@ class FiveDtDriver final : public GloveDriver {
 
   std::vector<HotplugEvent> pollHotplug() {
     std::vector<HotplugEvent> events = simulated_.poll(steadyNow());
-    const ordered_json s = settings(ordered_json::object());
-    const std::string mode = valueOr(text(s, "hotplug", "auto"), std::string("auto"));
+    const ordered_json& s = configuration();
+    const std::string mode = s.at("hotplug").get<std::string>();
     if (!monitorTried_ && mode != "poll") {
       monitorTried_ = true;
       if (auto context = UsbContext::create(); context.ok()) {

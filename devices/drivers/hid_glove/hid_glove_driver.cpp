@@ -70,11 +70,9 @@ std::vector<HidReportMap> loadMaps(const fs::path& directory, std::vector<std::s
 
 class HidGloveDriver final : public GloveDriver {
  public:
-  explicit HidGloveDriver(const PluginContext& context)
-      : GloveDriver(context.id, context.configuration) {
+  explicit HidGloveDriver(const PluginContext& context) : GloveDriver(context) {
     maps_ = loadMaps(context.dataDirectory, problems_);
-    const std::string extra =
-        valueOr(text(settings(ordered_json::object()), "mapDirectory", ""), std::string());
+    const std::string extra = configuration().at("mapDirectory").get<std::string>();
     if (!extra.empty()) {
       for (HidReportMap& map : loadMaps(extra, problems_)) maps_.push_back(std::move(map));
     }
@@ -85,9 +83,8 @@ class HidGloveDriver final : public GloveDriver {
   }
 
  private:
-  HidBackend backend(const ordered_json& s) const {
-    return parseHidBackend(valueOr(text(s, "hidBackend", "hidraw"), std::string("hidraw")))
-        .value_or(HidBackend::Hidraw);
+  static HidBackend backend(const ordered_json& s) {
+    return parseHidBackend(s.at("hidBackend").get<std::string>()).value_or(HidBackend::Hidraw);
   }
 
   const HidReportMap* mapFor(std::uint16_t vendor, std::uint16_t product) const {
@@ -113,8 +110,7 @@ class HidGloveDriver final : public GloveDriver {
     return valueOr(guarded("enumerate",
                            [&]() -> Result<std::vector<DeviceDescription>> {
                              auto devices = simulated_.present(steadyNow());
-                             for (DeviceDescription& glove :
-                                  gloves(backend(settings(ordered_json::object())))) {
+                             for (DeviceDescription& glove : gloves(backend(configuration()))) {
                                devices.push_back(std::move(glove));
                              }
                              return devices;
@@ -130,11 +126,10 @@ class HidGloveDriver final : public GloveDriver {
   }
 
   Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    const ordered_json s = settings(options);
-    auto backendName = text(s, "hidBackend", "hidraw");
-    if (!backendName.ok()) return backendName.error();
-    const auto which = parseHidBackend(*backendName);
-    if (!which) return Error{"hidBackend: \"hidraw\" or \"libusb\""};
+    auto checked = settings(options);
+    if (!checked.ok()) return checked.error();
+    const ordered_json s = std::move(checked).value();
+    const HidBackend which = backend(s);
     auto mapPath = text(s, "map", "");
     if (!mapPath.ok()) return mapPath.error();
     std::optional<HidReportMap> chosen;
@@ -167,7 +162,7 @@ class HidGloveDriver final : public GloveDriver {
       simulatedId_ = id;
     } else {
       if (!chosen) {
-        auto devices = enumerateHid(*which);
+        auto devices = enumerateHid(which);
         if (!devices.ok()) return devices.error();
         for (const HidDeviceInfo& info : *devices) {
           if (info.path != id) continue;
@@ -177,7 +172,7 @@ class HidGloveDriver final : public GloveDriver {
           return Error{"no report map describes the HID device at '" + id +
                        "' (add one to the mapDirectory)"};
       }
-      auto opened = openHid(*which, id);
+      auto opened = openHid(which, id);
       if (!opened.ok()) return opened.error();
       transport = std::move(opened).value();
     }
@@ -224,23 +219,23 @@ class HidGloveDriver final : public GloveDriver {
   }
 
   std::vector<HotplugEvent> doPollHotplug() noexcept override {
-    return valueOr(guarded("pollHotplug",
-                           [&]() -> Result<std::vector<HotplugEvent>> {
-                             auto events = simulated_.poll(steadyNow());
-                             std::vector<std::string> keys;
-                             for (const DeviceDescription& glove :
-                                  gloves(backend(settings(ordered_json::object())))) {
-                               keys.push_back(glove.id);
-                               known_[glove.id] = glove;
-                             }
-                             present_.reconcile(keys);
-                             for (const KeyedHotplugEvent& event : present_.take()) {
-                               if (auto it = known_.find(event.key); it != known_.end())
-                                 events.push_back({event.kind, it->second});
-                             }
-                             return events;
-                           }),
-                   std::vector<HotplugEvent>{});
+    return valueOr(
+        guarded("pollHotplug",
+                [&]() -> Result<std::vector<HotplugEvent>> {
+                  auto events = simulated_.poll(steadyNow());
+                  std::vector<std::string> keys;
+                  for (const DeviceDescription& glove : gloves(backend(configuration()))) {
+                    keys.push_back(glove.id);
+                    known_[glove.id] = glove;
+                  }
+                  present_.reconcile(keys);
+                  for (const KeyedHotplugEvent& event : present_.take()) {
+                    if (auto it = known_.find(event.key); it != known_.end())
+                      events.push_back({event.kind, it->second});
+                  }
+                  return events;
+                }),
+        std::vector<HotplugEvent>{});
   }
 
   std::vector<HidReportMap> maps_;

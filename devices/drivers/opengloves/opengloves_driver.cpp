@@ -45,34 +45,27 @@ DeviceDescription simulatedDescription(const std::string& id, Side side) {
 
 class OpenGlovesDriver final : public GloveDriver {
  public:
-  explicit OpenGlovesDriver(const PluginContext& context)
-      : GloveDriver(context.id, context.configuration) {
+  explicit OpenGlovesDriver(const PluginContext& context) : GloveDriver(context) {
     simulated_.add(simulatedDescription("sim:opengloves", Side::Right));
     simulated_.add(simulatedDescription("sim:opengloves-left", Side::Left));
   }
 
  private:
   std::vector<DeviceDescription> doEnumerate() noexcept override {
-    return valueOr(
-        guarded("enumerate",
-                [&]() -> Result<std::vector<DeviceDescription>> {
-                  auto devices = simulated_.present(steadyNow());
-                  const Side side =
-                      handSetting(settings(ordered_json::object())).value_or(Side::Right);
-                  for (const SerialPortInfo& port : listSerialPorts()) {
-                    devices.push_back(portDescription(port, side));
-                  }
-                  return devices;
-                }),
-        std::vector<DeviceDescription>{});
+    return valueOr(guarded("enumerate",
+                           [&]() -> Result<std::vector<DeviceDescription>> {
+                             auto devices = simulated_.present(steadyNow());
+                             const Side side = handOf(configuration());
+                             for (const SerialPortInfo& port : listSerialPorts()) {
+                               devices.push_back(portDescription(port, side));
+                             }
+                             return devices;
+                           }),
+                   std::vector<DeviceDescription>{});
   }
 
-  static std::optional<Side> handSetting(const ordered_json& s) {
-    auto hand = text(s, "hand", "right");
-    if (!hand.ok()) return std::nullopt;
-    if (*hand == "left") return Side::Left;
-    if (*hand == "right") return Side::Right;
-    return std::nullopt;
+  static Side handOf(const ordered_json& s) {
+    return s.at("hand").get<std::string>() == "left" ? Side::Left : Side::Right;
   }
 
   static DeviceDescription portDescription(const SerialPortInfo& port, Side side) {
@@ -89,19 +82,13 @@ class OpenGlovesDriver final : public GloveDriver {
   }
 
   Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    const ordered_json s = settings(options);
-    auto baud = number(s, "baud", 115200, 50, 4000000);
-    auto max = number(s, "maxAnalog", kOpenGlovesDefaultMaxAnalog, 1, 65535);
-    auto lockStep = boolean(s, "lockStep", true);
-    auto infoWait = number(s, "infoWait", 150, 0, 5000);
-    const auto hand = handSetting(s);
-    if (!baud.ok()) return baud.error();
-    if (!max.ok()) return max.error();
-    if (!lockStep.ok()) return lockStep.error();
-    if (!infoWait.ok()) return infoWait.error();
-    if (!hand) return Error{"hand: \"right\" or \"left\""};
-    maxAnalog_ = static_cast<std::uint16_t>(*max);
-    lockStep_ = *lockStep;
+    auto checked = settings(options);
+    if (!checked.ok()) return checked.error();
+    const ordered_json s = std::move(checked).value();
+    const auto baud = s.at("baud").get<std::uint32_t>();
+    const double infoWait = s.at("infoWait").get<double>();
+    maxAnalog_ = s.at("maxAnalog").get<std::uint16_t>();
+    lockStep_ = s.at("lockStep").get<bool>();
     force_.reset();
     if (s.contains("forceFeedback") && !s["forceFeedback"].is_null()) {
       const ordered_json& force = s["forceFeedback"];
@@ -116,7 +103,7 @@ class OpenGlovesDriver final : public GloveDriver {
       force_ = values;
     }
 
-    Side side = *hand;
+    Side side = handOf(s);
     simulatedId_.clear();
     auto replay = replayTransport(s, signwright::devices::TransportKind::Serial);
     if (!replay.ok()) return replay.error();
@@ -140,15 +127,14 @@ class OpenGlovesDriver final : public GloveDriver {
                            {.deviceBaud = deviceBaud, .paceToBaud = true});
       if (!bridge.ok()) return bridge.error();
       bridge_ = std::move(bridge).value();
-      auto serial = SerialTransport::open(
-          {.path = bridge_->devicePath(), .baud = static_cast<std::uint32_t>(*baud)});
+      auto serial = SerialTransport::open({.path = bridge_->devicePath(), .baud = baud});
       if (!serial.ok()) return serial.error();
       transport = std::move(serial).value();
       simulatedId_ = id;
       name = sim->name + " on " + bridge_->devicePath();
       kind = "simulated";
     } else {
-      auto serial = SerialTransport::open({.path = id, .baud = static_cast<std::uint32_t>(*baud)});
+      auto serial = SerialTransport::open({.path = id, .baud = baud});
       if (!serial.ok()) return serial.error();
       transport = std::move(serial).value();
       name = "OpenGloves glove on " + id;
@@ -169,7 +155,7 @@ class OpenGlovesDriver final : public GloveDriver {
     // Listen briefly for the info packet (firmware version, device type, hand); packets that arrive
     // meanwhile are answered and kept. Firmware without info packets (LucidGloves) costs infoWait.
     info_ = {};
-    const std::int64_t until = steadyNow() + static_cast<std::int64_t>(*infoWait * 1e6);
+    const std::int64_t until = steadyNow() + static_cast<std::int64_t>(infoWait * 1e6);
     while (!info_.hand && steadyNow() < until && !pendingError_)
       pump(std::chrono::milliseconds(10));
     if (pendingError_) {
@@ -324,18 +310,16 @@ class OpenGlovesDriver final : public GloveDriver {
   }
 
   std::vector<HotplugEvent> doPollHotplug() noexcept override {
-    return valueOr(
-        guarded("pollHotplug",
-                [&]() -> Result<std::vector<HotplugEvent>> {
-                  auto events = simulated_.poll(steadyNow());
-                  const Side side =
-                      handSetting(settings(ordered_json::object())).value_or(Side::Right);
-                  for (const SerialPortEvent& event : pollSerialPorts(ports_)) {
-                    events.push_back({event.kind, portDescription(event.port, side)});
-                  }
-                  return events;
-                }),
-        std::vector<HotplugEvent>{});
+    return valueOr(guarded("pollHotplug",
+                           [&]() -> Result<std::vector<HotplugEvent>> {
+                             auto events = simulated_.poll(steadyNow());
+                             const Side side = handOf(configuration());
+                             for (const SerialPortEvent& event : pollSerialPorts(ports_)) {
+                               events.push_back({event.kind, portDescription(event.port, side)});
+                             }
+                             return events;
+                           }),
+                   std::vector<HotplugEvent>{});
   }
 
   std::unique_ptr<PtyBridge> bridge_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <tuple>
 
 namespace signwright::plugin {
 namespace {
@@ -12,6 +13,7 @@ class Problems {
  public:
   void add(std::string line) { lines_.push_back(std::move(line)); }
   bool empty() const { return lines_.empty(); }
+  std::size_t count() const { return lines_.size(); }
   Error error() const {
     std::string message;
     for (const std::string& line : lines_) message += (message.empty() ? "" : "\n") + line;
@@ -85,6 +87,75 @@ void readIdList(const ordered_json& document, const char* key, std::vector<std::
   }
 }
 
+// The type a default of this JSON type has when the entry names none.
+SettingType settingTypeOf(const ordered_json& value) {
+  if (value.is_number()) return SettingType::Number;
+  if (value.is_string()) return SettingType::String;
+  if (value.is_boolean()) return SettingType::Boolean;
+  if (value.is_array()) return SettingType::Array;
+  if (value.is_object()) return SettingType::Object;
+  return SettingType::Any;
+}
+
+// The rule a configuration entry declares ("type", "min", "max", "values"); nullopt when it
+// declares none (its overrides then keep its default's JSON type) or when the declaration is wrong.
+std::optional<SettingRule> readSettingRule(const std::string& where, const ordered_json& entry,
+                                           const ordered_json& fallbackType, Problems& problems) {
+  const auto type = entry.find("type");
+  const auto min = entry.find("min");
+  const auto max = entry.find("max");
+  const auto values = entry.find("values");
+  if (type == entry.end() && min == entry.end() && max == entry.end() && values == entry.end()) {
+    return std::nullopt;
+  }
+  SettingRule rule;
+  const std::size_t before = problems.count();
+  if (type != entry.end()) {
+    const auto known = type->is_string() ? settingTypeFromName(type->get<std::string>())
+                                         : std::optional<SettingType>();
+    if (!known) {
+      problems.add(where +
+                   ".type: expected one of any, number, integer, string, boolean, array, "
+                   "object, got " +
+                   type->dump());
+    } else {
+      rule.type = *known;
+    }
+  } else {
+    rule.type = settingTypeOf(fallbackType);
+  }
+  const bool numeric = rule.type == SettingType::Number || rule.type == SettingType::Integer;
+  for (const auto& [bound, field, name] :
+       {std::tuple{&rule.min, min, "min"}, std::tuple{&rule.max, max, "max"}}) {
+    if (field == entry.end()) continue;
+    if (!numeric) {
+      problems.add(where + "." + name + ": only a number or integer setting has one");
+    } else if (!field->is_number()) {
+      problems.add(where + "." + name + ": expected a number, got " + typeName(*field));
+    } else {
+      *bound = field->get<double>();
+    }
+  }
+  if (rule.min && rule.max && *rule.min > *rule.max) problems.add(where + ": min is above max");
+  if (values != entry.end()) {
+    if (rule.type != SettingType::String) {
+      problems.add(where + ".values: only a string setting has them");
+    } else if (!values->is_array() || values->empty() ||
+               !std::all_of(values->begin(), values->end(),
+                            [](const ordered_json& value) { return value.is_string(); })) {
+      problems.add(where + ".values: expected an array of strings");
+    } else {
+      for (const ordered_json& value : *values) rule.values.push_back(value.get<std::string>());
+    }
+  }
+  if (problems.count() != before) return std::nullopt;
+  if (auto problem = settingProblem(rule, fallbackType)) {
+    problems.add(where + ".default: expected " + *problem + ", got " + fallbackType.dump());
+    return std::nullopt;
+  }
+  return rule;
+}
+
 }  // namespace
 
 Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
@@ -147,7 +218,8 @@ Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
           continue;
         }
         for (const auto& [field, value] : entry.items()) {
-          if (field != "default" && field != "description") {
+          if (field != "default" && field != "description" && field != "type" && field != "min" &&
+              field != "max" && field != "values") {
             problems.add(where + "." + field + ": unknown field");
           }
         }
@@ -157,6 +229,9 @@ Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
           continue;
         }
         metadata.configuration[key] = *value;
+        if (auto rule = readSettingRule(where, entry, *value, problems)) {
+          metadata.configurationRules[key] = std::move(*rule);
+        }
         const auto description = entry.find("description");
         if (description != entry.end() && !description->is_string()) {
           problems.add(where + ".description: expected a string, got " + typeName(*description));
@@ -189,8 +264,13 @@ Result<ordered_json> applyConfiguration(const PluginMetadata& metadata,
                    ": unknown key (known: " + (known.empty() ? std::string("none") : known) + ")");
       continue;
     }
-    const bool sameType = current->is_null() || typeName(*current) == typeName(value);
-    if (!sameType) {
+    if (const auto rule = metadata.configurationRules.find(key);
+        rule != metadata.configurationRules.end()) {
+      if (auto problem = settingProblem(rule->second, value)) {
+        problems.add("configuration." + key + ": expected " + *problem + ", got " + value.dump());
+        continue;
+      }
+    } else if (!current->is_null() && typeName(*current) != typeName(value)) {
       problems.add("configuration." + key + ": expected " + typeName(*current) +
                    " like its default, got " + typeName(value));
       continue;

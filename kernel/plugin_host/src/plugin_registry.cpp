@@ -311,6 +311,7 @@ struct PluginRegistry::Impl {
     context.libraryPath = info.library.string();
     context.dataDirectory = (info.library.parent_path() / info.name).string();
     context.configuration = metadata.configuration;
+    context.configurationRules = metadata.configurationRules;
     FactoryResult made = (*record.factory)(context);
     if (!made.ok() || !made.value()) {
       refuse(record, PluginState::FactoryFailed,
@@ -455,6 +456,7 @@ Result<PluginPtr<PluginInterface>> PluginRegistry::createOf(
   context.libraryPath = record->info.library.string();
   context.dataDirectory = (record->info.library.parent_path() / record->info.name).string();
   context.configuration = std::move(configuration).value();
+  context.configurationRules = metadata.configurationRules;
   FactoryResult made = (*record->factory)(context);
   if (!made.ok()) return Error{"plugin '" + metadata.id + "': " + made.error().message};
   if (!made.value()) return Error{"plugin '" + metadata.id + "': returned no object"};

@@ -80,21 +80,29 @@ class SimulatedDeviceRegistry {
 
 class GloveDriver : public plugin::InputDevice {
  public:
-  // `configuration`: the plugin's configuration (PluginContext), the defaults of open() options.
-  GloveDriver(std::string driverId, nlohmann::ordered_json configuration)
-      : driverId_(std::move(driverId)), configuration_(std::move(configuration)) {}
+  // The context's configuration (the metadata's defaults, checked by the host) is the default of
+  // every open() option it names; its rules check those options.
+  explicit GloveDriver(const plugin::PluginContext& context)
+      : driverId_(context.id),
+        configuration_(context.configuration),
+        rules_(context.configurationRules) {}
 
  protected:
   const std::string& driverId() const { return driverId_; }
-  // The plugin configuration with an open call's options over it.
-  nlohmann::ordered_json settings(const nlohmann::ordered_json& options) const;
+  // The plugin configuration (what enumerate and hot-plug go by).
+  const nlohmann::ordered_json& configuration() const { return configuration_; }
+  // The plugin configuration with an open call's options over it, each option a configuration
+  // key declares a rule for checked by it (the error names the option and what it takes). The
+  // configuration's keys are then present and valid: drivers read them without fallbacks.
+  Result<nlohmann::ordered_json> settings(const nlohmann::ordered_json& options) const;
   // Drivers call this from doOpen with the opened device's channels (resets the calibration to
   // the default maps).
   void prepareChannels(const std::vector<std::string>& channels);
   // The simulation options of an open call ({"simulation": {...}}), or the defaults.
   static Result<SimulationOptions> simulationOptions(const nlohmann::ordered_json& settings);
 
-  // Typed settings; the error names the option and what it takes.
+  // Typed open options that are not configuration keys; the error names the option and what it
+  // takes.
   static Result<double> number(const nlohmann::ordered_json& settings, const char* key,
                                double fallback, double low, double high);
   static Result<bool> boolean(const nlohmann::ordered_json& settings, const char* key,
@@ -122,6 +130,7 @@ class GloveDriver : public plugin::InputDevice {
 
   std::string driverId_;
   nlohmann::ordered_json configuration_;
+  plugin::SettingRules rules_;
   std::string recordPath_;
   RecordingTransport* recorder_ = nullptr;  // inside the open transport, when recording
   std::vector<std::string> channels_;

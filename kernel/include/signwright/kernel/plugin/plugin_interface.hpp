@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "signwright/kernel/plugin/abi.hpp"
+#include "signwright/kernel/plugin/setting_rule.hpp"
 #include "signwright/kernel/result.hpp"
 
 namespace signwright::plugin {
@@ -37,6 +38,9 @@ struct PluginContext {
   // The metadata's configuration defaults with the caller's overrides applied: a JSON object whose
   // keys are exactly the metadata's configuration keys.
   nlohmann::ordered_json configuration = nlohmann::ordered_json::object();
+  // What the keys the metadata declares a type for take: the plugin checks values it is given
+  // later (a device's open options) by them.
+  SettingRules configurationRules;
 };
 
 // Base of every interface. Objects are not copyable: they are owned through PluginPtr.

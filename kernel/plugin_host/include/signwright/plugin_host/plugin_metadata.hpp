@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "signwright/kernel/plugin/abi.hpp"
+#include "signwright/kernel/plugin/setting_rule.hpp"
 #include "signwright/kernel/result.hpp"
 
 namespace signwright::plugin {
@@ -25,16 +26,19 @@ struct PluginMetadata {
   std::vector<std::string> depends;  // ids (or provided names) of plugins it needs loaded first
   std::vector<std::string>
       provides;  // other names it answers to ("org.signwright.notation.hamnosys")
-  // Configuration keys with their defaults: {"key": value}. Descriptions are kept beside.
+  // Configuration keys with their defaults: {"key": value}. Descriptions are kept beside, and
+  // the rules of the keys that declare a "type", "min", "max" or "values".
   nlohmann::ordered_json configuration = nlohmann::ordered_json::object();
   nlohmann::ordered_json configurationDescriptions = nlohmann::ordered_json::object();
+  SettingRules configurationRules;
 };
 
 // Every problem is reported, one line each, "path: why".
 Result<PluginMetadata> parsePluginMetadata(std::string_view text);
 
-// The metadata defaults with `overrides` (a JSON object) applied. Fails on an unknown key or on a
-// value of another JSON type than its default.
+// The metadata defaults with `overrides` (a JSON object) applied. Fails on an unknown key, on a
+// value that breaks its key's rule, or (for a key without one) of another JSON type than its
+// default.
 Result<nlohmann::ordered_json> applyConfiguration(const PluginMetadata& metadata,
                                                   const nlohmann::ordered_json& overrides);
 
