@@ -7,6 +7,20 @@
 namespace signwright::devices {
 
 namespace {
+// What `simulated` answers followed by what `connected` answers; nothing when either throws.
+template <typename Simulated, typename Connected>
+auto simulatedThenConnected(const char* what, Simulated&& simulated, Connected&& connected) noexcept
+    -> decltype(simulated()) {
+  using Items = decltype(simulated());
+  return valueOr(plugin::guarded(what,
+                                 [&]() -> Result<Items> {
+                                   Items items = simulated();
+                                   for (auto& item : connected()) items.push_back(std::move(item));
+                                   return items;
+                                 }),
+                 Items{});
+}
+
 std::string formatNumber(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", value);
@@ -151,8 +165,97 @@ Result<std::string> GloveDriver::text(const nlohmann::ordered_json& settings, co
   return found->get<std::string>();
 }
 
+Result<plugin::DeviceDescription> GloveDriver::doOpen(
+    std::string_view deviceId, const nlohmann::ordered_json& options) noexcept {
+  return plugin::guarded("open", [&]() -> Result<plugin::DeviceDescription> {
+    auto checked = settings(options);
+    if (!checked.ok()) return checked.error();
+    return openDevice(std::string(deviceId), *checked);
+  });
+}
+
+std::vector<plugin::DeviceDescription> GloveDriver::doEnumerate() noexcept {
+  return simulatedThenConnected(
+      "enumerate", [&] { return simulated_.present(steadyNow()); },
+      [&] { return connectedDevices(); });
+}
+
+std::vector<plugin::HotplugEvent> GloveDriver::doPollHotplug() noexcept {
+  return simulatedThenConnected(
+      "pollHotplug", [&] { return simulated_.poll(steadyNow()); },
+      [&] { return connectedChanges(); });
+}
+
+std::vector<plugin::HotplugEvent> GloveDriver::connectedChanges() {
+  std::vector<std::string> keys;
+  for (plugin::DeviceDescription& device : connectedDevices()) {
+    keys.push_back(device.id);
+    known_[device.id] = std::move(device);
+  }
+  present_.reconcile(keys);
+  std::vector<plugin::HotplugEvent> events;
+  for (const KeyedHotplugEvent& event : present_.take()) {
+    const auto found = known_.find(event.key);
+    if (found == known_.end()) continue;
+    events.push_back({event.kind, found->second});
+    if (event.kind == plugin::HotplugKind::Removed) known_.erase(found);
+  }
+  return events;
+}
+
+void GloveDriver::addSimulated(plugin::DeviceDescription description) {
+  simulated_.add(std::move(description));
+}
+
+Result<GloveDriver::OpenedTransport> GloveDriver::openTransport(
+    const std::string& id, const nlohmann::ordered_json& settings) {
+  OpenedTransport opened;
+  simulatedId_.clear();
+  auto replay = replayTransport(settings);
+  if (!replay.ok()) return replay.error();
+  opened.transport = std::move(replay).value();
+  if (opened.transport) {
+    opened.source = TransportSource::Replay;
+  } else if (const plugin::DeviceDescription* simulated = simulated_.find(id)) {
+    if (Status available = simulated_.available(id, steadyNow()); !available)
+      return available.error();
+    auto simulation = simulationOptions(settings);
+    if (!simulation.ok()) return simulation.error();
+    if (simulated_.unplugConsumed(id)) simulation->unplugAfter.reset();
+    const double replugAfter = simulation->replugAfter;
+    auto transport = openSimulated(*simulated, std::move(simulation).value(), settings);
+    if (!transport.ok()) return transport.error();
+    opened.transport = std::move(transport).value();
+    opened.source = TransportSource::Simulated;
+    opened.simulated = simulated;
+    simulatedId_ = id;
+    replugAfter_ = replugAfter;
+  } else {
+    auto transport = openConnected(id, settings);
+    if (!transport.ok()) return transport.error();
+    opened.transport = std::move(transport).value();
+  }
+  const std::size_t dot = driverId_.rfind('.');
+  const std::string shortName = dot == std::string::npos ? driverId_ : driverId_.substr(dot + 1);
+  opened.transport = recordIfAsked(std::move(opened.transport), settings, shortName + " " + id);
+  return opened;
+}
+
+void GloveDriver::deviceLost() {
+  if (!simulatedId_.empty()) simulated_.unplugged(simulatedId_, steadyNow(), replugAfter_);
+}
+
+Side GloveDriver::sideOf(const plugin::DeviceDescription& device) {
+  return !device.channels.empty() && device.channels.front().front() == 'l' ? Side::Left
+                                                                            : Side::Right;
+}
+
+std::string GloveDriver::replayedFrom(const nlohmann::ordered_json& settings) {
+  return " (replayed from " + settings.at("trace").get<std::string>() + ")";
+}
+
 Result<std::unique_ptr<Transport>> GloveDriver::replayTransport(
-    const nlohmann::ordered_json& settings, TransportKind kind) {
+    const nlohmann::ordered_json& settings) const {
   auto path = text(settings, "trace", "");
   if (!path.ok()) return path.error();
   if (path->empty()) return std::unique_ptr<Transport>();
@@ -163,7 +266,7 @@ Result<std::unique_ptr<Transport>> GloveDriver::replayTransport(
   if (!trace.ok()) return trace.error();
   const Pace pace = *replay == "fast" ? Pace::AsFastAsPossible : Pace::RealTime;
   return std::unique_ptr<Transport>(std::make_unique<SimulatedTransport>(
-      std::make_unique<TraceModel>(std::move(trace).value()), pace, "trace " + *path, kind));
+      std::make_unique<TraceModel>(std::move(trace).value()), pace, "trace " + *path, kind_));
 }
 
 std::unique_ptr<Transport> GloveDriver::recordIfAsked(std::unique_ptr<Transport> transport,
@@ -185,6 +288,40 @@ Status GloveDriver::saveRecording() {
   Status written = writeTraceFile(recordPath_, recorder_->trace());
   recorder_ = nullptr;
   return written;
+}
+
+// ---- SerialGloveDriver -------------------------------------------------------------------------
+
+std::vector<plugin::DeviceDescription> SerialGloveDriver::connectedDevices() {
+  std::vector<plugin::DeviceDescription> devices;
+  for (const SerialPortInfo& port : listSerialPorts()) devices.push_back(portDescription(port));
+  return devices;
+}
+
+std::vector<plugin::HotplugEvent> SerialGloveDriver::connectedChanges() {
+  std::vector<plugin::HotplugEvent> events;
+  for (const SerialPortEvent& event : pollSerialPorts(ports_))
+    events.push_back({event.kind, portDescription(event.port)});
+  return events;
+}
+
+Result<std::unique_ptr<Transport>> SerialGloveDriver::openSimulated(
+    const plugin::DeviceDescription& device, SimulationOptions simulation,
+    const nlohmann::ordered_json& settings) {
+  const std::uint32_t deviceBaud = simulation.baud;
+  auto bridge = PtyBridge::start(simulatedModel(device, std::move(simulation)),
+                                 {.deviceBaud = deviceBaud, .paceToBaud = true});
+  if (!bridge.ok()) return bridge.error();
+  bridge_ = std::move(bridge).value();
+  return SerialGloveDriver::openConnected(bridge_->devicePath(), settings);
+}
+
+Result<std::unique_ptr<Transport>> SerialGloveDriver::openConnected(
+    const std::string& id, const nlohmann::ordered_json& settings) {
+  auto serial =
+      SerialTransport::open({.path = id, .baud = settings.at("baud").get<std::uint32_t>()});
+  if (!serial.ok()) return serial.error();
+  return std::unique_ptr<Transport>(std::move(serial).value());
 }
 
 std::vector<plugin::CalibrationPose> GloveDriver::doCalibrationPoses() const noexcept {

@@ -36,13 +36,13 @@ std::string gloveName(std::uint8_t sensors, Side side) {
          (side == Side::Left ? "left" : "right") + ")";
 }
 
-class CyberGloveDriver final : public GloveDriver {
+class CyberGloveDriver final : public SerialGloveDriver {
  public:
-  explicit CyberGloveDriver(const PluginContext& context) : GloveDriver(context) {
-    simulated_.add({"sim:cyberglove", gloveName(22, Side::Right) + " (simulated)", "simulated",
-                    cyberGloveChannels(22, Side::Right), 100.0});
-    simulated_.add({"sim:cyberglove-18", gloveName(18, Side::Right) + " (simulated)", "simulated",
-                    cyberGloveChannels(18, Side::Right), 100.0});
+  explicit CyberGloveDriver(const PluginContext& context) : SerialGloveDriver(context) {
+    addSimulated({"sim:cyberglove", gloveName(22, Side::Right) + " (simulated)", "simulated",
+                  cyberGloveChannels(22, Side::Right), 100.0});
+    addSimulated({"sim:cyberglove-18", gloveName(18, Side::Right) + " (simulated)", "simulated",
+                  cyberGloveChannels(18, Side::Right), 100.0});
   }
 
  private:
@@ -50,81 +50,45 @@ class CyberGloveDriver final : public GloveDriver {
     return s.at("hand").get<std::string>() == "left" ? Side::Left : Side::Right;
   }
 
-  std::vector<DeviceDescription> doEnumerate() noexcept override {
-    return valueOr(guarded("enumerate",
-                           [&]() -> Result<std::vector<DeviceDescription>> {
-                             auto devices = simulated_.present(steadyNow());
-                             for (const SerialPortInfo& port : listSerialPorts())
-                               devices.push_back(portDescription(port, configuration()));
-                             return devices;
-                           }),
-                   std::vector<DeviceDescription>{});
-  }
-
-  static DeviceDescription portDescription(const SerialPortInfo& port, const ordered_json& s) {
+  DeviceDescription portDescription(const SerialPortInfo& port) const override {
+    const ordered_json& s = configuration();
     const auto sensors = static_cast<std::uint8_t>(s.at("sensors").get<int>() == 18 ? 18 : 22);
     std::string name = "CyberGlove on " + port.path;
     if (!port.product.empty()) name += " (" + port.product + ")";
     return {port.path, name, "serial", cyberGloveChannels(sensors, handOf(s)), 0.0};
   }
 
-  Result<DeviceDescription> doOpen(std::string_view deviceId,
-                                   const ordered_json& options) noexcept override {
-    return guarded("open", [&]() -> Result<DeviceDescription> {
-      return openDevice(std::string(deviceId), options);
-    });
+  // The simulated glove has the sensors its id says, on the hand the settings give.
+  std::unique_ptr<DeviceModel> simulatedModel(const DeviceDescription& device,
+                                              SimulationOptions simulation) override {
+    return std::make_unique<CyberGloveModel>(static_cast<std::uint8_t>(device.channels.size()),
+                                             side_, std::move(simulation));
   }
 
-  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    auto checked = settings(options);
-    if (!checked.ok()) return checked.error();
-    const ordered_json s = std::move(checked).value();
+  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& s) override {
     const auto baud = s.at("baud").get<std::uint32_t>();
     const int sensors = s.at("sensors").get<int>();
     if (sensors != 0 && sensors != 18 && sensors != 22)
       return Error{"sensors: 18, 22, or 0 to ask the glove"};
-    Side side = handOf(s);
+    side_ = handOf(s);
     const double rate = s.at("rate").get<double>();
     poll_ = s.at("mode").get<std::string>() == "poll";
     pollPeriod_ = static_cast<std::int64_t>(1e9 / rate);
 
-    simulatedId_.clear();
-    auto replay = replayTransport(s, signwright::devices::TransportKind::Serial);
-    if (!replay.ok()) return replay.error();
-    std::unique_ptr<Transport> transport = std::move(replay).value();
-    std::string name;
+    auto opened = openTransport(id, s);
+    if (!opened.ok()) return opened.error();
+    const bool replaying = opened->source == TransportSource::Replay;
+    std::string name = "CyberGlove on " + id;
     std::string kind = "serial";
-    bool replaying = false;
-    if (transport) {
-      replaying = true;
-      name = "CyberGlove (replayed from " + s["trace"].get<std::string>() + ")";
-    } else if (const DeviceDescription* sim = simulated_.find(id)) {
-      if (Status available = simulated_.available(id, steadyNow()); !available)
-        return available.error();
-      auto simulation = simulationOptions(s);
-      if (!simulation.ok()) return simulation.error();
-      if (simulated_.unplugConsumed(id)) simulation->unplugAfter.reset();
-      replugAfter_ = simulation->replugAfter;
-      const auto count = static_cast<std::uint8_t>(sim->channels.size());
-      const std::uint32_t deviceBaud = simulation->baud;
-      auto bridge = PtyBridge::start(
-          std::make_unique<CyberGloveModel>(count, side, std::move(simulation).value()),
-          {.deviceBaud = deviceBaud, .paceToBaud = true});
-      if (!bridge.ok()) return bridge.error();
-      bridge_ = std::move(bridge).value();
-      auto serial = SerialTransport::open({.path = bridge_->devicePath(), .baud = baud});
-      if (!serial.ok()) return serial.error();
-      transport = std::move(serial).value();
-      simulatedId_ = id;
-      name = "Simulated " + gloveName(count, side) + " on " + bridge_->devicePath();
+    if (replaying) {
+      name = "CyberGlove" + replayedFrom(s);
+    } else if (opened->source == TransportSource::Simulated) {
+      name = "Simulated " +
+             gloveName(static_cast<std::uint8_t>(opened->simulated->channels.size()), side_) +
+             " on " + bridgePath();
       kind = "simulated";
-    } else {
-      auto serial = SerialTransport::open({.path = id, .baud = baud});
-      if (!serial.ok()) return serial.error();
-      transport = std::move(serial).value();
-      name = "CyberGlove on " + id;
     }
-    transport_ = recordIfAsked(std::move(transport), s, "cyberglove " + id);
+    transport_ = std::move(opened->transport);
     queue_.clear();
     sequence_ = 0;
     pendingError_.reset();
@@ -142,7 +106,7 @@ class CyberGloveDriver final : public GloveDriver {
         if (pendingError_) return Error{*pendingError_};
         if (answeredSensors_ != 18 && answeredSensors_ != 22) {
           transport_.reset();
-          bridge_.reset();
+          stopBridge();
           return Error{"no CyberGlove answered \"?S\" on " + id + " within 500 ms (is it on, at " +
                        std::to_string(baud) + " baud?)"};
         }
@@ -162,9 +126,9 @@ class CyberGloveDriver final : public GloveDriver {
         return started.error();
       }
     }
-    DeviceDescription description{id, name, kind, cyberGloveChannels(count, side),
+    DeviceDescription description{id, name, kind, cyberGloveChannels(count, side_),
                                   poll_ ? rate : 0.0};
-    if (!simulatedId_.empty()) description.sampleRate = poll_ ? rate : 100.0;
+    if (opened->source == TransportSource::Simulated) description.sampleRate = poll_ ? rate : 100.0;
     prepareChannels(description.channels);
     return description;
   }
@@ -255,7 +219,7 @@ class CyberGloveDriver final : public GloveDriver {
       pump(std::chrono::milliseconds(std::max<std::int64_t>(1, wait / kMillisecond)));
     }
     if (count == 0 && pendingError_) {
-      if (!simulatedId_.empty()) simulated_.unplugged(simulatedId_, steadyNow(), replugAfter_);
+      deviceLost();
       return Error{*pendingError_};
     }
     return count;
@@ -265,30 +229,13 @@ class CyberGloveDriver final : public GloveDriver {
     if (transport_ && !pendingError_ && !poll_) (void)send({kCyberGloveStopStream});
     Status saved = saveRecording();
     transport_.reset();
-    bridge_.reset();
+    stopBridge();
     answeredSensors_ = 0;
     return saved;
   }
 
-  std::vector<HotplugEvent> doPollHotplug() noexcept override {
-    return valueOr(
-        guarded("pollHotplug",
-                [&]() -> Result<std::vector<HotplugEvent>> {
-                  auto events = simulated_.poll(steadyNow());
-                  for (const SerialPortEvent& event : pollSerialPorts(ports_)) {
-                    events.push_back({event.kind, portDescription(event.port, configuration())});
-                  }
-                  return events;
-                }),
-        std::vector<HotplugEvent>{});
-  }
-
-  std::unique_ptr<PtyBridge> bridge_;
   std::unique_ptr<Transport> transport_;
-  SimulatedDeviceRegistry simulated_;
-  HotplugEventQueue ports_;
-  std::string simulatedId_;
-  double replugAfter_ = 1.0;
+  Side side_ = Side::Right;
   CyberGloveFramer framer_;
   SampleQueue queue_;
   std::array<std::uint8_t, 1024> buffer_{};

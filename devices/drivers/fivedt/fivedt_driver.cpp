@@ -38,12 +38,13 @@ DeviceDescription describe(std::string id, const FiveDtProduct& product, std::st
 
 class FiveDtDriver final : public GloveDriver {
  public:
-  explicit FiveDtDriver(const PluginContext& context) : GloveDriver(context) {
-    simulated_.add(
+  explicit FiveDtDriver(const PluginContext& context)
+      : GloveDriver(context, signwright::devices::TransportKind::Hid) {
+    addSimulated(
         describe("sim:5dt", {Side::Right, 14, FiveDtLink::Wired}, "simulated", " (simulated)"));
-    simulated_.add(
+    addSimulated(
         describe("sim:5dt-left", {Side::Left, 14, FiveDtLink::Wired}, "simulated", " (simulated)"));
-    simulated_.add(
+    addSimulated(
         describe("sim:5dt-5", {Side::Right, 5, FiveDtLink::Wired}, "simulated", " (simulated)"));
   }
 
@@ -63,76 +64,53 @@ class FiveDtDriver final : public GloveDriver {
     return gloves;
   }
 
-  std::vector<DeviceDescription> doEnumerate() noexcept override {
-    return valueOr(guarded("enumerate",
-                           [&]() -> Result<std::vector<DeviceDescription>> {
-                             auto devices = simulated_.present(steadyNow());
-                             for (DeviceDescription& glove : hidGloves(backend(configuration()))) {
-                               devices.push_back(std::move(glove));
-                             }
-                             return devices;
-                           }),
-                   std::vector<DeviceDescription>{});
+  std::vector<DeviceDescription> connectedDevices() override {
+    return hidGloves(backend(configuration()));
   }
 
-  Result<DeviceDescription> doOpen(std::string_view deviceId,
-                                   const ordered_json& options) noexcept override {
-    return guarded("open", [&]() -> Result<DeviceDescription> {
-      return openDevice(std::string(deviceId), options);
-    });
-  }
-
-  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    auto checked = settings(options);
-    if (!checked.ok()) return checked.error();
-    const ordered_json s = std::move(checked).value();
-    const HidBackend which = backend(s);
-    simulatedId_.clear();
-    auto replay = replayTransport(s, signwright::devices::TransportKind::Hid);
-    if (!replay.ok()) return replay.error();
-    std::unique_ptr<Transport> transport = std::move(replay).value();
-    DeviceDescription description;
-    if (transport) {
+  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& s) override {
+    auto opened = openTransport(id, s);
+    if (!opened.ok()) return opened.error();
+    if (opened->source == TransportSource::Replay) {
       auto product = number(s, "product", 0, 0, 0xFFFF);
       if (!product.ok()) return product.error();
       product_ = decodeFiveDtProduct(static_cast<std::uint16_t>(*product));
-      description =
-          describe(id, product_, "hid", " (replayed from " + s["trace"].get<std::string>() + ")");
-    } else if (const DeviceDescription* sim = simulated_.find(id)) {
-      if (Status available = simulated_.available(id, steadyNow()); !available)
-        return available.error();
-      auto simulation = simulationOptions(s);
-      if (!simulation.ok()) return simulation.error();
-      product_ = {sim->channels.front().front() == 'l' ? Side::Left : Side::Right,
-                  static_cast<std::uint8_t>(sim->channels.size()), FiveDtLink::Wired};
-      if (simulated_.unplugConsumed(id)) simulation->unplugAfter.reset();
-      replugAfter_ = simulation->replugAfter;
-      description = *sim;
-      if (simulation->rate > 0.0) description.sampleRate = simulation->rate;
-      // The simulated glove behind the HID seam: the driver reads its reports as hidapi's.
-      transport = std::make_unique<SimulatedTransport>(
-          std::make_unique<FiveDtModel>(product_, std::move(simulation).value()), Pace::RealTime,
-          "simulated 5DT glove " + id, signwright::devices::TransportKind::Hid);
-      simulatedId_ = id;
-    } else {
-      auto devices = enumerateHid(which, kFiveDtVendorId);
-      if (!devices.ok()) return devices.error();
-      const auto found = std::find_if(devices->begin(), devices->end(),
-                                      [&](const HidDeviceInfo& d) { return d.path == id; });
-      if (found == devices->end())
-        return Error{"no 5DT glove at '" + id +
-                     "' (vendor 0x5d70); `signwright devices` lists them"};
-      product_ = decodeFiveDtProduct(found->productId);
-      auto opened = openHid(which, id);
-      if (!opened.ok()) return opened.error();
-      transport = std::move(opened).value();
-      description = describe(id, product_, "hid",
-                             found->serialNumber.empty() ? "" : " #" + found->serialNumber);
+      description_ = describe(id, product_, "hid", replayedFrom(s));
     }
-    transport_ = recordIfAsked(std::move(transport), s, "5dt " + id);
+    transport_ = std::move(opened->transport);
     sequence_ = 0;
-    prepareChannels(description.channels);
-    return description;
+    prepareChannels(description_.channels);
+    return description_;
+  }
+
+  // The simulated glove behind the HID seam: the driver reads its reports as hidapi's.
+  Result<std::unique_ptr<Transport>> openSimulated(const DeviceDescription& device,
+                                                   SimulationOptions simulation,
+                                                   const ordered_json&) override {
+    product_ = {sideOf(device), static_cast<std::uint8_t>(device.channels.size()),
+                FiveDtLink::Wired};
+    description_ = device;
+    if (simulation.rate > 0.0) description_.sampleRate = simulation.rate;
+    return std::unique_ptr<Transport>(std::make_unique<SimulatedTransport>(
+        std::make_unique<FiveDtModel>(product_, std::move(simulation)), Pace::RealTime,
+        "simulated 5DT glove " + device.id, signwright::devices::TransportKind::Hid));
+  }
+
+  Result<std::unique_ptr<Transport>> openConnected(const std::string& id,
+                                                   const ordered_json& s) override {
+    const HidBackend which = backend(s);
+    auto devices = enumerateHid(which, kFiveDtVendorId);
+    if (!devices.ok()) return devices.error();
+    const auto found = std::find_if(devices->begin(), devices->end(),
+                                    [&](const HidDeviceInfo& d) { return d.path == id; });
+    if (found == devices->end())
+      return Error{"no 5DT glove at '" + id + "' (vendor 0x5d70); `signwright devices` lists them"};
+    product_ = decodeFiveDtProduct(found->productId);
+    auto opened = openHid(which, id);
+    if (!opened.ok()) return opened.error();
+    description_ = describe(id, product_, "hid",
+                            found->serialNumber.empty() ? "" : " #" + found->serialNumber);
+    return std::unique_ptr<Transport>(std::move(opened).value());
   }
 
   Result<std::size_t> doRead(std::span<DeviceSample> samples,
@@ -143,7 +121,7 @@ class FiveDtDriver final : public GloveDriver {
       auto received = transport_->read(report_, count == 0 ? wait : std::chrono::milliseconds(0));
       if (!received.ok()) {
         if (count > 0) return count;  // the error comes back on the next read
-        if (!simulatedId_.empty()) simulated_.unplugged(simulatedId_, steadyNow(), replugAfter_);
+        deviceLost();
         return received.error();
       }
       if (received->size == 0) break;
@@ -171,16 +149,10 @@ class FiveDtDriver final : public GloveDriver {
     return saved;
   }
 
-  std::vector<HotplugEvent> doPollHotplug() noexcept override {
-    return valueOr(guarded("pollHotplug",
-                           [&]() -> Result<std::vector<HotplugEvent>> { return pollHotplug(); }),
-                   std::vector<HotplugEvent>{});
-  }
-
-  std::vector<HotplugEvent> pollHotplug() {
-    std::vector<HotplugEvent> events = simulated_.poll(steadyNow());
-    const ordered_json& s = configuration();
-    const std::string mode = s.at("hotplug").get<std::string>();
+  // libusb says when something changed (where it has hot-plug callbacks); hidapi's list says what
+  // the gloves are.
+  std::vector<HotplugEvent> connectedChanges() override {
+    const std::string mode = configuration().at("hotplug").get<std::string>();
     if (!monitorTried_ && mode != "poll") {
       monitorTried_ = true;
       if (auto context = UsbContext::create(); context.ok()) {
@@ -190,39 +162,22 @@ class FiveDtDriver final : public GloveDriver {
         }
       }
     }
-    // libusb says when something changed; hidapi's list says what the gloves are.
     bool changed = true;
     if (monitor_ && monitor_->usesCallbacks()) changed = !monitor_->poll().empty() || firstPoll_;
     firstPoll_ = false;
-    if (!changed) return events;
-    std::vector<std::string> keys;
-    for (const DeviceDescription& glove : hidGloves(backend(s))) {
-      keys.push_back(glove.id);
-      known_[glove.id] = glove;
-    }
-    present_.reconcile(keys);
-    for (const KeyedHotplugEvent& event : present_.take()) {
-      auto it = known_.find(event.key);
-      if (it == known_.end()) continue;
-      events.push_back({event.kind, it->second});
-      if (event.kind == HotplugKind::Removed) known_.erase(it);
-    }
-    return events;
+    if (!changed) return {};
+    return GloveDriver::connectedChanges();
   }
 
   std::unique_ptr<Transport> transport_;
-  SimulatedDeviceRegistry simulated_;
-  std::string simulatedId_;
-  double replugAfter_ = 1.0;
   FiveDtProduct product_;
+  DeviceDescription description_;  // of the device being opened, then open
   std::uint64_t sequence_ = 0;
   std::array<std::uint8_t, 2 * kFiveDtReportSize>
       report_{};  // room to notice a report that is too long
   std::unique_ptr<UsbHotplugMonitor> monitor_;
   bool monitorTried_ = false;
   bool firstPoll_ = true;
-  HotplugEventQueue present_;
-  std::map<std::string, DeviceDescription> known_;
 };
 
 std::unique_ptr<FiveDtDriver> createFiveDtDriver(const PluginContext& context) {

@@ -70,15 +70,16 @@ std::vector<HidReportMap> loadMaps(const fs::path& directory, std::vector<std::s
 
 class HidGloveDriver final : public GloveDriver {
  public:
-  explicit HidGloveDriver(const PluginContext& context) : GloveDriver(context) {
+  explicit HidGloveDriver(const PluginContext& context)
+      : GloveDriver(context, signwright::devices::TransportKind::Hid) {
     maps_ = loadMaps(context.dataDirectory, problems_);
     const std::string extra = configuration().at("mapDirectory").get<std::string>();
     if (!extra.empty()) {
       for (HidReportMap& map : loadMaps(extra, problems_)) maps_.push_back(std::move(map));
     }
     if (!maps_.empty()) {
-      simulated_.add({kSimulatedId, maps_.front().name + " (simulated)", "simulated",
-                      maps_.front().channels(), maps_.front().sampleRate});
+      addSimulated({kSimulatedId, maps_.front().name + " (simulated)", "simulated",
+                    maps_.front().channels(), maps_.front().sampleRate});
     }
   }
 
@@ -106,85 +107,65 @@ class HidGloveDriver final : public GloveDriver {
     return found;
   }
 
-  std::vector<DeviceDescription> doEnumerate() noexcept override {
-    return valueOr(guarded("enumerate",
-                           [&]() -> Result<std::vector<DeviceDescription>> {
-                             auto devices = simulated_.present(steadyNow());
-                             for (DeviceDescription& glove : gloves(backend(configuration()))) {
-                               devices.push_back(std::move(glove));
-                             }
-                             return devices;
-                           }),
-                   std::vector<DeviceDescription>{});
+  std::vector<DeviceDescription> connectedDevices() override {
+    return gloves(backend(configuration()));
   }
 
-  Result<DeviceDescription> doOpen(std::string_view deviceId,
-                                   const ordered_json& options) noexcept override {
-    return guarded("open", [&]() -> Result<DeviceDescription> {
-      return openDevice(std::string(deviceId), options);
-    });
-  }
-
-  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    auto checked = settings(options);
-    if (!checked.ok()) return checked.error();
-    const ordered_json s = std::move(checked).value();
-    const HidBackend which = backend(s);
+  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& s) override {
     auto mapPath = text(s, "map", "");
     if (!mapPath.ok()) return mapPath.error();
-    std::optional<HidReportMap> chosen;
+    chosen_.reset();
     if (!mapPath->empty()) {
       auto map = loadMap(*mapPath);
       if (!map.ok()) return map.error();
-      chosen = std::move(map).value();
+      chosen_ = std::move(map).value();
     }
-    simulatedId_.clear();
-    auto replay = replayTransport(s, signwright::devices::TransportKind::Hid);
-    if (!replay.ok()) return replay.error();
-    std::unique_ptr<Transport> transport = std::move(replay).value();
-    if (transport) {
-      if (!chosen) {
-        if (maps_.empty())
-          return Error{"replaying a HID glove needs its report map (the \"map\" option)"};
-        chosen = maps_.front();
-      }
-    } else if (simulated_.find(id) != nullptr) {
-      if (Status available = simulated_.available(id, steadyNow()); !available)
-        return available.error();
-      auto simulation = simulationOptions(s);
-      if (!simulation.ok()) return simulation.error();
-      if (simulated_.unplugConsumed(id)) simulation->unplugAfter.reset();
-      replugAfter_ = simulation->replugAfter;
-      if (!chosen) chosen = maps_.front();
-      transport = std::make_unique<SimulatedTransport>(
-          std::make_unique<HidGloveModel>(*chosen, std::move(simulation).value()), Pace::RealTime,
-          "simulated HID glove " + id, signwright::devices::TransportKind::Hid);
-      simulatedId_ = id;
-    } else {
-      if (!chosen) {
-        auto devices = enumerateHid(which);
-        if (!devices.ok()) return devices.error();
-        for (const HidDeviceInfo& info : *devices) {
-          if (info.path != id) continue;
-          if (const HidReportMap* map = mapFor(info.vendorId, info.productId)) chosen = *map;
-        }
-        if (!chosen)
-          return Error{"no report map describes the HID device at '" + id +
-                       "' (add one to the mapDirectory)"};
-      }
-      auto opened = openHid(which, id);
-      if (!opened.ok()) return opened.error();
-      transport = std::move(opened).value();
+    auto opened = openTransport(id, s);
+    if (!opened.ok()) return opened.error();
+    if (opened->source == TransportSource::Replay && !chosen_) {
+      if (maps_.empty())
+        return Error{"replaying a HID glove needs its report map (the \"map\" option)"};
+      chosen_ = maps_.front();
     }
-    map_ = std::move(*chosen);
-    transport_ = recordIfAsked(std::move(transport), s, "hid-glove " + id);
+    const bool simulated = opened->source == TransportSource::Simulated;
+    map_ = std::move(*chosen_);
+    transport_ = std::move(opened->transport);
     report_.assign(std::max<std::size_t>(map_.reportSize * 2, 64), 0);
     sequence_ = 0;
-    DeviceDescription description{id, map_.name + (simulatedId_.empty() ? "" : " (simulated)"),
-                                  simulatedId_.empty() ? "hid" : "simulated", map_.channels(),
+    DeviceDescription description{id, map_.name + (simulated ? " (simulated)" : ""),
+                                  simulated ? "simulated" : "hid", map_.channels(),
                                   map_.sampleRate};
     prepareChannels(description.channels);
     return description;
+  }
+
+  // The simulated glove drives the map given with "map", else the first bundled one.
+  Result<std::unique_ptr<Transport>> openSimulated(const DeviceDescription& device,
+                                                   SimulationOptions simulation,
+                                                   const ordered_json&) override {
+    if (!chosen_) chosen_ = maps_.front();
+    return std::unique_ptr<Transport>(std::make_unique<SimulatedTransport>(
+        std::make_unique<HidGloveModel>(*chosen_, std::move(simulation)), Pace::RealTime,
+        "simulated HID glove " + device.id, signwright::devices::TransportKind::Hid));
+  }
+
+  Result<std::unique_ptr<Transport>> openConnected(const std::string& id,
+                                                   const ordered_json& s) override {
+    const HidBackend which = backend(s);
+    if (!chosen_) {
+      auto devices = enumerateHid(which);
+      if (!devices.ok()) return devices.error();
+      for (const HidDeviceInfo& info : *devices) {
+        if (info.path != id) continue;
+        if (const HidReportMap* map = mapFor(info.vendorId, info.productId)) chosen_ = *map;
+      }
+      if (!chosen_)
+        return Error{"no report map describes the HID device at '" + id +
+                     "' (add one to the mapDirectory)"};
+    }
+    auto opened = openHid(which, id);
+    if (!opened.ok()) return opened.error();
+    return std::unique_ptr<Transport>(std::move(opened).value());
   }
 
   Result<std::size_t> doRead(std::span<DeviceSample> samples,
@@ -195,7 +176,7 @@ class HidGloveDriver final : public GloveDriver {
       auto received = transport_->read(report_, count == 0 ? wait : std::chrono::milliseconds(0));
       if (!received.ok()) {
         if (count > 0) return count;
-        if (!simulatedId_.empty()) simulated_.unplugged(simulatedId_, steadyNow(), replugAfter_);
+        deviceLost();
         return received.error();
       }
       if (received->size == 0) break;
@@ -218,37 +199,13 @@ class HidGloveDriver final : public GloveDriver {
     return saved;
   }
 
-  std::vector<HotplugEvent> doPollHotplug() noexcept override {
-    return valueOr(
-        guarded("pollHotplug",
-                [&]() -> Result<std::vector<HotplugEvent>> {
-                  auto events = simulated_.poll(steadyNow());
-                  std::vector<std::string> keys;
-                  for (const DeviceDescription& glove : gloves(backend(configuration()))) {
-                    keys.push_back(glove.id);
-                    known_[glove.id] = glove;
-                  }
-                  present_.reconcile(keys);
-                  for (const KeyedHotplugEvent& event : present_.take()) {
-                    if (auto it = known_.find(event.key); it != known_.end())
-                      events.push_back({event.kind, it->second});
-                  }
-                  return events;
-                }),
-        std::vector<HotplugEvent>{});
-  }
-
   std::vector<HidReportMap> maps_;
   std::vector<std::string> problems_;
   HidReportMap map_;
+  std::optional<HidReportMap> chosen_;  // the map of the device being opened
   std::unique_ptr<Transport> transport_;
-  SimulatedDeviceRegistry simulated_;
-  std::string simulatedId_;
-  double replugAfter_ = 1.0;
   std::vector<std::uint8_t> report_;
   std::uint64_t sequence_ = 0;
-  HotplugEventQueue present_;
-  std::map<std::string, DeviceDescription> known_;
 };
 
 std::unique_ptr<HidGloveDriver> createHidGloveDriver(const PluginContext& context) {

@@ -43,55 +43,37 @@ DeviceDescription simulatedDescription(const std::string& id, Side side) {
       "simulated", openGlovesChannels(side), 100.0};
 }
 
-class OpenGlovesDriver final : public GloveDriver {
+class OpenGlovesDriver final : public SerialGloveDriver {
  public:
-  explicit OpenGlovesDriver(const PluginContext& context) : GloveDriver(context) {
-    simulated_.add(simulatedDescription("sim:opengloves", Side::Right));
-    simulated_.add(simulatedDescription("sim:opengloves-left", Side::Left));
+  explicit OpenGlovesDriver(const PluginContext& context) : SerialGloveDriver(context) {
+    addSimulated(simulatedDescription("sim:opengloves", Side::Right));
+    addSimulated(simulatedDescription("sim:opengloves-left", Side::Left));
   }
 
  private:
-  std::vector<DeviceDescription> doEnumerate() noexcept override {
-    return valueOr(guarded("enumerate",
-                           [&]() -> Result<std::vector<DeviceDescription>> {
-                             auto devices = simulated_.present(steadyNow());
-                             const Side side = handOf(configuration());
-                             for (const SerialPortInfo& port : listSerialPorts()) {
-                               devices.push_back(portDescription(port, side));
-                             }
-                             return devices;
-                           }),
-                   std::vector<DeviceDescription>{});
-  }
-
   static Side handOf(const ordered_json& s) {
     return s.at("hand").get<std::string>() == "left" ? Side::Left : Side::Right;
   }
 
-  static DeviceDescription portDescription(const SerialPortInfo& port, Side side) {
+  DeviceDescription portDescription(const SerialPortInfo& port) const override {
     std::string name = "OpenGloves glove on " + port.path;
     if (!port.product.empty()) name += " (" + port.product + ")";
-    return {port.path, name, "serial", openGlovesChannels(side), 0.0};
+    return {port.path, name, "serial", openGlovesChannels(handOf(configuration())), 0.0};
   }
 
-  Result<DeviceDescription> doOpen(std::string_view deviceId,
-                                   const ordered_json& options) noexcept override {
-    return guarded("open", [&]() -> Result<DeviceDescription> {
-      return openDevice(std::string(deviceId), options);
-    });
+  std::unique_ptr<DeviceModel> simulatedModel(const DeviceDescription& device,
+                                              SimulationOptions simulation) override {
+    simulation.side = sideOf(device);
+    return std::make_unique<OpenGlovesModel>(std::move(simulation));
   }
 
-  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& options) {
-    auto checked = settings(options);
-    if (!checked.ok()) return checked.error();
-    const ordered_json s = std::move(checked).value();
-    const auto baud = s.at("baud").get<std::uint32_t>();
+  Result<DeviceDescription> openDevice(const std::string& id, const ordered_json& s) override {
     const double infoWait = s.at("infoWait").get<double>();
     maxAnalog_ = s.at("maxAnalog").get<std::uint16_t>();
     lockStep_ = s.at("lockStep").get<bool>();
     force_.reset();
-    if (s.contains("forceFeedback") && !s["forceFeedback"].is_null()) {
-      const ordered_json& force = s["forceFeedback"];
+    if (s.contains("forceFeedback") && !s.at("forceFeedback").is_null()) {
+      const ordered_json& force = s.at("forceFeedback");
       if (!force.is_array() || force.size() != kOpenGlovesFingers ||
           !std::all_of(force.begin(), force.end(),
                        [](const ordered_json& v) { return v.is_number(); })) {
@@ -103,43 +85,19 @@ class OpenGlovesDriver final : public GloveDriver {
       force_ = values;
     }
 
+    auto opened = openTransport(id, s);
+    if (!opened.ok()) return opened.error();
     Side side = handOf(s);
-    simulatedId_.clear();
-    auto replay = replayTransport(s, signwright::devices::TransportKind::Serial);
-    if (!replay.ok()) return replay.error();
-    std::unique_ptr<Transport> transport = std::move(replay).value();
-    std::string name;
+    std::string name = "OpenGloves glove on " + id;
     std::string kind = "serial";
-    if (transport) {
-      name = "OpenGloves glove (replayed from " + s["trace"].get<std::string>() + ")";
-    } else if (const DeviceDescription* sim = simulated_.find(id)) {
-      if (Status available = simulated_.available(id, steadyNow()); !available)
-        return available.error();
-      auto simulation = simulationOptions(s);
-      if (!simulation.ok()) return simulation.error();
-      side = sim->channels.front().front() == 'l' ? Side::Left : Side::Right;
-      simulation->side = side;
-      if (simulated_.unplugConsumed(id)) simulation->unplugAfter.reset();
-      replugAfter_ = simulation->replugAfter;
-      const std::uint32_t deviceBaud = simulation->baud;
-      auto bridge =
-          PtyBridge::start(std::make_unique<OpenGlovesModel>(std::move(simulation).value()),
-                           {.deviceBaud = deviceBaud, .paceToBaud = true});
-      if (!bridge.ok()) return bridge.error();
-      bridge_ = std::move(bridge).value();
-      auto serial = SerialTransport::open({.path = bridge_->devicePath(), .baud = baud});
-      if (!serial.ok()) return serial.error();
-      transport = std::move(serial).value();
-      simulatedId_ = id;
-      name = sim->name + " on " + bridge_->devicePath();
+    if (opened->source == TransportSource::Replay) {
+      name = "OpenGloves glove" + replayedFrom(s);
+    } else if (opened->source == TransportSource::Simulated) {
+      side = sideOf(*opened->simulated);
+      name = opened->simulated->name + " on " + bridgePath();
       kind = "simulated";
-    } else {
-      auto serial = SerialTransport::open({.path = id, .baud = baud});
-      if (!serial.ok()) return serial.error();
-      transport = std::move(serial).value();
-      name = "OpenGloves glove on " + id;
     }
-    transport_ = recordIfAsked(std::move(transport), s, "opengloves " + id);
+    transport_ = std::move(opened->transport);
     framer_.reset(false);
     queue_.clear();
     values_.fill(kNaN);
@@ -161,7 +119,7 @@ class OpenGlovesDriver final : public GloveDriver {
     if (pendingError_) {
       const std::string why = *pendingError_;
       transport_.reset();
-      bridge_.reset();
+      stopBridge();
       return Error{why};
     }
     if (info_.hand) side = *info_.hand == 0 ? Side::Left : Side::Right;
@@ -296,7 +254,7 @@ class OpenGlovesDriver final : public GloveDriver {
       pump(std::chrono::milliseconds(std::max<std::int64_t>(1, left / 1'000'000)));
     }
     if (count == 0 && pendingError_) {
-      if (!simulatedId_.empty()) simulated_.unplugged(simulatedId_, steadyNow(), replugAfter_);
+      deviceLost();
       return Error{*pendingError_};
     }
     return count;
@@ -305,29 +263,11 @@ class OpenGlovesDriver final : public GloveDriver {
   Status doClose() noexcept override {
     Status saved = saveRecording();
     transport_.reset();
-    bridge_.reset();
+    stopBridge();
     return saved;
   }
 
-  std::vector<HotplugEvent> doPollHotplug() noexcept override {
-    return valueOr(guarded("pollHotplug",
-                           [&]() -> Result<std::vector<HotplugEvent>> {
-                             auto events = simulated_.poll(steadyNow());
-                             const Side side = handOf(configuration());
-                             for (const SerialPortEvent& event : pollSerialPorts(ports_)) {
-                               events.push_back({event.kind, portDescription(event.port, side)});
-                             }
-                             return events;
-                           }),
-                   std::vector<HotplugEvent>{});
-  }
-
-  std::unique_ptr<PtyBridge> bridge_;
   std::unique_ptr<Transport> transport_;
-  SimulatedDeviceRegistry simulated_;
-  HotplugEventQueue ports_;
-  std::string simulatedId_;
-  double replugAfter_ = 1.0;
   LineFramer framer_{512};
   SampleQueue queue_;
   std::array<std::uint8_t, kReadBuffer> buffer_{};

@@ -110,18 +110,34 @@ Result<SimulationOptions> parseSimulationOptions(const Json& json) {
   return options;
 }
 
+// ---- SimulatedGlove -----------------------------------------------------------------------------
+
+bool SimulatedGlove::unplugged(std::int64_t now) {
+  if (start_ < 0) start_ = nextDue_ = now;
+  return options_.unplugAfter &&
+         now >= start_ + static_cast<std::int64_t>(*options_.unplugAfter * 1e9);
+}
+
+std::int64_t SimulatedGlove::takeDue(std::int64_t now, double packetsPerSecond) {
+  const std::int64_t at = nextDue_;
+  nextDue_ = std::max(nextDue_ + periodOf(packetsPerSecond), now);
+  return at;
+}
+
+void SimulatedGlove::read(std::int64_t at, std::span<float> readings) {
+  sensors_.read(options_.motion.at(static_cast<double>(at - start_) * 1e-9), readings);
+}
+
 // ---- OpenGloves ---------------------------------------------------------------------------------
 
 OpenGlovesModel::OpenGlovesModel(SimulationOptions options)
-    : options_(std::move(options)),
-      sensors_(openGlovesChannels(options_.side.value_or(Side::Right)), options_.sensors) {
+    : SimulatedGlove(openGlovesChannels(options.side.value_or(Side::Right)), std::move(options)) {
   fromHost_.reset(true);
 }
 
 std::size_t OpenGlovesModel::emitPacket(std::int64_t now, std::span<std::uint8_t> out) {
   std::array<float, kOpenGlovesChannelCount> readings{};
-  const Posture posture = options_.motion.at(static_cast<double>(now - start_) * 1e-9);
-  sensors_.read(posture, readings);
+  read(now, readings);
   OpenGlovesInput input;
   const std::uint16_t max = options_.maxAnalog;
   for (std::size_t f = 0; f < kOpenGlovesFingers; ++f) {
@@ -150,11 +166,7 @@ std::size_t OpenGlovesModel::emitPacket(std::int64_t now, std::span<std::uint8_t
 }
 
 DeviceModel::Emission OpenGlovesModel::next(std::int64_t now, std::span<std::uint8_t> out) {
-  if (start_ < 0) start_ = nextDue_ = now;
-  if (options_.unplugAfter &&
-      now >= start_ + static_cast<std::int64_t>(*options_.unplugAfter * 1e9)) {
-    return {now, 0, true};
-  }
+  if (unplugged(now)) return {now, 0, true};
   if (!pendingTail_.empty()) {
     if (now < tailDue_) return {tailDue_, 0, false};
     const std::size_t size = std::min(out.size(), pendingTail_.size());
@@ -193,7 +205,7 @@ DeviceModel::Emission OpenGlovesModel::next(std::int64_t now, std::span<std::uin
   size = emitPacket(now, out);
   ++packets_;
   // On the firmware's schedule; after a long stall (a host that stopped answering) it starts anew.
-  const std::int64_t period = periodOf(options_.rate > 0.0 ? options_.rate : 100.0);
+  const std::int64_t period = periodOf(rate(100.0));
   nextDue_ = nextDue_ + period < now - 10 * period ? now + period : nextDue_ + period;
   if (options_.lockStep) waitingSince_ = now;
   if (options_.splitPackets && size > 2) {
@@ -225,21 +237,12 @@ void OpenGlovesModel::hostWrote(std::span<const std::uint8_t> bytes, std::int64_
 // ---- 5DT ----------------------------------------------------------------------------------------
 
 FiveDtModel::FiveDtModel(FiveDtProduct product, SimulationOptions options)
-    : product_(product),
-      options_(std::move(options)),
-      sensors_(fiveDtChannels(product_), options_.sensors) {}
+    : SimulatedGlove(fiveDtChannels(product), std::move(options)), product_(product) {}
 
 DeviceModel::Emission FiveDtModel::next(std::int64_t now, std::span<std::uint8_t> out) {
-  if (start_ < 0) start_ = nextDue_ = now;
-  if (options_.unplugAfter &&
-      now >= start_ + static_cast<std::int64_t>(*options_.unplugAfter * 1e9)) {
-    return {now, 0, true};
-  }
+  if (unplugged(now)) return {now, 0, true};
   if (now < nextDue_) return {nextDue_, 0, false};
-  const std::int64_t at = nextDue_;
-  nextDue_ += periodOf(options_.rate > 0.0 ? options_.rate : 75.0);
-  if (nextDue_ < now)
-    nextDue_ = now;  // fell far behind (a stalled reader): no burst of old reports
+  const std::int64_t at = takeDue(now, rate(75.0));
   std::array<std::uint8_t, kFiveDtReportSize> report{};
   const std::size_t count = reports_++;
   std::size_t size = kFiveDtReportSize;
@@ -253,7 +256,7 @@ DeviceModel::Emission FiveDtModel::next(std::int64_t now, std::span<std::uint8_t
     std::fill(report.begin(), report.end(), std::uint8_t{0xFF});
   } else {
     std::array<float, 14> readings{};
-    sensors_.read(options_.motion.at(static_cast<double>(at - start_) * 1e-9), readings);
+    read(at, readings);
     FiveDtValues values{};
     for (std::size_t s = 0; s < product_.sensors; ++s) {
       values[fiveDtSensorIndex(product_.sensors, s)] = toAnalog(readings[s], kFiveDtMaxValue);
@@ -272,15 +275,14 @@ DeviceModel::Emission FiveDtModel::next(std::int64_t now, std::span<std::uint8_t
 // ---- CyberGlove ---------------------------------------------------------------------------------
 
 CyberGloveModel::CyberGloveModel(std::uint8_t sensorCount, Side side, SimulationOptions options)
-    : sensorCount_(sensorCount == 18 ? 18 : 22),
-      side_(side),
-      options_(std::move(options)),
-      sensors_(cyberGloveChannels(sensorCount_, side_), options_.sensors) {}
+    : SimulatedGlove(cyberGloveChannels(sensorCount == 18 ? 18 : 22, side), std::move(options)),
+      sensorCount_(sensorCount == 18 ? 18 : 22),
+      side_(side) {}
 
 std::size_t CyberGloveModel::record(std::int64_t now, CyberGloveRecordKind kind,
                                     std::span<std::uint8_t> out) {
   std::array<float, kCyberGloveMaxSensors> readings{};
-  sensors_.read(options_.motion.at(static_cast<double>(now - start_) * 1e-9), readings);
+  read(now, readings);
   std::array<std::uint8_t, kCyberGloveMaxSensors> bytes{};
   for (std::size_t s = 0; s < sensorCount_; ++s) {
     bytes[s] =
@@ -291,11 +293,7 @@ std::size_t CyberGloveModel::record(std::int64_t now, CyberGloveRecordKind kind,
 }
 
 DeviceModel::Emission CyberGloveModel::next(std::int64_t now, std::span<std::uint8_t> out) {
-  if (start_ < 0) start_ = nextDue_ = now;
-  if (options_.unplugAfter &&
-      now >= start_ + static_cast<std::int64_t>(*options_.unplugAfter * 1e9)) {
-    return {now, 0, true};
-  }
+  if (unplugged(now)) return {now, 0, true};
   if (!pendingReply_.empty()) {
     const std::size_t size = std::min(out.size(), pendingReply_.size());
     std::copy_n(pendingReply_.begin(), size, out.begin());
@@ -310,7 +308,7 @@ DeviceModel::Emission CyberGloveModel::next(std::int64_t now, std::span<std::uin
   }
   if (!streaming_) return {kNever, 0, false};
   if (now < nextDue_) return {nextDue_, 0, false};
-  nextDue_ = std::max(nextDue_ + periodOf(options_.rate > 0.0 ? options_.rate : 100.0), now);
+  takeDue(now, rate(100.0));
   if (every(options_.garbageEvery, records_) && garbageNext_) {
     garbageNext_ = false;
     nextDue_ = now;  // the record follows right after the noise
@@ -369,22 +367,12 @@ void CyberGloveModel::hostWrote(std::span<const std::uint8_t> bytes, std::int64_
 // ---------------------------------------------------------------------------------
 
 HidGloveModel::HidGloveModel(HidReportMap map, SimulationOptions options)
-    : map_(std::move(map)),
-      options_(std::move(options)),
-      sensors_(map_.channels(), options_.sensors) {}
+    : SimulatedGlove(map.channels(), std::move(options)), map_(std::move(map)) {}
 
 DeviceModel::Emission HidGloveModel::next(std::int64_t now, std::span<std::uint8_t> out) {
-  if (start_ < 0) start_ = nextDue_ = now;
-  if (options_.unplugAfter &&
-      now >= start_ + static_cast<std::int64_t>(*options_.unplugAfter * 1e9)) {
-    return {now, 0, true};
-  }
+  if (unplugged(now)) return {now, 0, true};
   if (now < nextDue_) return {nextDue_, 0, false};
-  const std::int64_t at = nextDue_;
-  const double rate = options_.rate > 0.0     ? options_.rate
-                      : map_.sampleRate > 0.0 ? map_.sampleRate
-                                              : 100.0;
-  nextDue_ = std::max(nextDue_ + periodOf(rate), now);
+  const std::int64_t at = takeDue(now, rate(map_.sampleRate > 0.0 ? map_.sampleRate : 100.0));
   const std::size_t count = reports_++;
   std::vector<std::uint8_t> report(map_.reportSize, 0);
   std::size_t size = map_.reportSize;
@@ -394,7 +382,7 @@ DeviceModel::Emission HidGloveModel::next(std::int64_t now, std::span<std::uint8
     report[0] = static_cast<std::uint8_t>(*map_.reportId + 1);
   } else {
     std::vector<float> readings(map_.fields.size());
-    sensors_.read(options_.motion.at(static_cast<double>(at - start_) * 1e-9), readings);
+    read(at, readings);
     encodeHidReport(map_, readings, report);
   }
   size = std::min(size, out.size());

@@ -1,8 +1,12 @@
 #pragma once
 // What every Signwright glove driver plugin shares (devices/drivers/*): the InputDevice functions
-// that do not depend on the protocol. A driver derives from GloveDriver and implements enumerate,
-// open, read, close and hot-plug; calibration (calibration.hpp) and sample-to-posture
-// (hand_observation.hpp) come from here, driven by the channel names the driver gives.
+// that do not depend on the protocol. Enumeration and hot-plug (the simulated gloves and the
+// driver's connectedDevices), the checked settings of an open call and the one way to the device
+// (openTransport: a replayed trace, a simulated glove or the real device, recorded when asked)
+// are here; a driver implements openDevice, the transports of its simulated and real devices, read
+// and close. Calibration (calibration.hpp) and sample-to-posture (hand_observation.hpp) come from
+// here too, driven by the channel names the driver gives. A serial glove derives from
+// SerialGloveDriver, which lists the serial ports and runs simulated gloves on a pseudo-terminal.
 //
 // The conventions a driver keeps (docs/devices.md):
 //  - each sample value is a sensor reading as a fraction of its nominal range (NaN: the channel
@@ -22,6 +26,8 @@
 #include "signwright/devices/calibration.hpp"
 #include "signwright/devices/hand_observation.hpp"
 #include "signwright/devices/hotplug.hpp"
+#include "signwright/devices/pty_bridge.hpp"
+#include "signwright/devices/serial_transport.hpp"
 #include "signwright/devices/simulated_transport.hpp"
 #include "signwright/devices/simulators/simulated_gloves.hpp"
 #include "signwright/kernel/plugin/input_device.hpp"
@@ -81,13 +87,51 @@ class SimulatedDeviceRegistry {
 class GloveDriver : public plugin::InputDevice {
  public:
   // The context's configuration (the metadata's defaults, checked by the host) is the default of
-  // every open() option it names; its rules check those options.
-  explicit GloveDriver(const plugin::PluginContext& context)
+  // every open() option it names; its rules check those options. `kind`: what the driver's devices
+  // are reached through (a replayed trace is read as one of them).
+  GloveDriver(const plugin::PluginContext& context, TransportKind kind)
       : driverId_(context.id),
         configuration_(context.configuration),
-        rules_(context.configurationRules) {}
+        rules_(context.configurationRules),
+        kind_(kind) {}
 
  protected:
+  // How an open call reaches its device (openTransport).
+  enum class TransportSource { Replay, Simulated, Device };
+  struct OpenedTransport {
+    std::unique_ptr<Transport> transport;  // recording the session when the settings ask
+    TransportSource source = TransportSource::Device;
+    const plugin::DeviceDescription* simulated = nullptr;  // the simulated glove's description
+  };
+
+  // Opens `id` with `settings` (the configuration with the open call's options over it, checked),
+  // answering the opened device. Runs guarded: what it throws comes back as an "open: " error.
+  virtual Result<plugin::DeviceDescription> openDevice(const std::string& id,
+                                                       const nlohmann::ordered_json& settings) = 0;
+  // The transport to the simulated glove `device` running `simulation` (the "simulation" open
+  // option, its unplug left out when the glove was unplugged once already).
+  virtual Result<std::unique_ptr<Transport>> openSimulated(
+      const plugin::DeviceDescription& device, SimulationOptions simulation,
+      const nlohmann::ordered_json& settings) = 0;
+  // The transport to the real device `id`.
+  virtual Result<std::unique_ptr<Transport>> openConnected(
+      const std::string& id, const nlohmann::ordered_json& settings) = 0;
+  // The real devices of this driver that are connected now.
+  virtual std::vector<plugin::DeviceDescription> connectedDevices() = 0;
+  // Arrivals and removals of real devices since the last call. By default connectedDevices()
+  // against the last call's (a removed device keeps the description it arrived with).
+  virtual std::vector<plugin::HotplugEvent> connectedChanges();
+
+  // The one way from an open call to the device: the recorded session when the settings say
+  // "trace", else the simulated glove of that id (an error while it is unplugged), else the real
+  // device; wrapped in a recorder when they say "record" (saveRecording writes it).
+  Result<OpenedTransport> openTransport(const std::string& id,
+                                        const nlohmann::ordered_json& settings);
+  // A read failed: the simulated glove that is open, if one is, is unplugged for its replugAfter.
+  void deviceLost();
+  // A simulated glove the driver offers ("sim:..."); drivers add them from their constructor.
+  void addSimulated(plugin::DeviceDescription description);
+
   const std::string& driverId() const { return driverId_; }
   // The plugin configuration (what enumerate and hot-plug go by).
   const nlohmann::ordered_json& configuration() const { return configuration_; }
@@ -110,18 +154,26 @@ class GloveDriver : public plugin::InputDevice {
   static Result<std::string> text(const nlohmann::ordered_json& settings, const char* key,
                                   std::string fallback);
 
-  // A transport replaying a recorded session when the settings ask for one ("trace": path,
-  // "replay": "realtime" or "fast"); nullptr when they do not.
-  static Result<std::unique_ptr<Transport>> replayTransport(const nlohmann::ordered_json& settings,
-                                                            TransportKind kind);
-  // Wraps `transport` so that the session is recorded when the settings ask for it ("record":
-  // path); saveRecording() (from doClose) writes the file.
-  std::unique_ptr<Transport> recordIfAsked(std::unique_ptr<Transport> transport,
-                                           const nlohmann::ordered_json& settings,
-                                           const std::string& device);
+  // The hand a simulated glove is for, from its channel names.
+  static Side sideOf(const plugin::DeviceDescription& device);
+  // " (replayed from FILE)", the end of a replayed device's name.
+  static std::string replayedFrom(const nlohmann::ordered_json& settings);
+  // Writes the session recorded since open, when the settings asked for it ("record": path).
   Status saveRecording();
 
  private:
+  Result<plugin::DeviceDescription> doOpen(std::string_view deviceId,
+                                           const nlohmann::ordered_json& options) noexcept final;
+  std::vector<plugin::DeviceDescription> doEnumerate() noexcept final;
+  std::vector<plugin::HotplugEvent> doPollHotplug() noexcept final;
+  // A transport replaying a recorded session when the settings ask for one ("trace": path,
+  // "replay": "realtime" or "fast"); nullptr when they do not.
+  Result<std::unique_ptr<Transport>> replayTransport(const nlohmann::ordered_json& settings) const;
+  // Wraps `transport` so that the session is recorded when the settings ask for it ("record").
+  std::unique_ptr<Transport> recordIfAsked(std::unique_ptr<Transport> transport,
+                                           const nlohmann::ordered_json& settings,
+                                           const std::string& device);
+
   std::vector<plugin::CalibrationPose> doCalibrationPoses() const noexcept override;
   Result<nlohmann::ordered_json> doCalibrate(
       std::span<const plugin::CalibrationRecording> recordings) noexcept override;
@@ -131,11 +183,49 @@ class GloveDriver : public plugin::InputDevice {
   std::string driverId_;
   nlohmann::ordered_json configuration_;
   plugin::SettingRules rules_;
+  TransportKind kind_;
+  SimulatedDeviceRegistry simulated_;
+  std::string simulatedId_;  // the simulated glove that is open, if one is
+  double replugAfter_ = 1.0;
+  HotplugEventQueue present_;  // connectedChanges: the devices connected at the last call
+  std::map<std::string, plugin::DeviceDescription, std::less<>> known_;
   std::string recordPath_;
   RecordingTransport* recorder_ = nullptr;  // inside the open transport, when recording
   std::vector<std::string> channels_;
   ChannelCalibrator calibrator_;
   GloveMapping mapping_;
+};
+
+// A glove on a serial port: every USB serial port is offered (a port could hold any serial glove),
+// the real device is the port at the "baud" setting, and a simulated glove is a device model on a
+// pseudo-terminal (PtyBridge) opened the same way.
+class SerialGloveDriver : public GloveDriver {
+ public:
+  explicit SerialGloveDriver(const plugin::PluginContext& context)
+      : GloveDriver(context, TransportKind::Serial) {}
+
+ protected:
+  // What the driver calls a glove on `port`.
+  virtual plugin::DeviceDescription portDescription(const SerialPortInfo& port) const = 0;
+  // The model of the simulated glove `device`.
+  virtual std::unique_ptr<DeviceModel> simulatedModel(const plugin::DeviceDescription& device,
+                                                      SimulationOptions simulation) = 0;
+  // The pseudo-terminal of the simulated glove that is open ("" when none is).
+  std::string bridgePath() const { return bridge_ ? bridge_->devicePath() : std::string(); }
+  // Stops the simulated glove, if one runs (close).
+  void stopBridge() { bridge_.reset(); }
+
+  std::vector<plugin::DeviceDescription> connectedDevices() override;
+  std::vector<plugin::HotplugEvent> connectedChanges() override;
+  Result<std::unique_ptr<Transport>> openSimulated(const plugin::DeviceDescription& device,
+                                                   SimulationOptions simulation,
+                                                   const nlohmann::ordered_json& settings) override;
+  Result<std::unique_ptr<Transport>> openConnected(const std::string& id,
+                                                   const nlohmann::ordered_json& settings) override;
+
+ private:
+  std::unique_ptr<PtyBridge> bridge_;
+  HotplugEventQueue ports_;
 };
 
 }  // namespace signwright::devices

@@ -60,7 +60,31 @@ struct SimulationOptions {
 };
 Result<SimulationOptions> parseSimulationOptions(const nlohmann::ordered_json& options);
 
-class OpenGlovesModel final : public DeviceModel {
+// What the simulated gloves share: their simulation options, their sensors, the clock of their
+// motion (started by the first next()), the pulled cable ("unplugAfter") and the schedule of their
+// packets.
+class SimulatedGlove : public DeviceModel {
+ protected:
+  SimulatedGlove(std::span<const std::string> channels, SimulationOptions&& options)
+      : options_(std::move(options)), sensors_(channels, options_.sensors) {}
+  // Called first by next(): starts the clock; true once the cable is pulled (next() then answers
+  // the disconnection).
+  bool unplugged(std::int64_t now);
+  // The packet due now: answers its time and schedules the next one at `rate` packets per second
+  // (never in the past: a reader that stalled gets no burst of old packets).
+  std::int64_t takeDue(std::int64_t now, double packetsPerSecond);
+  // The option's rate, else the glove's `usual` one.
+  double rate(double usual) const { return options_.rate > 0.0 ? options_.rate : usual; }
+  // The sensor readings of the motion at model time `at`.
+  void read(std::int64_t at, std::span<float> readings);
+
+  SimulationOptions options_;
+  SimulatedSensors sensors_;
+  std::int64_t start_ = -1;
+  std::int64_t nextDue_ = 0;
+};
+
+class OpenGlovesModel final : public SimulatedGlove {
  public:
   explicit OpenGlovesModel(SimulationOptions options);
   Emission next(std::int64_t now, std::span<std::uint8_t> out) override;
@@ -75,11 +99,7 @@ class OpenGlovesModel final : public DeviceModel {
 
  private:
   std::size_t emitPacket(std::int64_t now, std::span<std::uint8_t> out);
-  SimulationOptions options_;
-  SimulatedSensors sensors_;
   LineFramer fromHost_{256};
-  std::int64_t start_ = -1;
-  std::int64_t nextDue_ = 0;
   std::int64_t waitingSince_ = -1;
   std::vector<std::uint8_t> pendingTail_;  // the second half of a split packet
   std::int64_t tailDue_ = 0;
@@ -92,7 +112,7 @@ class OpenGlovesModel final : public DeviceModel {
   std::vector<std::string> commands_;
 };
 
-class FiveDtModel final : public DeviceModel {
+class FiveDtModel final : public SimulatedGlove {
  public:
   FiveDtModel(FiveDtProduct product, SimulationOptions options);
   Emission next(std::int64_t now, std::span<std::uint8_t> out) override;
@@ -101,14 +121,10 @@ class FiveDtModel final : public DeviceModel {
 
  private:
   FiveDtProduct product_;
-  SimulationOptions options_;
-  SimulatedSensors sensors_;
-  std::int64_t start_ = -1;
-  std::int64_t nextDue_ = 0;
   std::size_t reports_ = 0;
 };
 
-class CyberGloveModel final : public DeviceModel {
+class CyberGloveModel final : public SimulatedGlove {
  public:
   CyberGloveModel(std::uint8_t sensorCount, Side side, SimulationOptions options);
   Emission next(std::int64_t now, std::span<std::uint8_t> out) override;
@@ -121,10 +137,6 @@ class CyberGloveModel final : public DeviceModel {
   std::size_t record(std::int64_t now, CyberGloveRecordKind kind, std::span<std::uint8_t> out);
   std::uint8_t sensorCount_;
   Side side_;
-  SimulationOptions options_;
-  SimulatedSensors sensors_;
-  std::int64_t start_ = -1;
-  std::int64_t nextDue_ = 0;
   bool streaming_ = false;
   std::size_t pendingPolls_ = 0;
   std::vector<std::uint8_t> pendingReply_;
@@ -133,7 +145,7 @@ class CyberGloveModel final : public DeviceModel {
   std::size_t records_ = 0, polls_ = 0;
 };
 
-class HidGloveModel final : public DeviceModel {
+class HidGloveModel final : public SimulatedGlove {
  public:
   HidGloveModel(HidReportMap map, SimulationOptions options);
   Emission next(std::int64_t now, std::span<std::uint8_t> out) override;
@@ -141,10 +153,6 @@ class HidGloveModel final : public DeviceModel {
 
  private:
   HidReportMap map_;
-  SimulationOptions options_;
-  SimulatedSensors sensors_;
-  std::int64_t start_ = -1;
-  std::int64_t nextDue_ = 0;
   std::size_t reports_ = 0;
 };
 
