@@ -16,15 +16,11 @@
 #include "signwright/devices/simulators/simulated_gloves.hpp"
 #include "signwright/kernel/plugin/export.hpp"
 
+namespace signwright::devices {
 namespace {
 
 using nlohmann::ordered_json;
-using signwright::Error;
-using signwright::Result;
-using signwright::Side;
-using signwright::Status;
-using namespace signwright::devices;
-using namespace signwright::plugin;
+using namespace plugin;
 
 constexpr std::int64_t kMillisecond = 1'000'000;
 constexpr std::int64_t kPollRetry =
@@ -254,5 +250,6 @@ std::unique_ptr<CyberGloveDriver> createCyberGloveDriver(const PluginContext& co
 }
 
 }  // namespace
+}  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(createCyberGloveDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createCyberGloveDriver)

@@ -18,15 +18,11 @@
 #include "signwright/devices/usb_transport.hpp"
 #include "signwright/kernel/plugin/export.hpp"
 
+namespace signwright::devices {
 namespace {
 
 using nlohmann::ordered_json;
-using signwright::Error;
-using signwright::Result;
-using signwright::Side;
-using signwright::Status;
-using namespace signwright::devices;
-using namespace signwright::plugin;
+using namespace plugin;
 
 constexpr double kNominalRate = 75.0;  // reports per second (the Ultra samples at 75 Hz or more)
 
@@ -38,8 +34,7 @@ DeviceDescription describe(std::string id, const FiveDtProduct& product, std::st
 
 class FiveDtDriver final : public GloveDriver {
  public:
-  explicit FiveDtDriver(const PluginContext& context)
-      : GloveDriver(context, signwright::devices::TransportKind::Hid) {
+  explicit FiveDtDriver(const PluginContext& context) : GloveDriver(context, TransportKind::Hid) {
     addSimulated(
         describe("sim:5dt", {Side::Right, 14, FiveDtLink::Wired}, "simulated", " (simulated)"));
     addSimulated(
@@ -93,7 +88,7 @@ class FiveDtDriver final : public GloveDriver {
     if (simulation.rate > 0.0) description_.sampleRate = simulation.rate;
     return std::unique_ptr<Transport>(std::make_unique<SimulatedTransport>(
         std::make_unique<FiveDtModel>(product_, std::move(simulation)), Pace::RealTime,
-        "simulated 5DT glove " + device.id, signwright::devices::TransportKind::Hid));
+        "simulated 5DT glove " + device.id, TransportKind::Hid));
   }
 
   Result<std::unique_ptr<Transport>> openConnected(const std::string& id,
@@ -115,32 +110,19 @@ class FiveDtDriver final : public GloveDriver {
 
   Result<std::size_t> doRead(std::span<DeviceSample> samples,
                              std::uint32_t timeoutMilliseconds) noexcept override {
-    std::size_t count = 0;
-    auto wait = std::chrono::milliseconds(timeoutMilliseconds);
-    while (count < samples.size()) {
-      auto received = transport_->read(report_, count == 0 ? wait : std::chrono::milliseconds(0));
-      if (!received.ok()) {
-        if (count > 0) return count;  // the error comes back on the next read
-        deviceLost();
-        return received.error();
-      }
-      if (received->size == 0) break;
-      wait = std::chrono::milliseconds(0);
-      FiveDtValues values{};
-      const auto status =
-          decodeFiveDtReport({report_.data(), received->size}, product_.sensors, values);
-      const std::uint64_t sequence = sequence_++;
-      if (status != FiveDtReportStatus::Ok) continue;  // a report we cannot use: a gap downstream
-      DeviceSample& sample = samples[count++];
-      sample.sequence = sequence;
-      sample.timestamp = received->timestamp;
-      sample.channelCount = product_.sensors;
-      for (std::size_t s = 0; s < product_.sensors; ++s) {
-        sample.values[s] =
-            static_cast<float>(values[fiveDtSensorIndex(product_.sensors, s)]) / kFiveDtMaxValue;
-      }
-    }
-    return count;
+    return readReports(
+        *transport_, report_, samples, timeoutMilliseconds, sequence_,
+        [&](std::span<const std::uint8_t> report, DeviceSample& sample) {
+          FiveDtValues values{};
+          if (decodeFiveDtReport(report, product_.sensors, values) != FiveDtReportStatus::Ok)
+            return false;
+          sample.channelCount = product_.sensors;
+          for (std::size_t s = 0; s < product_.sensors; ++s) {
+            sample.values[s] = static_cast<float>(values[fiveDtSensorIndex(product_.sensors, s)]) /
+                               kFiveDtMaxValue;
+          }
+          return true;
+        });
   }
 
   Status doClose() noexcept override {
@@ -185,5 +167,6 @@ std::unique_ptr<FiveDtDriver> createFiveDtDriver(const PluginContext& context) {
 }
 
 }  // namespace
+}  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(createFiveDtDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createFiveDtDriver)

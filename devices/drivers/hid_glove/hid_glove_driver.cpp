@@ -21,14 +21,11 @@
 #include "signwright/devices/simulators/simulated_gloves.hpp"
 #include "signwright/kernel/plugin/export.hpp"
 
+namespace signwright::devices {
 namespace {
 
 using nlohmann::ordered_json;
-using signwright::Error;
-using signwright::Result;
-using signwright::Status;
-using namespace signwright::devices;
-using namespace signwright::plugin;
+using namespace plugin;
 namespace fs = std::filesystem;
 
 constexpr const char* kSimulatedId = "sim:hid-glove";
@@ -70,8 +67,7 @@ std::vector<HidReportMap> loadMaps(const fs::path& directory, std::vector<std::s
 
 class HidGloveDriver final : public GloveDriver {
  public:
-  explicit HidGloveDriver(const PluginContext& context)
-      : GloveDriver(context, signwright::devices::TransportKind::Hid) {
+  explicit HidGloveDriver(const PluginContext& context) : GloveDriver(context, TransportKind::Hid) {
     maps_ = loadMaps(context.dataDirectory, problems_);
     const std::string extra = configuration().at("mapDirectory").get<std::string>();
     if (!extra.empty()) {
@@ -146,7 +142,7 @@ class HidGloveDriver final : public GloveDriver {
     if (!chosen_) chosen_ = maps_.front();
     return std::unique_ptr<Transport>(std::make_unique<SimulatedTransport>(
         std::make_unique<HidGloveModel>(*chosen_, std::move(simulation)), Pace::RealTime,
-        "simulated HID glove " + device.id, signwright::devices::TransportKind::Hid));
+        "simulated HID glove " + device.id, TransportKind::Hid));
   }
 
   Result<std::unique_ptr<Transport>> openConnected(const std::string& id,
@@ -168,29 +164,16 @@ class HidGloveDriver final : public GloveDriver {
     return std::unique_ptr<Transport>(std::move(opened).value());
   }
 
+  // A report that is not this glove's (another report id, a short one) is a gap downstream.
   Result<std::size_t> doRead(std::span<DeviceSample> samples,
                              std::uint32_t timeoutMilliseconds) noexcept override {
-    std::size_t count = 0;
-    auto wait = std::chrono::milliseconds(timeoutMilliseconds);
-    while (count < samples.size()) {
-      auto received = transport_->read(report_, count == 0 ? wait : std::chrono::milliseconds(0));
-      if (!received.ok()) {
-        if (count > 0) return count;
-        deviceLost();
-        return received.error();
-      }
-      if (received->size == 0) break;
-      wait = std::chrono::milliseconds(0);
-      const std::uint64_t sequence = sequence_++;
-      DeviceSample& sample = samples[count];
-      const auto status = decodeHidReport(map_, {report_.data(), received->size}, sample.values);
-      if (status != HidReportStatus::Ok) continue;  // not this glove's report: a gap downstream
-      sample.sequence = sequence;
-      sample.timestamp = received->timestamp;
-      sample.channelCount = static_cast<std::uint16_t>(map_.fields.size());
-      ++count;
-    }
-    return count;
+    return readReports(*transport_, report_, samples, timeoutMilliseconds, sequence_,
+                       [&](std::span<const std::uint8_t> report, DeviceSample& sample) {
+                         if (decodeHidReport(map_, report, sample.values) != HidReportStatus::Ok)
+                           return false;
+                         sample.channelCount = static_cast<std::uint16_t>(map_.fields.size());
+                         return true;
+                       });
   }
 
   Status doClose() noexcept override {
@@ -213,5 +196,6 @@ std::unique_ptr<HidGloveDriver> createHidGloveDriver(const PluginContext& contex
 }
 
 }  // namespace
+}  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(createHidGloveDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createHidGloveDriver)

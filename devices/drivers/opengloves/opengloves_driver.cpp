@@ -22,16 +22,11 @@
 #include "signwright/devices/simulators/simulated_gloves.hpp"
 #include "signwright/kernel/plugin/export.hpp"
 
+namespace signwright::devices {
 namespace {
 
 using nlohmann::ordered_json;
-using signwright::Error;
-using signwright::Posture;
-using signwright::Result;
-using signwright::Side;
-using signwright::Status;
-using namespace signwright::devices;
-using namespace signwright::plugin;
+using namespace plugin;
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::size_t kReadBuffer = 4096;
@@ -286,5 +281,6 @@ std::unique_ptr<OpenGlovesDriver> createOpenGlovesDriver(const PluginContext& co
 }
 
 }  // namespace
+}  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(createOpenGlovesDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createOpenGlovesDriver)

@@ -16,6 +16,7 @@
 //  - timestamps are the steady-clock time the transport read the bytes that completed the packet.
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -154,6 +155,36 @@ class GloveDriver : public plugin::InputDevice {
   static Result<std::string> text(const nlohmann::ordered_json& settings, const char* key,
                                   std::string fallback);
 
+  // One sample per report read from `transport` (HID gloves), the first read waiting at most
+  // `timeoutMilliseconds`. `decode(report, sample)` fills the sample's values and channel count
+  // and answers false for a report the glove cannot use (its sequence number is skipped: a gap
+  // downstream). A failed read answers the samples read before it (the error comes back on the
+  // next read), else the error (deviceLost).
+  template <typename Decode>
+  Result<std::size_t> readReports(Transport& transport, std::span<std::uint8_t> report,
+                                  std::span<plugin::DeviceSample> samples,
+                                  std::uint32_t timeoutMilliseconds, std::uint64_t& sequence,
+                                  Decode&& decode) {
+    std::size_t count = 0;
+    auto wait = std::chrono::milliseconds(timeoutMilliseconds);
+    while (count < samples.size()) {
+      auto received = transport.read(report, wait);
+      if (!received.ok()) {
+        if (count > 0) return count;
+        deviceLost();
+        return received.error();
+      }
+      if (received->size == 0) break;
+      wait = std::chrono::milliseconds(0);
+      const std::uint64_t number = sequence++;
+      plugin::DeviceSample& sample = samples[count];
+      if (!decode(std::span<const std::uint8_t>(report.data(), received->size), sample)) continue;
+      sample.sequence = number;
+      sample.timestamp = received->timestamp;
+      ++count;
+    }
+    return count;
+  }
   // The hand a simulated glove is for, from its channel names.
   static Side sideOf(const plugin::DeviceDescription& device);
   // " (replayed from FILE)", the end of a replayed device's name.
