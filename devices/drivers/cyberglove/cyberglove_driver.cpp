@@ -135,18 +135,14 @@ class CyberGloveDriver final : public SerialGloveDriver {
   }
 
   void pump(std::chrono::milliseconds timeout) {
-    auto received = transport_->read(buffer_, timeout);
-    if (!received.ok()) {
-      pendingError_ = received.error().message;
-      return;
-    }
-    if (received->size == 0) return;
-    const std::int64_t timestamp = received->timestamp;
-    const std::size_t brokenBefore = framer_.truncated() + framer_.overlong();
-    framer_.feed({buffer_.data(), received->size},
-                 [&](const CyberGloveRecord& record) { onRecord(record, timestamp); });
-    // Records that arrived broken were records the glove sent: gaps downstream.
-    sequence_ += framer_.truncated() + framer_.overlong() - brokenBefore;
+    receive(*transport_, buffer_, timeout, pendingError_,
+            [&](std::span<const std::uint8_t> bytes, std::int64_t timestamp) {
+              const std::size_t brokenBefore = framer_.truncated() + framer_.overlong();
+              framer_.feed(bytes,
+                           [&](const CyberGloveRecord& record) { onRecord(record, timestamp); });
+              // Records that arrived broken were records the glove sent: gaps downstream.
+              sequence_ += framer_.truncated() + framer_.overlong() - brokenBefore;
+            });
   }
 
   void onRecord(const CyberGloveRecord& record, std::int64_t timestamp) {
@@ -245,11 +241,8 @@ class CyberGloveDriver final : public SerialGloveDriver {
   std::optional<std::string> pendingError_;
 };
 
-std::unique_ptr<CyberGloveDriver> createCyberGloveDriver(const PluginContext& context) {
-  return std::make_unique<CyberGloveDriver>(context);
-}
-
 }  // namespace
 }  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createCyberGloveDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(
+    signwright::devices::createGloveDriver<signwright::devices::CyberGloveDriver>)

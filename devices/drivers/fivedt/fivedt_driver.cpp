@@ -162,11 +162,8 @@ class FiveDtDriver final : public GloveDriver {
   bool firstPoll_ = true;
 };
 
-std::unique_ptr<FiveDtDriver> createFiveDtDriver(const PluginContext& context) {
-  return std::make_unique<FiveDtDriver>(context);
-}
-
 }  // namespace
 }  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createFiveDtDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(
+    signwright::devices::createGloveDriver<signwright::devices::FiveDtDriver>)

@@ -191,11 +191,8 @@ class HidGloveDriver final : public GloveDriver {
   std::uint64_t sequence_ = 0;
 };
 
-std::unique_ptr<HidGloveDriver> createHidGloveDriver(const PluginContext& context) {
-  return std::make_unique<HidGloveDriver>(context);
-}
-
 }  // namespace
 }  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createHidGloveDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(
+    signwright::devices::createGloveDriver<signwright::devices::HidGloveDriver>)

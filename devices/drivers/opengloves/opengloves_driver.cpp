@@ -132,16 +132,12 @@ class OpenGlovesDriver final : public SerialGloveDriver {
 
   // Reads what the transport has (waiting at most `timeout`), decodes the lines and answers them.
   void pump(std::chrono::milliseconds timeout) {
-    auto received = transport_->read(buffer_, timeout);
-    if (!received.ok()) {
-      pendingError_ = received.error().message;
-      return;
-    }
-    if (received->size == 0) return;
-    const std::int64_t timestamp = received->timestamp;
-    framer_.feed(
-        {buffer_.data(), received->size}, [&](std::string_view line) { onLine(line, timestamp); },
-        [&](std::string_view line) { onFirstLine(line); });
+    receive(*transport_, buffer_, timeout, pendingError_,
+            [&](std::span<const std::uint8_t> bytes, std::int64_t timestamp) {
+              framer_.feed(
+                  bytes, [&](std::string_view line) { onLine(line, timestamp); },
+                  [&](std::string_view line) { onFirstLine(line); });
+            });
   }
 
   // The line before the stream is known to be in step may have lost its start. An info packet that
@@ -276,11 +272,8 @@ class OpenGlovesDriver final : public SerialGloveDriver {
   std::optional<std::string> pendingError_;
 };
 
-std::unique_ptr<OpenGlovesDriver> createOpenGlovesDriver(const PluginContext& context) {
-  return std::make_unique<OpenGlovesDriver>(context);
-}
-
 }  // namespace
 }  // namespace signwright::devices
 
-SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createOpenGlovesDriver)
+SIGNWRIGHT_PLUGIN_INPUT_DEVICE(
+    signwright::devices::createGloveDriver<signwright::devices::OpenGlovesDriver>)

@@ -227,6 +227,13 @@ class GloveDriver : public plugin::InputDevice {
   GloveMapping mapping_;
 };
 
+// The factory of a glove driver plugin:
+//   SIGNWRIGHT_PLUGIN_INPUT_DEVICE(signwright::devices::createGloveDriver<MyGloveDriver>)
+template <typename Driver>
+std::unique_ptr<Driver> createGloveDriver(const plugin::PluginContext& context) {
+  return std::make_unique<Driver>(context);
+}
+
 // A glove on a serial port: every USB serial port is offered (a port could hold any serial glove),
 // the real device is the port at the "baud" setting, and a simulated glove is a device model on a
 // pseudo-terminal (PtyBridge) opened the same way.
@@ -241,6 +248,19 @@ class SerialGloveDriver : public GloveDriver {
   // The model of the simulated glove `device`.
   virtual std::unique_ptr<DeviceModel> simulatedModel(const plugin::DeviceDescription& device,
                                                       SimulationOptions simulation) = 0;
+  // Reads what `transport` has, waiting at most `timeout`, and hands the bytes with the time they
+  // came to `take(bytes, timestamp)`; the message of a failed read goes to `error`.
+  template <typename Take>
+  static void receive(Transport& transport, std::span<std::uint8_t> buffer,
+                      std::chrono::milliseconds timeout, std::optional<std::string>& error,
+                      Take&& take) {
+    auto received = transport.read(buffer, timeout);
+    if (!received.ok()) {
+      error = received.error().message;
+    } else if (received->size > 0) {
+      take(std::span<const std::uint8_t>(buffer.data(), received->size), received->timestamp);
+    }
+  }
   // The pseudo-terminal of the simulated glove that is open ("" when none is).
   std::string bridgePath() const { return bridge_ ? bridge_->devicePath() : std::string(); }
   // Stops the simulated glove, if one runs (close).
