@@ -13,7 +13,7 @@ target_include_directories(signwright_devices
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${HIDAPI_INCLUDE_DIRS})
 target_link_libraries(signwright_devices
-  PUBLIC Signwright::kernel Signwright::plugin_host Threads::Threads
+  PUBLIC Signwright::kernel Threads::Threads
   PRIVATE PkgConfig::LIBUSB ${CMAKE_DL_LIBS} util)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # The library is linked into the driver plugins too, which must stay unloadable.

@@ -5,7 +5,7 @@ set(device_plugins sw_device_opengloves sw_device_5dt sw_device_cyberglove sw_de
 file(GLOB device_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER device_test_sources EXCLUDE REGEX "_command_test\\.cpp$")
 signwright_add_test(device_tests SOURCES ${device_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/device_test_support.cpp
-                    LIBS signwright_devices LABELS device)
+                    LIBS signwright_devices Signwright::plugin_host LABELS device)
 target_compile_definitions(device_tests PRIVATE SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}")
 add_dependencies(device_tests ${device_plugins})
 

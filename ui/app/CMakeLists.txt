@@ -8,7 +8,7 @@ add_library(Signwright::app ALIAS signwright_app)
 target_include_directories(signwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(signwright_app PUBLIC Signwright::kernel signwright_lexicon
-                      signwright_plugin_host)
+                      signwright_plugin_host signwright_devices)
 signwright_warnings(signwright_app)
 # Rendering without a window: camera presets and the headless OpenGL context (plugins/renderer_gl),
 # the PNG writer of the SignWriting drawing library.

@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "device_session.hpp"
 #include "posture_input.hpp"
+#include "signwright/app/capture.hpp"
 #include "signwright/devices/calibration.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/lexicon/calibration_store.hpp"
@@ -30,15 +31,11 @@ int runCalibrate(CommandContext& ctx) {
   int exitCode = kExitOk;
   const auto hold = positiveOption(ctx, args, "--hold", 3.0, exitCode);
   if (!hold) return exitCode;
-  const std::string user = deviceUser(args);
-  if (const auto out = args.option("--out")) {
-    if (const std::string problem = outputFileProblem(*out); !problem.empty())
-      return ctx.fail(kExitBadInput, "--out " + problem);
-  }
-  DeviceSession session = openDeviceSession(ctx);
-  auto chosen = chooseDevice(ctx, args, session, exitCode);
-  if (!chosen) return exitCode;
-  const std::string& id = chosen->entry.device.id;
+  auto command = startDeviceCommand(ctx, args, exitCode);
+  if (!command) return exitCode;
+  const std::string& user = command->user;
+  app::ChosenDevice& chosen = command->chosen;
+  const std::string& id = chosen.entry.device.id;
   std::optional<lexicon::Lexicon> lexicon;
   if (!args.flag("--no-save")) {
     lexicon = openDeviceLexicon(ctx, false, exitCode);
@@ -46,14 +43,14 @@ int runCalibrate(CommandContext& ctx) {
   }
 
   // A simulated wearer follows the same routine as the prompts, unless told otherwise.
-  Json options = chosen->options;
-  if (chosen->entry.simulated()) {
+  Json options = chosen.options;
+  if (chosen.entry.simulated()) {
     Json& simulation = options["simulation"];
     if (!simulation.is_object()) simulation = Json::object();
     if (!simulation.contains("motion")) simulation["motion"] = "calibration";
     if (!simulation.contains("hold")) simulation["hold"] = *hold;
   }
-  plugin::InputDevice& device = *chosen->driver;
+  plugin::InputDevice& device = *chosen.driver;
   if (Status opened = device.open(id, options); !opened)
     return ctx.fail(kExitFailed, "cannot open " + id + ": " + opened.error().message);
   // The description belongs to the open device: keep its name for the report after close().
@@ -67,7 +64,7 @@ int runCalibrate(CommandContext& ctx) {
     bool optional = false;
     for (std::size_t i = 0; i < bundled.poses.size(); ++i)
       optional = optional || (bundled.poses[i].id == pose.id && bundled.optional[i]);
-    if (!optional || args.flag("--with-relaxed") || chosen->entry.simulated()) used.push_back(pose);
+    if (!optional || args.flag("--with-relaxed") || chosen.entry.simulated()) used.push_back(pose);
   }
   if (used.empty()) {
     (void)device.close();
@@ -118,18 +115,16 @@ int runCalibrate(CommandContext& ctx) {
     reportProblems(ctx, id, calibration.error().message);
     return kExitFailed;
   }
-  Json profile = *calibration;
-  profile["user"] = user;
-  profile["device"] = chosen->calibrationKey();
-  profile["created"] = isoNow();
-  auto parsed = devices::calibrationFromJson(profile);
-  if (!parsed) {
-    reportProblems(ctx, id, parsed.error().message);
+  auto made = app::userCalibration(*calibration, user, chosen.calibrationKey());
+  if (!made) {
+    reportProblems(ctx, id, made.error().message);
     return kExitFailed;
   }
+  const Json& profile = made->document;
+  const devices::CalibrationProfile& parsed = made->profile;
   if (lexicon) {
     if (Status saved =
-            lexicon::saveCalibration(*lexicon, {user, chosen->calibrationKey(), profile, ""});
+            lexicon::saveCalibration(*lexicon, {user, chosen.calibrationKey(), profile, ""});
         !saved) {
       return ctx.fail(kExitFailed, saved.error().message);
     }
@@ -143,20 +138,19 @@ int runCalibrate(CommandContext& ctx) {
               (recovered.empty() ? std::string() : "; the calibration is saved in " + recovered));
     }
   }
-  for (const std::string& note : parsed->notes)
-    ctx.err << "signwright: calibrate: " << note << '\n';
+  for (const std::string& note : parsed.notes) ctx.err << "signwright: calibrate: " << note << '\n';
   if (args.flag("--json")) {
     Json summary = {{"format", "signwright.calibrate/1"},
                     {"device", id},
                     {"user", user},
-                    {"key", chosen->calibrationKey()},
+                    {"key", chosen.calibrationKey()},
                     {"saved", lexicon.has_value()},
-                    {"channels", parsed->channels.size()},
-                    {"notes", parsed->notes}};
+                    {"channels", parsed.channels.size()},
+                    {"notes", parsed.notes}};
     if (!args.option("--out")) summary["calibration"] = profile;
     ctx.out << summary.dump(2) << '\n';
   } else {
-    ctx.out << "calibrated " << parsed->channels.size() << " channels of "
+    ctx.out << "calibrated " << parsed.channels.size() << " channels of "
             << (deviceName.empty() ? id : deviceName) << " for " << user;
     if (lexicon) ctx.out << "; stored in " << lexicon->path().string();
     ctx.out << '\n';

@@ -17,7 +17,7 @@ std::string shortName(const std::string& driver) {
   return dot == std::string::npos ? driver : driver.substr(dot + 1);
 }
 
-Json deviceJson(const devices::CatalogEntry& entry) {
+Json deviceJson(const app::CatalogEntry& entry) {
   return {{"id", entry.device.id},
           {"name", entry.device.name},
           {"driver", entry.driver},
@@ -27,7 +27,7 @@ Json deviceJson(const devices::CatalogEntry& entry) {
           {"channels", entry.device.channels}};
 }
 
-int watch(CommandContext& ctx, devices::DeviceCatalog& catalog, double seconds, bool json) {
+int watch(CommandContext& ctx, app::DeviceCatalog& catalog, double seconds, bool json) {
   std::vector<std::pair<std::string, plugin::PluginPtr<plugin::InputDevice>>> drivers;
   for (const std::string& id : catalog.drivers()) {
     auto driver = catalog.create(id);
@@ -68,7 +68,7 @@ int runDevices(CommandContext& ctx) {
     watchSeconds = positiveOption(ctx, args, "--watch", 10.0, exitCode);
     if (!watchSeconds) return exitCode;
   }
-  DeviceSession session = openDeviceSession(ctx);
+  app::DeviceSession session = openDeviceSession(ctx);
   const auto driver = args.option("--driver");
   if (driver && !session.catalog->driverNamed(*driver)) {
     return ctx.fail(kExitBadInput,
@@ -77,7 +77,7 @@ int runDevices(CommandContext& ctx) {
   if (watchSeconds) return watch(ctx, *session.catalog, *watchSeconds, args.flag("--json"));
   const auto entries =
       session.catalog->list(driver ? std::optional<std::string_view>(*driver) : std::nullopt);
-  for (const devices::DriverProblem& problem : session.catalog->problems()) {
+  for (const app::DriverProblem& problem : session.catalog->problems()) {
     ctx.err << "signwright: devices: " << problem.driver << ": " << problem.why << '\n';
   }
   if (args.flag("--json")) {

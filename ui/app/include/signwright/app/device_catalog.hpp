@@ -1,7 +1,7 @@
 #pragma once
-// The host's view of input devices: every input-device plugin the registry loads, the devices each
-// driver can open now (simulated ones included), and which driver a device id belongs to. The
-// command line (`signwright devices`, `capture`, `calibrate`) and the editor go through it.
+// The application's view of input devices: every input-device plugin the registry loads, the
+// devices each driver can open now (simulated ones included), and which driver a device id belongs
+// to. The command line (`signwright devices`, `capture`, `calibrate`) and the editor go through it.
 
 #include <memory>
 #include <optional>
@@ -13,7 +13,7 @@
 #include "signwright/kernel/result.hpp"
 #include "signwright/plugin_host/plugin_registry.hpp"
 
-namespace signwright::devices {
+namespace signwright::app {
 
 struct CatalogEntry {
   std::string driver;  // plugin id, "org.signwright.device.5dt"
@@ -57,4 +57,4 @@ class DeviceCatalog {
   std::vector<DriverProblem> problems_;
 };
 
-}  // namespace signwright::devices
+}  // namespace signwright::app

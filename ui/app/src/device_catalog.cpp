@@ -1,8 +1,8 @@
-#include "signwright/devices/device_catalog.hpp"
+#include "signwright/app/device_catalog.hpp"
 
 #include <algorithm>
 
-namespace signwright::devices {
+namespace signwright::app {
 
 DeviceCatalog::DeviceCatalog(plugin::PluginRegistry& registry) : registry_(registry) {
   registry_.loadAll();
@@ -82,4 +82,4 @@ Result<CatalogEntry> DeviceCatalog::resolve(std::string_view deviceId,
   return matches.front();
 }
 
-}  // namespace signwright::devices
+}  // namespace signwright::app
