@@ -149,14 +149,6 @@ Result<double> GloveDriver::number(const nlohmann::ordered_json& settings, const
   return found->get<double>();
 }
 
-Result<bool> GloveDriver::boolean(const nlohmann::ordered_json& settings, const char* key,
-                                  bool fallback) {
-  const auto found = settings.find(key);
-  if (found == settings.end() || found->is_null()) return fallback;
-  if (!found->is_boolean()) return Error{std::string(key) + ": true or false"};
-  return found->get<bool>();
-}
-
 Result<std::string> GloveDriver::text(const nlohmann::ordered_json& settings, const char* key,
                                       std::string fallback) {
   const auto found = settings.find(key);

@@ -136,11 +136,7 @@ class GloveDriver : public plugin::InputDevice {
   const std::string& driverId() const { return driverId_; }
   // The plugin configuration (what enumerate and hot-plug go by).
   const nlohmann::ordered_json& configuration() const { return configuration_; }
-  // The plugin configuration with an open call's options over it, each option a configuration
-  // key declares a rule for checked by it (the error names the option and what it takes). The
-  // configuration's keys are then present and valid: drivers read them without fallbacks.
-  Result<nlohmann::ordered_json> settings(const nlohmann::ordered_json& options) const;
-  // Drivers call this from doOpen with the opened device's channels (resets the calibration to
+  // Drivers call this from openDevice with the opened device's channels (resets the calibration to
   // the default maps).
   void prepareChannels(const std::vector<std::string>& channels);
   // The simulation options of an open call ({"simulation": {...}}), or the defaults.
@@ -150,8 +146,6 @@ class GloveDriver : public plugin::InputDevice {
   // takes.
   static Result<double> number(const nlohmann::ordered_json& settings, const char* key,
                                double fallback, double low, double high);
-  static Result<bool> boolean(const nlohmann::ordered_json& settings, const char* key,
-                              bool fallback);
   static Result<std::string> text(const nlohmann::ordered_json& settings, const char* key,
                                   std::string fallback);
 
@@ -197,6 +191,10 @@ class GloveDriver : public plugin::InputDevice {
                                            const nlohmann::ordered_json& options) noexcept final;
   std::vector<plugin::DeviceDescription> doEnumerate() noexcept final;
   std::vector<plugin::HotplugEvent> doPollHotplug() noexcept final;
+  // The plugin configuration with an open call's options over it, each option a configuration
+  // key declares a rule for checked by it (the error names the option and what it takes). The
+  // configuration's keys are then present and valid: drivers read them without fallbacks.
+  Result<nlohmann::ordered_json> settings(const nlohmann::ordered_json& options) const;
   // A transport replaying a recorded session when the settings ask for one ("trace": path,
   // "replay": "realtime" or "fast"); nullptr when they do not.
   Result<std::unique_ptr<Transport>> replayTransport(const nlohmann::ordered_json& settings) const;
