@@ -5,6 +5,8 @@
 
 #include <mutex>
 
+#include "signwright/kernel/utf8.hpp"
+
 namespace signwright::devices {
 
 namespace {
@@ -13,24 +15,7 @@ namespace {
 std::string utf8(const wchar_t* text) {
   std::string out;
   if (text == nullptr) return out;
-  for (; *text != 0; ++text) {
-    const auto code = static_cast<std::uint32_t>(*text);
-    if (code < 0x80) {
-      out += static_cast<char>(code);
-    } else if (code < 0x800) {
-      out += static_cast<char>(0xC0 | (code >> 6));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    } else if (code < 0x10000) {
-      out += static_cast<char>(0xE0 | (code >> 12));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    } else if (code < 0x110000) {
-      out += static_cast<char>(0xF0 | (code >> 18));
-      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    }
-  }
+  for (; *text != 0; ++text) appendUtf8(out, static_cast<char32_t>(*text));
   return out;
 }
 
