@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "device_session.hpp"
+#include "lexicon_access.hpp"
 #include "posture_input.hpp"
 #include "signwright/app/capture.hpp"
 #include "signwright/devices/calibration.hpp"
@@ -38,7 +39,7 @@ int runCalibrate(CommandContext& ctx) {
   const std::string& id = chosen.entry.device.id;
   std::optional<lexicon::Lexicon> lexicon;
   if (!args.flag("--no-save")) {
-    lexicon = openDeviceLexicon(ctx, false, exitCode);
+    lexicon = openCommandLexicon(ctx, false, exitCode);
     if (!lexicon) return exitCode;
   }
 

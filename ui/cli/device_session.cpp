@@ -48,11 +48,6 @@ std::optional<DeviceCommandStart> startDeviceCommand(const CommandContext& ctx,
                             app::deviceUser(args.option("--user"))};
 }
 
-std::optional<lexicon::Lexicon> openDeviceLexicon(const CommandContext& ctx, bool readOnly,
-                                                  int& exitCode) {
-  return openCommandLexicon(ctx, readOnly, exitCode);
-}
-
 std::optional<double> positiveOption(const CommandContext& ctx, const Arguments& args,
                                      const char* name, double fallback, int& exitCode) {
   const auto text = args.option(name);

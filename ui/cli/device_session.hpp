@@ -10,7 +10,6 @@
 
 #include "command.hpp"
 #include "signwright/app/device_choice.hpp"
-#include "signwright/lexicon/lexicon.hpp"
 
 namespace signwright::cli {
 
@@ -31,10 +30,6 @@ struct DeviceCommandStart {
 };
 std::optional<DeviceCommandStart> startDeviceCommand(const CommandContext& ctx,
                                                      const Arguments& args, int& exitCode);
-
-// The lexicon: --db PATH or the user lexicon (made from the bundled default on first use).
-std::optional<lexicon::Lexicon> openDeviceLexicon(const CommandContext& ctx, bool readOnly,
-                                                  int& exitCode);
 
 // A positive number option (seconds, degrees, hertz); nullopt and exit 2 when it is not one.
 std::optional<double> positiveOption(const CommandContext& ctx, const Arguments& args,
