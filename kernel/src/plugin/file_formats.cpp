@@ -1,4 +1,4 @@
-// Exporter, Importer and the file kinds they share.
+// Exporter, Importer and the file kinds they share; the export kinds' checks.
 #include <algorithm>
 #include <cctype>
 #include <set>
@@ -8,6 +8,7 @@
 #include "signwright/kernel/plugin/exporter.hpp"
 #include "signwright/kernel/plugin/file_kind.hpp"
 #include "signwright/kernel/plugin/importer.hpp"
+#include "signwright/kernel/plugin/setting_rule.hpp"
 
 namespace signwright::plugin {
 namespace {
@@ -77,22 +78,162 @@ Status validateFileKinds(std::span<const FileKind> kinds) {
   return problems.status();
 }
 
-std::vector<FileKind> Exporter::fileKinds() const noexcept {
-  return doFileKinds();
+void ExportMonitor::progress(std::size_t, std::size_t) noexcept {}
+
+bool ExportMonitor::cancelled() const noexcept {
+  return false;
 }
 
-Result<std::string> Exporter::write(const nlohmann::ordered_json& document,
-                                    std::string_view fileKind) const noexcept {
-  const auto kinds = doFileKinds();
-  auto kind = findFileKind(kinds, fileKind);
-  if (!kind.ok()) return kind.error();
-  const std::string format = formatOf(document);
-  if (!accepts(*kind, format)) {
-    return Error{"format: " + (format.empty() ? std::string("none") : "\"" + format + "\"") +
-                 " is not a document the '" + kind->id + "' exporter writes (" +
-                 joinQuoted(kind->documentFormats) + ")"};
+ExportMonitor& silentExportMonitor() noexcept {
+  static ExportMonitor monitor;
+  return monitor;
+}
+
+Status validateExportKinds(std::span<const ExportKind> kinds) {
+  Problems problems;
+  std::vector<FileKind> files;
+  for (const ExportKind& kind : kinds) files.push_back(kind.file);
+  if (Status checked = validateFileKinds(files); !checked.ok())
+    problems.add(checked.error().message);
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    const std::string where = "kinds[" + std::to_string(k) + "].options";
+    std::set<std::string> names;
+    for (const ExportOption& option : kinds[k].options) {
+      if (option.name.empty()) problems.add(where + ": a name is empty");
+      if (!names.insert(option.name).second) {
+        problems.add(where + ": '" + option.name + "' is used twice");
+      }
+      if (auto why = settingProblem(option.rule, option.value)) {
+        problems.add(where + "." + option.name + ": the default should be " + *why);
+      }
+    }
   }
-  return doWrite(document, *kind);
+  return problems.status();
+}
+
+Result<ExportKind> findExportKind(std::span<const ExportKind> kinds, std::string_view id) {
+  if (kinds.empty()) return Error{"no export kinds"};
+  if (id.empty()) return kinds.front();
+  std::vector<std::string> ids;
+  for (const ExportKind& kind : kinds) {
+    if (kind.file.id == id) return kind;
+    ids.push_back(kind.file.id);
+  }
+  return Error{"export kind '" + std::string(id) + "' is not one of " + joinQuoted(ids)};
+}
+
+Result<nlohmann::ordered_json> completeExportOptions(const ExportKind& kind,
+                                                     const nlohmann::ordered_json& given) {
+  if (!given.is_null() && !given.is_object()) return Error{"options: not an object"};
+  Problems problems;
+  nlohmann::ordered_json options = nlohmann::ordered_json::object();
+  if (given.is_object()) {
+    for (const auto& [name, value] : given.items()) {
+      const auto found = std::find_if(kind.options.begin(), kind.options.end(),
+                                      [&](const ExportOption& o) { return o.name == name; });
+      if (found == kind.options.end()) {
+        std::vector<std::string> names;
+        for (const ExportOption& o : kind.options) names.push_back(o.name);
+        problems.add("option " + name + ": " + kind.file.id + " takes " +
+                     (names.empty() ? std::string("no options") : joinQuoted(names)));
+        continue;
+      }
+      if (auto why = settingProblem(found->rule, value)) {
+        problems.add("option " + name + ": should be " + *why);
+      }
+    }
+  }
+  if (!problems.empty()) return problems.status().error();
+  for (const ExportOption& option : kind.options) {
+    options[option.name] =
+        given.is_object() && given.contains(option.name) ? given[option.name] : option.value;
+  }
+  return options;
+}
+
+Status checkExportClip(const ExportClip& clip, const ExportKind& kind) {
+  Problems problems;
+  if (!(clip.fps > 0.0 && clip.fps <= 1000.0)) problems.add("fps: not in (0, 1000]");
+  if (clip.width < 1 || clip.width > kMaxImageSize || clip.height < 1 ||
+      clip.height > kMaxImageSize) {
+    problems.add("size: " + std::to_string(clip.width) + "x" + std::to_string(clip.height) +
+                 " is not in [1, " + std::to_string(kMaxImageSize) + "] each");
+  }
+  if (clip.postures.empty()) problems.add("postures: none");
+  for (std::size_t f = 0; f < clip.postures.size(); ++f) {
+    if (Status finite = checkFinite(clip.postures[f]); !finite.ok()) {
+      problems.add("frame " + std::to_string(f) + ": " + finite.error().message);
+      break;
+    }
+  }
+  if (clip.cameras.size() != clip.postures.size()) {
+    problems.add("cameras: " + std::to_string(clip.cameras.size()) + " for " +
+                 std::to_string(clip.postures.size()) + " postures");
+  }
+  if (clip.bodyModel == nullptr) problems.add("bodyModel: none");
+  auto options = completeExportOptions(kind, clip.options);
+  if (!options.ok()) {
+    problems.add(options.error().message);
+  } else if (*options != clip.options) {
+    problems.add("options: not completed (completeExportOptions)");
+  }
+  return problems.status();
+}
+
+std::vector<ExportKind> Exporter::kinds() const noexcept {
+  return doKinds();
+}
+
+std::vector<FileKind> Exporter::fileKinds() const noexcept {
+  std::vector<FileKind> files;
+  for (ExportKind& kind : doKinds()) files.push_back(std::move(kind.file));
+  return files;
+}
+
+namespace {
+
+Result<ExportKind> kindFor(const std::vector<ExportKind>& kinds, std::string_view id,
+                           ExportInput input) {
+  auto kind = findExportKind(kinds, id);
+  if (!kind.ok()) return kind.error();
+  if (kind->input != input) {
+    return Error{
+        "export kind '" + kind->file.id + "' takes " +
+        (kind->input == ExportInput::Motion ? "postures (writeMotion)" : "frames (openFrames)")};
+  }
+  return kind;
+}
+
+}  // namespace
+
+Status Exporter::writeMotion(const ExportClip& clip, std::string_view kindId,
+                             const std::filesystem::path& path, ExportMonitor& monitor) noexcept {
+  return guarded("writeMotion", [&]() -> Status {
+    auto kind = kindFor(doKinds(), kindId, ExportInput::Motion);
+    if (!kind.ok()) return kind.error();
+    if (Status checked = checkExportClip(clip, *kind); !checked.ok()) return checked;
+    return doWriteMotion(clip, *kind, path, monitor);
+  });
+}
+
+Result<std::unique_ptr<FrameSink>> Exporter::openFrames(
+    const ExportClip& clip, std::string_view kindId, const std::filesystem::path& path) noexcept {
+  return guarded("openFrames", [&]() -> Result<std::unique_ptr<FrameSink>> {
+    auto kind = kindFor(doKinds(), kindId, ExportInput::Frames);
+    if (!kind.ok()) return kind.error();
+    if (Status checked = checkExportClip(clip, *kind); !checked.ok()) return checked.error();
+    return doOpenFrames(clip, *kind, path);
+  });
+}
+
+Status Exporter::doWriteMotion(const ExportClip&, const ExportKind&, const std::filesystem::path&,
+                               ExportMonitor&) noexcept {
+  return Error{"this exporter writes no motion kinds"};
+}
+
+Result<std::unique_ptr<FrameSink>> Exporter::doOpenFrames(const ExportClip&, const ExportKind&,
+                                                          const std::filesystem::path&) noexcept {
+  return Error{"this exporter writes no frame kinds"};
 }
 
 std::vector<FileKind> Importer::fileKinds() const noexcept {

@@ -25,7 +25,9 @@ static_assert(noexcept(std::declval<NotationSystem&>().parse("")));
 static_assert(noexcept(std::declval<BodyModel&>().skeleton()));
 static_assert(noexcept(std::declval<Renderer&>().drawImage(std::declval<const Scene&>(), 1, 1)));
 static_assert(noexcept(std::declval<InputDevice&>().close()));
-static_assert(noexcept(std::declval<Exporter&>().write(std::declval<const ordered_json&>())));
+static_assert(noexcept(std::declval<Exporter&>().writeMotion(
+    std::declval<const ExportClip&>(), "", std::declval<const std::filesystem::path&>(),
+    std::declval<ExportMonitor&>())));
 static_assert(noexcept(std::declval<Importer&>().read("")));
 
 TEST(PluginKinds, NamesAndInterfaceIdsRoundTrip) {
@@ -34,8 +36,10 @@ TEST(PluginKinds, NamesAndInterfaceIdsRoundTrip) {
     const auto parts = splitInterfaceId(interfaceId(kind));
     ASSERT_TRUE(parts.has_value()) << interfaceId(kind);
     EXPECT_EQ(parts->name.rfind("org.signwright.", 0), 0u);
-    // Every interface is at version 1 but the renderer's (2 added drawMany()).
-    EXPECT_EQ(parts->version, kind == PluginKind::Renderer ? "2" : "1");
+    // Every interface is at version 1 but the renderer's (2 added drawMany()) and the exporter's
+    // (2 exports clips of postures and drawn frames instead of a document's bytes).
+    const bool second = kind == PluginKind::Renderer || kind == PluginKind::Exporter;
+    EXPECT_EQ(parts->version, second ? "2" : "1");
   }
   EXPECT_EQ(interfaceId(PluginKind::NotationSystem), "org.signwright.NotationSystem/1");
   EXPECT_FALSE(kindFromName("avatar").has_value());
@@ -517,6 +521,50 @@ class FakeImporter final : public Importer {
     return ordered_json{{"format", answeredFormat}};
   }
 };
+
+ExportKind bvhKind() {
+  ExportKind kind;
+  kind.file = {"bvh", "Biovision Hierarchy", {".bvh"}, "", {"signwright.gesture/1"}};
+  SettingRule names;
+  names.type = SettingType::String;
+  names.values = {"canonical", "mixamo"};
+  kind.options.push_back({"boneNames", "how the joints are named", names, "canonical"});
+  return kind;
+}
+
+TEST(ExporterChecks, OptionsAreCheckedAndCompleted) {
+  const ExportKind kind = bvhKind();
+  EXPECT_EQ(completeExportOptions(kind, nullptr)->dump(), R"({"boneNames":"canonical"})");
+  EXPECT_EQ(completeExportOptions(kind, {{"boneNames", "mixamo"}})->dump(),
+            R"({"boneNames":"mixamo"})");
+  EXPECT_EQ(completeExportOptions(kind, {{"boneNames", "blender"}}).error().message,
+            "option boneNames: should be \"canonical\" or \"mixamo\"");
+  EXPECT_EQ(completeExportOptions(kind, {{"scale", 2}}).error().message,
+            "option scale: bvh takes 'boneNames'");
+  std::vector<ExportKind> kinds{kind, kind};
+  kinds[1].options.push_back(kinds[1].options[0]);
+  kinds[1].options[1].value = 3;
+  EXPECT_EQ(validateExportKinds(kinds).error().message,
+            "fileKinds[1].id: 'bvh' is used twice\nkinds[1].options: 'boneNames' is used twice\n"
+            "kinds[1].options.boneNames: the default should be \"canonical\" or \"mixamo\"");
+  EXPECT_EQ(findExportKind(kinds, "gif").error().message,
+            "export kind 'gif' is not one of 'bvh', 'bvh'");
+}
+
+TEST(ExporterChecks, ClipsAreChecked) {
+  const ExportKind kind = bvhKind();
+  ExportClip clip;
+  EXPECT_EQ(checkExportClip(clip, kind).error().message,
+            "postures: none\nbodyModel: none\noptions: not completed (completeExportOptions)");
+  clip.postures.push_back(Posture::neutral());
+  clip.postures[0][Dof::rHand_index_pipFE] = std::nanf("");
+  clip.width = 0;
+  clip.fps = 2000;
+  clip.options = *completeExportOptions(kind, nullptr);
+  EXPECT_EQ(checkExportClip(clip, kind).error().message,
+            "fps: not in (0, 1000]\nsize: 0x480 is not in [1, 16384] each\nframe 0: posture: "
+            "rHand.index.pipFE is not a finite number\ncameras: 0 for 1 postures\nbodyModel: none");
+}
 
 TEST(ImporterChecks, FileKindsAndAnswersAreChecked) {
   FakeImporter importer;

@@ -1,6 +1,11 @@
 // The zoo's valid plugins, one per interface, loaded from their shared libraries and used through
 // the interfaces the way the editor will.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/quaternion.hpp>
@@ -267,15 +272,24 @@ TEST_F(ZooPlugin, ExporterAndImporterRoundTripAPosture) {
   posture[Dof::rHand_index_pipFE] = 42.5f;
   posture[Dof::center_y] = 0.1f;
   posture[Field::head_facialID] = 4;
-  PostureWriteOptions write;
-  write.includeComputed = false;
-  auto bytes = (*exporter)->write(postureToJson(posture, write), "csv");
-  ASSERT_TRUE(bytes.ok()) << bytes.error().message;
-  EXPECT_EQ(*bytes, "dof,value\ncenter[1],0.1\nrHand.index.pipFE,42.5\nhead.facialID,4\n");
+  // The exporter writes a clip into a file; the importer reads the file's bytes back.
+  ExportClip clip;
+  clip.postures = {posture};
+  clip.cameras = {Camera{}};
+  auto stickFigure = registry->instance<BodyModel>("org.signwright.zoo.stick-figure");
+  ASSERT_TRUE(stickFigure.ok()) << stickFigure.error().message;
+  clip.bodyModel = stickFigure->get();
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("sw-zoo-" + std::to_string(::getpid()) + ".csv");
+  ASSERT_TRUE((*exporter)->writeMotion(clip, "csv", file, silentExportMonitor()).ok());
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(file);
+  EXPECT_EQ(bytes, "dof,value\ncenter[1],0.1\nrHand.index.pipFE,42.5\nhead.facialID,4\n");
 
   const auto kinds = (*importer)->fileKinds();
   ASSERT_TRUE(fileKindForPath(kinds, "/tmp/HELLO.CSV").has_value());
-  auto document = (*importer)->read(*bytes, "csv");
+  auto document = (*importer)->read(bytes, "csv");
   ASSERT_TRUE(document.ok()) << document.error().message;
   auto back = postureFromJson(*document);
   ASSERT_TRUE(back.ok()) << back.error().message;
@@ -283,11 +297,16 @@ TEST_F(ZooPlugin, ExporterAndImporterRoundTripAPosture) {
 
   EXPECT_EQ((*importer)->read("dof,value\nrHand.index.pipFX,3\n").error().message,
             "line 2: 'rHand.index.pipFX' is not a posture DOF or field");
-  EXPECT_EQ((*exporter)->write(ordered_json{{"format", "signwright.sign/1"}}).error().message,
-            "format: \"signwright.sign/1\" is not a document the 'csv' exporter writes "
-            "('signwright.posture/1')");
-  EXPECT_EQ((*exporter)->write(postureToJson(posture, write), "bvh").error().message,
-            "file kind 'bvh' is not one of 'csv'");
+  EXPECT_EQ((*exporter)->writeMotion(clip, "bvh", file, silentExportMonitor()).error().message,
+            "export kind 'bvh' is not one of 'csv'");
+  EXPECT_EQ((*exporter)->openFrames(clip, "csv", file).error().message,
+            "export kind 'csv' takes postures (writeMotion)");
+  clip.postures.clear();
+  clip.cameras.clear();
+  clip.fps = 0;
+  EXPECT_EQ((*exporter)->writeMotion(clip, "csv", file, silentExportMonitor()).error().message,
+            "fps: not in (0, 1000]\npostures: none");
+  EXPECT_FALSE(std::filesystem::exists(file));
 }
 
 TEST_F(ZooPlugin, ProvidedNamesFindThePlugin) {

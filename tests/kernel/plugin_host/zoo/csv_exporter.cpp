@@ -1,5 +1,6 @@
-// The zoo's exporter: a posture as CSV, one "path,value" line per DOF or field that differs from
-// its default, after a "dof,value" header. sw_zoo_csv_importer reads it back.
+// The zoo's exporter: a clip's first posture as CSV, one "path,value" line per DOF or field that
+// differs from its default, after a "dof,value" header. sw_zoo_csv_importer reads it back.
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -9,33 +10,38 @@
 
 namespace {
 
-using signwright::Result;
+using signwright::Status;
 using namespace signwright::plugin;
 
 class CsvExporter final : public Exporter {
  private:
-  std::vector<FileKind> doFileKinds() const noexcept override {
-    return {{"csv", "Posture values (CSV)", {".csv"}, "text/csv", {"signwright.posture/1"}}};
+  std::vector<ExportKind> doKinds() const noexcept override {
+    ExportKind csv;
+    csv.file = {"csv", "Posture values (CSV)", {".csv"}, "text/csv", {"signwright.posture/1"}};
+    return {csv};
   }
 
-  Result<std::string> doWrite(const nlohmann::ordered_json& document,
-                              const FileKind&) const noexcept override {
-    return guarded("write", [&]() -> Result<std::string> {
-      auto posture = signwright::postureFromJson(document);
-      if (!posture.ok()) return posture.error();
+  Status doWriteMotion(const ExportClip& clip, const ExportKind&, const std::filesystem::path& path,
+                       ExportMonitor&) noexcept override {
+    return guarded("write", [&]() -> Status {
+      const signwright::Posture& posture = clip.postures.front();
       const signwright::Posture neutral = signwright::Posture::neutral();
       std::string text = "dof,value\n";
       for (std::size_t i = 0; i < signwright::kDofCount; ++i) {
-        if (posture->dofs[i] == neutral.dofs[i]) continue;
+        if (posture.dofs[i] == neutral.dofs[i]) continue;
         text += signwright::dofDisplayPath(static_cast<signwright::Dof>(i)) + "," +
-                signwright::formatFloat(posture->dofs[i]) + "\n";
+                signwright::formatFloat(posture.dofs[i]) + "\n";
       }
       for (std::size_t i = 0; i < signwright::kFieldCount; ++i) {
-        if (posture->fields[i] == neutral.fields[i]) continue;
+        if (posture.fields[i] == neutral.fields[i]) continue;
         text += std::string(signwright::fieldTable()[i].path) + "," +
-                std::to_string(posture->fields[i]) + "\n";
+                std::to_string(posture.fields[i]) + "\n";
       }
-      return text;
+      std::ofstream out(path, std::ios::binary);
+      out << text;
+      out.close();
+      if (!out) return signwright::Error{path.string() + ": cannot be written"};
+      return {};
     });
   }
 };

@@ -11,12 +11,10 @@ using namespace signwright::plugin;
 
 class TableExporter final : public Exporter {
  private:
-  std::vector<FileKind> doFileKinds() const noexcept override {
-    return {{"table", "Table", {".table"}, "", {"signwright.posture/1"}}};
-  }
-  signwright::Result<std::string> doWrite(const nlohmann::ordered_json&,
-                                          const FileKind&) const noexcept override {
-    return std::string();
+  std::vector<ExportKind> doKinds() const noexcept override {
+    ExportKind table;
+    table.file = {"table", "Table", {".table"}, "", {"signwright.posture/1"}};
+    return {table};
   }
 };
 
