@@ -7,6 +7,7 @@ SIGNWRIGHT_PACKAGES=(
   qt6-base-dev libqt6opengl6-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libgl1-mesa-dri libegl-mesa0
   libpng-dev libfreetype-dev
   libhidapi-dev libusb-1.0-0-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg libtinygltf-dev
   xvfb xauth qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
   clang-14 libclang-rt-14-dev
 )

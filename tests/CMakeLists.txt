@@ -16,7 +16,9 @@ function(signwright_add_test name)
   target_compile_definitions(${name} PRIVATE
     SIGNWRIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SIGNWRIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    SIGNWRIGHT_EXECUTABLE="$<TARGET_FILE:signwright>")
+    SIGNWRIGHT_EXECUTABLE="$<TARGET_FILE:signwright>"
+    SIGNWRIGHT_TEST_READERS_DIR="${SIGNWRIGHT_TEST_READERS_DIR}"
+    SIGNWRIGHT_NODE="${SIGNWRIGHT_NODE_EXECUTABLE}")
   signwright_warnings(${name})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
@@ -42,6 +44,29 @@ function(signwright_add_test_folders under)
     endif()
   endforeach()
 endfunction()
+
+# Readers Signwright did not write, for reading exported files back (support/readers: the Khronos
+# glTF validator, Apache-2.0, and the pose-format reader, MIT), pinned by package-lock.json and
+# installed with `npm ci` into the build tree. Tests that use them get
+# SIGNWRIGHT_TEST_READERS_DIR (the node_modules folder) and SIGNWRIGHT_NODE (the node command);
+# without npm they are skipped with the reason.
+set(SIGNWRIGHT_TEST_READERS_DIR "" CACHE INTERNAL "node_modules of the test readers")
+if(SIGNWRIGHT_NPM_EXECUTABLE AND SIGNWRIGHT_NODE_EXECUTABLE)
+  set(readers_dir ${PROJECT_BINARY_DIR}/npm/readers)
+  set(readers_stamp ${readers_dir}/node_modules/.signwright-installed)
+  add_custom_command(OUTPUT ${readers_stamp}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${readers_dir}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/support/readers/package.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/support/readers/package-lock.json ${readers_dir}/
+    COMMAND ${SIGNWRIGHT_NPM_EXECUTABLE} ci --prefix ${readers_dir} --no-audit --no-fund --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -E touch ${readers_stamp}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/readers/package.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/support/readers/package-lock.json
+    COMMENT "npm ci: the test readers (gltf-validator, pose-format)"
+    VERBATIM)
+  add_custom_target(signwright_test_readers ALL DEPENDS ${readers_stamp})
+  set(SIGNWRIGHT_TEST_READERS_DIR ${readers_dir}/node_modules CACHE INTERNAL "node_modules of the test readers")
+endif()
 
 signwright_add_test_folders("")
 
