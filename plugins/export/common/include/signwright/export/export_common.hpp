@@ -1,0 +1,48 @@
+#pragma once
+// What the exporter plugins share: an avatar's joints in a posture (world matrices, from the
+// body model's own local transforms), and files written whole.
+
+#include <filesystem>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "signwright/kernel/plugin/body_model.hpp"
+#include "signwright/kernel/posture.hpp"
+#include "signwright/kernel/result.hpp"
+
+namespace signwright::exporting {
+
+// T(translation) * R(rotation) * S(scale).
+glm::mat4 jointMatrix(const plugin::JointTransform& transform);
+
+// The model-space matrix of every joint of `skeleton` from its local transforms (parents
+// precede children).
+void worldMatrices(const plugin::BodySkeleton& skeleton,
+                   std::span<const plugin::JointTransform> local, std::span<glm::mat4> world);
+
+// A body model posed: its skeleton once, then local transforms and world matrices per posture.
+class PosedSkeleton {
+ public:
+  static Result<PosedSkeleton> of(const plugin::BodyModel& model);
+
+  const plugin::BodySkeleton& skeleton() const { return skeleton_; }
+  // Poses the model; local() and world() answer this posture's transforms until the next call.
+  Status pose(const Posture& posture);
+  std::span<const plugin::JointTransform> local() const { return local_; }
+  std::span<const glm::mat4> world() const { return world_; }
+  int find(std::string_view name) const;  // -1 when absent
+
+ private:
+  const plugin::BodyModel* model_ = nullptr;
+  plugin::BodySkeleton skeleton_;
+  std::vector<plugin::JointTransform> local_;
+  std::vector<glm::mat4> world_;
+};
+
+// Writes `bytes` to `path` (created or truncated); fails naming the path and the reason.
+Status writeWholeFile(const std::filesystem::path& path, std::string_view bytes);
+
+}  // namespace signwright::exporting
