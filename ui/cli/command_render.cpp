@@ -13,6 +13,7 @@
 
 #include "command.hpp"
 #include "lexicon_access.hpp"
+#include "option_values.hpp"
 #include "posture_input.hpp"
 #include "signwright/app/plugin_choice.hpp"
 #include "signwright/app/render_session.hpp"
@@ -26,6 +27,7 @@
 #include "signwright/lexicon/lexicon.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
 #include "signwright/renderer_gl/camera_presets.hpp"
+#include "timeline_input.hpp"
 
 namespace signwright::cli {
 namespace {
@@ -34,49 +36,6 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 // ---- Option parsing ------------------------------------------------------------------------
-
-bool parseSize(const std::string& text, int& width, int& height) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) return false;
-  try {
-    std::size_t used = 0;
-    width = std::stoi(text.substr(0, x), &used);
-    if (used != x) return false;
-    height = std::stoi(text.substr(x + 1), &used);
-    if (used != text.size() - x - 1) return false;
-  } catch (const std::exception&) {
-    return false;
-  }
-  return width >= 1 && height >= 1 && width <= plugin::kMaxImageSize &&
-         height <= plugin::kMaxImageSize;
-}
-
-// "#rrggbb" (sRGB, like a web colour) or "r,g,b" with linear components in [0, 1].
-std::optional<glm::vec4> parseColour(const std::string& text) {
-  if (text.size() == 7 && text[0] == '#') {
-    glm::vec4 c(1.0f);
-    for (int i = 0; i < 3; ++i) {
-      unsigned value = 0;
-      if (std::sscanf(text.c_str() + 1 + 2 * i, "%2x", &value) != 1) return std::nullopt;
-      c[i] = app::srgbToLinear(static_cast<float>(value) / 255.0f);
-    }
-    return c;
-  }
-  float r = 0, g = 0, b = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%f,%f,%f%c", &r, &g, &b, &tail) == 3 && r >= 0 && r <= 1 &&
-      g >= 0 && g <= 1 && b >= 0 && b <= 1) {
-    return glm::vec4(r, g, b, 1.0f);
-  }
-  return std::nullopt;
-}
-
-std::optional<double> parseNumber(const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
 
 // What `render` writes is PNG: one image to FILE.png, a sequence to a folder. The format follows
 // the name, so a name that asks for another one (learn.mp4, x.gif, x.jpg) is refused before any
@@ -305,148 +264,6 @@ int runContactSheet(CommandContext& ctx, const Arguments& args, const std::strin
 
 // ---- Postures, gestures and signs ----------------------------------------------------------
 
-// What to render: one posture, or a timeline to sample.
-struct RenderInput {
-  std::optional<Posture> posture;
-  std::optional<GestureTrack> track;
-  std::string name;  // for messages
-};
-
-std::optional<RenderInput> loadInput(CommandContext& ctx, const Arguments& args, int& exitCode) {
-  RenderInput input;
-  const auto gloss = args.option("--sign");
-  if (gloss && !args.positionals().empty()) {
-    exitCode = ctx.fail(kExitBadInput, "give a FILE or --sign GLOSS, not both");
-    return std::nullopt;
-  }
-  // Names in a sign or gesture come from the command's lexicon, opened when a name is asked for.
-  auto names = commandResolver(ctx);
-  // After a failed resolution: the lexicon's own failure, when that was the cause.
-  auto failedWith = [&](int code) {
-    exitCode = resolutionFailure(ctx, names, code);
-    return false;
-  };
-  auto flatten = [&](const SignDocument& sign, const std::string& source) -> bool {
-    auto timeline = flattenSign(sign, &names);
-    if (!timeline) {
-      reportProblems(ctx, source, timeline.error().message);
-      return failedWith(kExitBadInput);
-    }
-    auto track = GestureTrack::build(timeline->toGesture());
-    if (!track) {
-      reportProblems(ctx, source, track.error().message);
-      exitCode = kExitBadInput;
-      return false;
-    }
-    input.track = std::move(track).value();
-    return true;
-  };
-
-  if (gloss) {
-    lexicon::Lexicon* lexicon = names.lexicon();
-    if (lexicon == nullptr) {
-      exitCode = resolutionFailure(ctx, names, kExitFailed);
-      return std::nullopt;
-    }
-    std::string language = args.option("--language").value_or("");
-    if (language.empty()) {
-      // The sign languages that have this gloss: it must be one.
-      std::vector<std::string> languages;
-      lexicon::SearchOptions search;
-      search.limit = 50;
-      auto hits = lexicon->search(*gloss, search);
-      if (hits) {
-        for (const auto& hit : *hits) {
-          if (hit.gloss == *gloss &&
-              std::find(languages.begin(), languages.end(), hit.language) == languages.end()) {
-            languages.push_back(hit.language);
-          }
-        }
-      }
-      if (languages.size() != 1) {
-        std::string list;
-        for (const std::string& l : languages) list += (list.empty() ? "" : ", ") + l;
-        exitCode = ctx.fail(kExitBadInput, languages.empty()
-                                               ? "--sign: the lexicon has no sign '" + *gloss + "'"
-                                               : "--sign: '" + *gloss + "' is a sign of " + list +
-                                                     "; choose one with --language");
-        return std::nullopt;
-      }
-      language = languages.front();
-    }
-    auto document = names.sign(*gloss, language);
-    if (!document) {
-      exitCode = ctx.fail(kExitBadInput,
-                          "--sign: the lexicon has no sign '" + *gloss + "' in " + language);
-      return std::nullopt;
-    }
-    input.name = *gloss;
-    if (!flatten(*document, *gloss)) return std::nullopt;
-    return input;
-  }
-
-  if (args.positionals().size() > 1) {
-    exitCode = ctx.fail(kExitBadInput, "takes one posture, gesture or sign file (or -)");
-    return std::nullopt;
-  }
-  const std::optional<std::string> path =
-      args.positionals().empty() ? std::nullopt : std::optional(args.positionals()[0]);
-  const OptionalInput given = readOptionalInput(ctx, path);
-  if (!given.ok) {
-    exitCode = kExitFailed;
-    return std::nullopt;
-  }
-  if (!given.text) {
-    input.posture = Posture::neutral();
-    input.name = "neutral";
-    return input;
-  }
-  const std::string& text = *given.text;
-  const std::string& source = given.source;
-  input.name = source;
-  const Json document = Json::parse(text, nullptr, false);
-  const std::string format =
-      document.is_object() && document.contains("format") && document["format"].is_string()
-          ? document["format"].get<std::string>()
-          : "";
-  if (format.rfind("signwright.gesture/", 0) == 0) {
-    GestureJsonOptions options;
-    options.resolver = &names;
-    auto gesture = parseGesture(text, options);
-    if (!gesture) {
-      reportProblems(ctx, source, gesture.error().message);
-      failedWith(kExitBadInput);
-      return std::nullopt;
-    }
-    auto track = GestureTrack::build(*gesture);
-    if (!track) {
-      reportProblems(ctx, source, track.error().message);
-      exitCode = kExitBadInput;
-      return std::nullopt;
-    }
-    input.track = std::move(track).value();
-    return input;
-  }
-  if (format.rfind("signwright.sign/", 0) == 0) {
-    auto sign = parseSign(text);
-    if (!sign) {
-      reportProblems(ctx, source, sign.error().message);
-      exitCode = kExitBadInput;
-      return std::nullopt;
-    }
-    if (!flatten(*sign, source)) return std::nullopt;
-    return input;
-  }
-  auto posture = parsePosture(text);
-  if (!posture) {
-    reportProblems(ctx, source, posture.error().message);
-    exitCode = kExitBadInput;
-    return std::nullopt;
-  }
-  input.posture = std::move(posture).value();
-  return input;
-}
-
 int runRender(CommandContext& ctx) {
   Arguments args(ctx.args, {"--json", "--no-box"},
                  {"--out", "--style", "--camera", "--size", "--background", "--character",
@@ -476,7 +293,7 @@ int runRender(CommandContext& ctx) {
   }
 
   int exitCode = kExitOk;
-  auto input = loadInput(ctx, args, exitCode);
+  auto input = loadTimelineInput(ctx, args, exitCode);
   if (!input) return exitCode;
   if (input->posture && (time || fps)) {
     return ctx.fail(kExitBadInput, "--time and --fps need a gesture or a sign, not a posture");

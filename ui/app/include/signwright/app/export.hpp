@@ -86,6 +86,11 @@ struct ExportSettings {
   std::string character;
 };
 
+// The settings' checks that need the plugins but no work: the body model, renderer (drawn kinds
+// only), character and style exist, fps and size are in range. A failure is bad input.
+Status checkExportSettings(plugin::PluginRegistry& registry, const ExportPlan& plan,
+                           const ExportSettings& settings);
+
 // Progress with an estimate of the time left, and Cancel. Thread-safe: the export reports from
 // its thread, the front end cancels and reads from its own.
 class ExportProgress : public plugin::ExportMonitor {
