@@ -51,3 +51,16 @@ if(TARGET signwright_editor_widgets)
     endforeach()
   endforeach()
 endif()
+
+# bench_export: the exporter plugins of the build, on a sentence of the bundled default lexicon.
+if(TARGET bench_export)
+  target_compile_definitions(bench_export PRIVATE
+    SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}"
+    SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}")
+  foreach(needed signwright_default_lexicon sw_avatar_generated sw_renderer_gl sw_export_video
+                 sw_export_bvh sw_export_gltf sw_export_pose)
+    if(TARGET ${needed})
+      add_dependencies(bench_export ${needed})
+    endif()
+  endforeach()
+endif()

@@ -1,7 +1,9 @@
 // signwright export: postures, gestures, signs, sentences and texts as video, GIF, PNG frames,
 // BVH, glTF and pose files, through the exporter plugins (ui/app export.hpp).
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -37,6 +39,37 @@ bool addOption(const std::string& text, Json& options, std::string& why) {
                       : std::move(parsed);
   return true;
 }
+
+// Ctrl-C (SIGINT) and SIGTERM cancel the export under way, which then removes what it wrote.
+std::atomic<app::ExportProgress*> interruptible{nullptr};
+
+extern "C" void cancelOnSignal(int) {
+  if (app::ExportProgress* progress = interruptible.load()) progress->cancel();
+}
+
+// Cancels `progress` on SIGINT and SIGTERM while it lives; the old handlers come back after.
+class CancelOnSignals {
+ public:
+  explicit CancelOnSignals(app::ExportProgress& progress) {
+    interruptible.store(&progress);
+    struct sigaction action {};
+    action.sa_handler = cancelOnSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &oldInterrupt_);
+    sigaction(SIGTERM, &action, &oldTerminate_);
+  }
+  ~CancelOnSignals() {
+    sigaction(SIGINT, &oldInterrupt_, nullptr);
+    sigaction(SIGTERM, &oldTerminate_, nullptr);
+    interruptible.store(nullptr);
+  }
+  CancelOnSignals(const CancelOnSignals&) = delete;
+  CancelOnSignals& operator=(const CancelOnSignals&) = delete;
+
+ private:
+  struct sigaction oldInterrupt_ {};
+  struct sigaction oldTerminate_ {};
+};
 
 std::string secondsText(double seconds) {
   char buffer[32];
@@ -125,9 +158,17 @@ int runExport(CommandContext& ctx) {
     if (secondsLeft >= 0) ctx.err << ", " << std::lround(secondsLeft) << " s left";
     ctx.err << "      " << std::flush;
   });
-  auto result = app::runExport(std::move(registry), *plan, settings, std::move(frames), progress);
+  Result<app::ExportResult> result = Error{"not run"};
+  {
+    const CancelOnSignals signals(progress);
+    result = app::runExport(std::move(registry), *plan, settings, std::move(frames), progress);
+  }
   if (terminal) ctx.err << '\n';
-  if (!result) return ctx.fail(kExitFailed, result.error().message);
+  if (!result) {
+    return ctx.fail(kExitFailed, result.error().message == "cancelled"
+                                     ? "cancelled: nothing was written"
+                                     : result.error().message);
+  }
 
   if (args.flag("--json")) {
     Json files = Json::array();
@@ -186,8 +227,8 @@ const CommandRegistration exportCommand{
      "  .glb, .gltf       glTF 2.0: the avatar's mesh, skin and animation, face morph weights\n"
      "  .pose             pose-format v0.2, MediaPipe Holistic landmarks (sign.mt, pose viewers)\n"
      "The drawn formats are rendered headless (EGL, no display needed) while they are encoded.\n"
-     "Nothing is left behind when the export fails or is interrupted: it is written under a\n"
-     "temporary name and renamed at the end.\n\n"
+     "Nothing is left behind when the export fails or is interrupted (Ctrl-C): it is written\n"
+     "under a temporary name and renamed at the end.\n\n"
      "Options:\n"
      "  --fps N           frames per second (default 30)\n"
      "  --size WxH        image size for the drawn formats and pose image coordinates\n"

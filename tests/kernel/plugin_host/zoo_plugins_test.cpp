@@ -298,7 +298,7 @@ TEST_F(ZooPlugin, ExporterAndImporterRoundTripAPosture) {
   EXPECT_EQ((*importer)->read("dof,value\nrHand.index.pipFX,3\n").error().message,
             "line 2: 'rHand.index.pipFX' is not a posture DOF or field");
   EXPECT_EQ((*exporter)->writeMotion(clip, "bvh", file, silentExportMonitor()).error().message,
-            "export kind 'bvh' is not one of 'csv'");
+            "export kind 'bvh' is not one of 'csv', 'framesums', 'ppm'");
   EXPECT_EQ((*exporter)->openFrames(clip, "csv", file).error().message,
             "export kind 'csv' takes postures (writeMotion)");
   clip.postures.clear();

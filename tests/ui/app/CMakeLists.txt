@@ -1,11 +1,13 @@
 # The application layer (ui/app): the session's lexicon rule, the plugin choice rule against the
 # real plugins and the test zoo, sentence and text composition on the default lexicon, scene
 # composition, fingerspelling with the default lexicon's manual alphabets, the Write panel's
-# candidates on the default lexicon and small ones.
+# candidates on the default lexicon and small ones, the export flow with the zoo's exporters.
 signwright_add_test(app_tests
   SOURCES session_test.cpp plugin_choice_test.cpp sentence_composition_test.cpp scene_test.cpp
           fingerspelling_test.cpp text_composition_test.cpp writing_candidates_test.cpp
+          export_test.cpp
   LIBS Signwright::app LABELS integration)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(app_tests PRIVATE
   SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}"
   SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}"

@@ -15,7 +15,7 @@ target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(cli_tests signwright)
 foreach(needed sw_notation_signwriting sw_notation_hamnosys sw_notation_stokoe sw_device_5dt
-               signwright_default_lexicon signwright_sutton_fonts)
+               signwright_default_lexicon signwright_sutton_fonts signwright_plugin_zoo)
   if(TARGET ${needed})
     add_dependencies(cli_tests ${needed})
   endif()

@@ -108,7 +108,18 @@ Result<ExportPlan> planExport(plugin::PluginRegistry& registry, const std::strin
   std::optional<AvailableExportKind> chosen;
   Json given = options.is_object() ? options : Json::object();
   ExportPlan plan;
-  if (out.back() == '/' || fs::is_directory(path, ec)) {
+  std::optional<AvailableExportKind> fileKind;
+  for (const AvailableExportKind& k : kinds) {
+    if (k.kind.destination != plugin::ExportDestination::File) continue;
+    const std::vector<plugin::FileKind> files{k.kind.file};
+    if (plugin::fileKindForPath(files, out)) {
+      fileKind = k;
+      break;
+    }
+  }
+  // An existing folder is a folder of frames unless its name says a file ("learn.mp4" made a
+  // folder once: it is still a video, and the destination check says the folder is in the way).
+  if (out.back() == '/' || (!fileKind && fs::is_directory(path, ec))) {
     chosen = folderKind(kinds, "");
     if (!chosen) {
       return Error{out + ": no exporter writes a folder of frames; Signwright exports " +
@@ -130,14 +141,7 @@ Result<ExportPlan> planExport(plugin::PluginRegistry& registry, const std::strin
     given["pattern"] = name;
     plan.destination = path.has_parent_path() ? path.parent_path() : fs::path(".");
   } else {
-    for (const AvailableExportKind& k : kinds) {
-      if (k.kind.destination != plugin::ExportDestination::File) continue;
-      const std::vector<plugin::FileKind> files{k.kind.file};
-      if (plugin::fileKindForPath(files, out)) {
-        chosen = k;
-        break;
-      }
-    }
+    chosen = fileKind;
     if (!chosen) {
       return Error{out + ": " +
                    (extension.empty() ? std::string("the name has no extension")

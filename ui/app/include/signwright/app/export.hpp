@@ -51,7 +51,8 @@ struct ExportPlan {
 };
 
 // The plan for `out`: its extension chooses the kind (case-insensitive); a Folder kind is chosen
-// by a name ending in '/' or an existing folder (frames named frame_00000.png, ...), or by a
+// by a name ending in '/' or an existing folder whose name is not a file kind's (frames named
+// frame_00000.png, ...), or by a
 // file name with a printf-style frame number ("frame-%04d.png": the folder is the name's own,
 // the pattern its option "pattern"). Fails, before any work, on an unknown extension (naming the
 // ones the exporters write) and on options the kind does not take or whose values break their
@@ -61,8 +62,8 @@ Result<ExportPlan> planExport(
     const nlohmann::ordered_json& options = nlohmann::ordered_json::object());
 
 // Why the plan's destination cannot be written ("" when it can): its folder is missing or not
-// writable, a file's path is a folder, a Folder kind's folder holds files the frames would
-// overwrite.
+// writable, a file's path is a folder, a Folder kind's folder is a file. (A Folder kind's frames
+// replace files of the same names in it; other files there are kept.)
 std::string exportDestinationProblem(const ExportPlan& plan);
 
 // The frames of a timeline from its start to its end at `fps` (frameTimes in render_session.hpp),
