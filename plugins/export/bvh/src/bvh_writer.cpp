@@ -1,4 +1,4 @@
-#include "bvh_writer.hpp"
+#include "signwright/export_bvh/bvh_writer.hpp"
 
 #include <charconv>
 #include <cmath>

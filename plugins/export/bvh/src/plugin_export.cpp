@@ -2,7 +2,7 @@
 #include <memory>
 #include <string>
 
-#include "bvh_writer.hpp"
+#include "signwright/export_bvh/bvh_writer.hpp"
 #include "signwright/kernel/gesture.hpp"
 #include "signwright/kernel/plugin/export.hpp"
 #include "signwright/kernel/posture_json.hpp"

@@ -1,7 +1,10 @@
-# The BVH exporter (plugins/export/bvh): loaded from the build's plugin folder with the generated
-# avatar, its files read back by the tests' own BVH reader (bvh_reader.hpp); and once end to end
-# through `signwright export`.
+# The BVH exporter (plugins/export/bvh): its writer's parts on their own; the plugin loaded from
+# the build's plugin folder with the generated avatar, its files read back by the tests' own BVH
+# reader (bvh_reader.hpp); and once end to end through `signwright export`.
 if(TARGET sw_export_bvh)
+  signwright_add_test(export_bvh_unit_tests SOURCES bvh_writer_test.cpp
+    LIBS signwright_export_bvh)
+
   signwright_add_test(export_bvh_tests
     SOURCES bvh_export_test.cpp bvh_reader.cpp
     LIBS Signwright::plugin_host LABELS integration)

@@ -1,7 +1,7 @@
 #pragma once
-// The BVH writer of sw_export_bvh (README.md): the canonical body as a BVH hierarchy, and each
-// posture as one line of channel values, the joints' rotations decomposed into Euler angles in the
-// order the file declares.
+// The BVH writer of sw_export_bvh (plugins/export/bvh/README.md): the canonical body as a BVH
+// hierarchy, and each posture as one line of channel values, the joints' rotations decomposed
+// into Euler angles in the order the file declares.
 
 #include <array>
 #include <filesystem>
