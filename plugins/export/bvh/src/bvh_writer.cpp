@@ -22,6 +22,11 @@ constexpr int kAngleDecimals = 4;  // degrees: 1e-4 degree moves a 1 m lever by 
 // first angle then moves a 1 m lever by at most a few micrometres.
 constexpr double kLocked = 1e-6;
 
+// Decimals of a length: micrometres in centimetres or metres.
+int lengthDecimals(double unitsPerMetre) {
+  return unitsPerMetre >= 100.0 ? 4 : 6;
+}
+
 // Row `row`, column `col` of a column-major glm matrix.
 double at(const glm::dmat3& m, int row, int col) {
   return m[col][row];
@@ -218,7 +223,7 @@ Result<BvhSkeleton> BvhSkeleton::make(const JointMap& map, const BvhOptions& opt
   for (std::size_t j = 0; j < count; ++j) {
     if (parents[j] >= 0) children[static_cast<std::size_t>(parents[j])].push_back(j);
   }
-  const int lengthDecimals = options.unitsPerMetre >= 100.0 ? 4 : 6;  // micrometres
+  const int decimals = lengthDecimals(options.unitsPerMetre);
   std::string rotations;
   for (Axis axis : options.rotationOrder) {
     rotations += ' ';
@@ -237,7 +242,7 @@ Result<BvhSkeleton> BvhSkeleton::make(const JointMap& map, const BvhOptions& opt
     out += indent + "OFFSET ";
     for (int a = 0; a < 3; ++a) {
       if (a > 0) out += ' ';
-      appendNumber(out, value[a] * options.unitsPerMetre, lengthDecimals);
+      appendNumber(out, value[a] * options.unitsPerMetre, decimals);
     }
     out += '\n';
   };
@@ -295,7 +300,7 @@ Status BvhSkeleton::appendFrame(const Posture& posture, std::string& out) {
   const auto root = static_cast<std::size_t>(channelJoints_.front());
   for (int a = 0; a < 3; ++a) {
     appendNumber(out, static_cast<double>(world_[root][3][a]) * options_.unitsPerMetre,
-                 options_.unitsPerMetre >= 100.0 ? 4 : 6);
+                 lengthDecimals(options_.unitsPerMetre));
     out += ' ';
   }
   for (int joint : channelJoints_) {
