@@ -636,6 +636,22 @@ TEST_F(GltfExport,
   fs::remove_all(dir);
 }
 
+// A still posture is a clip of one frame: an animation of one key at time 0.
+TEST_F(GltfExport, TheKhronosValidatorFindsNoErrorInAClipOfOneFrame) {
+  const fs::path dir = makeTempDir();
+  const fs::path file = dir / "still.glb";
+  const std::vector<Posture> frames{exported().frames[12]};
+  const Status written = plugins().exporter->writeMotion(clipOf(frames, kindOf("glb")), "glb", file,
+                                                         plugin::silentExportMonitor());
+  ASSERT_TRUE(written.ok()) << written.error().message;
+  expectValid(file);
+  const tinygltf::Model model = load(file);
+  ASSERT_EQ(model.animations.size(), 1u);
+  const auto& sampler = model.animations[0].samplers.at(0);
+  EXPECT_EQ(readFloats(model, sampler.input), std::vector<float>{0.0f});
+  fs::remove_all(dir);
+}
+
 TEST_F(GltfExport, TheInverseBindMatricesUndoTheRestPose) {
   const tinygltf::Model& model = glbModel();
   const std::vector<float> matrices = readFloats(model, model.skins[0].inverseBindMatrices);
