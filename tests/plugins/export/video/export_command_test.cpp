@@ -119,9 +119,9 @@ TEST_F(ExportCommand, AFramePatternWritesOnePngPerFrameUnderItsNames) {
   std::sort(names.begin(), names.end());
   ASSERT_EQ(names.size(), static_cast<std::size_t>(frames));
   EXPECT_EQ(names.front(), "f-000.png");
-  char last[16];
-  std::snprintf(last, sizeof last, "f-%03d.png", frames - 1);
-  EXPECT_EQ(names.back(), last);
+  std::string last = std::to_string(frames - 1);
+  last.insert(0, 3 - std::min<std::size_t>(3, last.size()), '0');
+  EXPECT_EQ(names.back(), "f-" + last + ".png");
   const nlohmann::json info = probeVideo(dir_ / "frames" / names.back());
   ASSERT_TRUE(info.contains("streams")) << info.dump();
   EXPECT_EQ(info["streams"][0]["codec_name"], "png");
