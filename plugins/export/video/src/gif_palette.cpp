@@ -11,6 +11,13 @@ constexpr int kCellBits = 5;
 constexpr int kCellsPerAxis = 1 << kCellBits;
 constexpr int kCellCount = kCellsPerAxis * kCellsPerAxis * kCellsPerAxis;
 constexpr int kCellSize = 256 / kCellsPerAxis;
+constexpr int kCacheBits = 16;
+constexpr std::size_t kCacheSize = std::size_t{1} << kCacheBits;
+
+// The cache slot of colour 0xRRGGBB (Fibonacci hashing).
+std::size_t cacheSlot(std::uint32_t colour) {
+  return static_cast<std::size_t>((colour * 2654435761u) >> (32 - kCacheBits));
+}
 
 int cellOf(int r, int g, int b) {
   return ((r >> 3) << (2 * kCellBits)) | ((g >> 3) << kCellBits) | (b >> 3);
@@ -135,7 +142,9 @@ std::vector<Rgb> ColourHistogram::medianCut(std::size_t colours) const {
 PaletteMapper::PaletteMapper(std::vector<Rgb> palette)
     : palette_(std::move(palette)),
       candidateStart_(kCellCount, std::numeric_limits<std::uint32_t>::max()),
-      candidateCount_(kCellCount, 0) {
+      candidateCount_(kCellCount, 0),
+      cacheKeys_(kCacheSize, kNoColour),
+      cacheIndices_(kCacheSize, 0) {
   if (palette_.empty()) palette_.push_back(Rgb{0, 0, 0});
   if (palette_.size() > 256) palette_.resize(256);
 }
@@ -173,6 +182,9 @@ std::span<const std::uint8_t> PaletteMapper::candidates(int cell) {
 }
 
 std::uint8_t PaletteMapper::nearest(int r, int g, int b) {
+  const auto colour = static_cast<std::uint32_t>((r << 16) | (g << 8) | b);
+  const std::size_t slot = cacheSlot(colour);
+  if (cacheKeys_[slot] == colour) return cacheIndices_[slot];
   std::uint8_t best = 0;
   int bestDistance = std::numeric_limits<int>::max();
   for (std::uint8_t p : candidates(cellOf(r, g, b))) {
@@ -182,6 +194,8 @@ std::uint8_t PaletteMapper::nearest(int r, int g, int b) {
       best = p;
     }
   }
+  cacheKeys_[slot] = colour;
+  cacheIndices_[slot] = best;
   return best;
 }
 

@@ -372,6 +372,50 @@ TEST_F(VideoExport, AQualityOutOfItsRangeIsRefusedBeforeAnyWork) {
   EXPECT_GT(fs::file_size(dir_ / "a.mp4"), fs::file_size(dir_ / "b.mp4"));
 }
 
+TEST_F(VideoExport, TheMp4OptionsReachTheEncoder) {
+  auto preset = plugin::completeExportOptions(kind("mp4"), {{"preset", "fastest"}});
+  ASSERT_FALSE(preset);
+  EXPECT_NE(preset.error().message.find("option preset"), std::string::npos);
+  // x264 writes its settings into the stream (an SEI message): "crf=27.0", and the preset's
+  // choices (ultrafast turns CABAC off; veryfast keeps it, with subpixel refinement 2).
+  auto settings = [&](const nlohmann::ordered_json& options, const std::string& name) {
+    EXPECT_TRUE(write(clip("mp4", 8, 25.0, 160, 120, options), "mp4", dir_ / name).ok());
+    const std::vector<std::uint8_t> data = bytes(dir_ / name);
+    const std::string text(data.begin(), data.end());
+    const auto at = text.find("options: ");
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\0', at) - at);
+  };
+  const std::string fast = settings({{"preset", "ultrafast"}, {"quality", 27}}, "fast.mp4");
+  EXPECT_NE(fast.find(" cabac=0 "), std::string::npos) << fast;
+  EXPECT_NE(fast.find(" crf=27.0 "), std::string::npos) << fast;
+  const std::string usual = settings({}, "usual.mp4");
+  EXPECT_NE(usual.find(" cabac=1 "), std::string::npos) << usual;
+  EXPECT_NE(usual.find(" subme=2 "), std::string::npos) << usual;
+  EXPECT_NE(usual.find(" crf=20.0 "), std::string::npos) << usual;
+}
+
+TEST_F(VideoExport, AWriteFailureComesBackNamingTheFileAndTheReason) {
+  // The device that is always full. The MP4 muxer flushes its header at once, so that fails when
+  // the sink opens; WebM (clusters) and GIF (the palette waits for every frame) first write when
+  // they finish, on the sink's thread, and finish() answers the failure.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full to write to";
+  auto expectFull = [](const Error& error) {
+    EXPECT_EQ(error.message.rfind("/dev/full: ", 0), 0u) << error.message;
+    EXPECT_NE(error.message.find("No space left on device"), std::string::npos) << error.message;
+  };
+  auto mp4 = exporter_->openFrames(clip("mp4", 64, 25.0, 320, 240), "mp4", "/dev/full");
+  ASSERT_FALSE(mp4);
+  expectFull(mp4.error());
+  for (const char* id : {"webm", "gif"}) {
+    auto sink = exporter_->openFrames(clip(id, 64, 25.0, 320, 240), id, "/dev/full");
+    ASSERT_TRUE(sink) << sink.error().message;
+    for (int f = 0; f < 64; ++f) ASSERT_TRUE((*sink)->add(syntheticFrame(320, 240, f)).ok()) << id;
+    const Status finished = (*sink)->finish();
+    ASSERT_FALSE(finished.ok()) << id;
+    expectFull(finished.error());
+  }
+}
+
 TEST_F(VideoExport, AFileThatCannotBeCreatedFailsWhenTheSinkOpens) {
   auto sink = exporter_->openFrames(clip("mp4", 3, 25.0, 32, 32), "mp4",
                                     dir_ / "missing" / "folder" / "x.mp4");

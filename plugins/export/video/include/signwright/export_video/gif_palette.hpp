@@ -61,6 +61,11 @@ class PaletteMapper {
   std::vector<std::uint32_t> candidateStart_;
   std::vector<std::uint16_t> candidateCount_;
   std::vector<std::uint8_t> candidateList_;
+  // The colours looked up last, by a hash of the colour: cacheKeys_ holds the colour (0xRRGGBB,
+  // or kNoColour), cacheIndices_ its entry. Rendered frames repeat their colours a lot.
+  static constexpr std::uint32_t kNoColour = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> cacheKeys_;
+  std::vector<std::uint8_t> cacheIndices_;
   std::vector<int> errors_;
 };
 
