@@ -53,7 +53,7 @@ std::vector<plugin::ExportKind> videoExportKinds() {
   plugin::ExportKind mp4 = framesKind("mp4", "MP4 video (H.264)", ".mp4", "video/mp4");
   mp4.options.push_back(qualityOption(51, kDefaultMp4Quality, "x264's scale; 18 looks lossless"));
   mp4.options.push_back(choiceOption(
-      "preset", "x264's speed preset: a slower one makes a smaller file of the same quality",
+      "preset", "x264's speed preset: slower ones compress better and take longer",
       {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower",
        "veryslow"},
       kDefaultMp4Preset));
@@ -61,10 +61,12 @@ std::vector<plugin::ExportKind> videoExportKinds() {
   webm.options.push_back(qualityOption(63, kDefaultWebmQuality, "libvpx's scale"));
   plugin::ExportOption speed;
   speed.name = "speed";
-  speed.description = "libvpx's cpu-used, 0 to 8: higher encodes faster, the file a little larger";
+  speed.description =
+      "libvpx's cpu-used in its good-quality mode, 0 to 5: higher encodes faster, the file a "
+      "little larger";
   speed.rule.type = plugin::SettingType::Integer;
   speed.rule.min = 0;
-  speed.rule.max = 8;
+  speed.rule.max = 5;
   speed.value = kDefaultWebmSpeed;
   webm.options.push_back(speed);
   plugin::ExportKind gif = framesKind("gif", "Animated GIF (loops)", ".gif", "image/gif");
