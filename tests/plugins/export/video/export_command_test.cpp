@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,22 +72,12 @@ TEST_F(ExportCommand, ASignToMp4IsAStreamableH264VideoOfEveryFrame) {
   ASSERT_GT(frames, 12);
   const fs::path file = dir_ / "learn.mp4";
   const nlohmann::json info = probeVideo(file);
-  ASSERT_TRUE(info.contains("streams")) << info.dump();
-  const auto& video = info["streams"][0];
-  EXPECT_EQ(video["codec_name"], "h264");
-  EXPECT_EQ(video["pix_fmt"], "yuv420p");
-  EXPECT_EQ(video["width"], 320);
-  EXPECT_EQ(video["height"], 240);
-  EXPECT_EQ(video["r_frame_rate"], "24/1");
-  EXPECT_EQ(video["nb_read_frames"], std::to_string(frames));
-  EXPECT_NEAR(std::stod(info["format"]["duration"].get<std::string>()), frames / 24.0, 1 / 24.0);
+  ASSERT_EQ(streamSummary(info), "h264 yuv420p 320x240, " + std::to_string(frames) + " frames")
+      << info.dump();
+  EXPECT_EQ(info["streams"][0]["r_frame_rate"], "24/1");
+  EXPECT_NEAR(probedDuration(info), frames / 24.0, 1 / 24.0);
   EXPECT_EQ(info["format"]["tags"]["title"], "LEARN");
-  const std::vector<std::string> boxes = topLevelBoxes(fileBytes(file));
-  const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
-  const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
-  ASSERT_NE(moov, boxes.end());
-  ASSERT_NE(mdat, boxes.end());
-  EXPECT_LT(moov, mdat);
+  EXPECT_EQ(indexBeforeMedia(fileBytes(file)), std::optional<bool>(true));
   // The signer moves: the middle frame differs from the first in a part of the picture, not all.
   const auto first = decodeVideoFrame(file, 0, dir_ / "first.rgb");
   const auto middle = decodeVideoFrame(file, frames / 2, dir_ / "middle.rgb");
@@ -96,12 +87,8 @@ TEST_F(ExportCommand, ASignToMp4IsAStreamableH264VideoOfEveryFrame) {
   EXPECT_GT(moved, 100u);
   EXPECT_LT(moved, 320u * 240u / 2);
   // Nothing but the video is left beside it.
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir_)) {
-    names.push_back(entry.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"first.rgb", "learn.mp4", "middle.rgb"}));
+  EXPECT_EQ(sortedFileNames(dir_),
+            (std::vector<std::string>{"first.rgb", "learn.mp4", "middle.rgb"}));
 }
 
 TEST_F(ExportCommand, AFramePatternWritesOnePngPerFrameUnderItsNames) {
@@ -112,21 +99,14 @@ TEST_F(ExportCommand, AFramePatternWritesOnePngPerFrameUnderItsNames) {
   EXPECT_EQ(report["options"]["pattern"], "f-%03d.png");
   const int frames = report["frames"].get<int>();
   ASSERT_GT(frames, 3);
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir_ / "frames")) {
-    names.push_back(entry.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
+  const std::vector<std::string> names = sortedFileNames(dir_ / "frames");
   ASSERT_EQ(names.size(), static_cast<std::size_t>(frames));
   EXPECT_EQ(names.front(), "f-000.png");
   std::string last = std::to_string(frames - 1);
   last.insert(0, 3 - std::min<std::size_t>(3, last.size()), '0');
   EXPECT_EQ(names.back(), "f-" + last + ".png");
-  const nlohmann::json info = probeVideo(dir_ / "frames" / names.back());
-  ASSERT_TRUE(info.contains("streams")) << info.dump();
-  EXPECT_EQ(info["streams"][0]["codec_name"], "png");
-  EXPECT_EQ(info["streams"][0]["width"], 160);
-  EXPECT_EQ(info["streams"][0]["height"], 120);
+  EXPECT_EQ(streamSummary(probeVideo(dir_ / "frames" / names.back())),
+            "png rgb24 160x120, 1 frames");
 }
 
 }  // namespace

@@ -207,28 +207,18 @@ TEST_F(VideoExport, Mp4IsH264InYuv420AtTheClipsRateWithTheIndexFirst) {
   const auto c = clip("mp4", 64, 25.0, 320, 240);
   ASSERT_TRUE(write(c, "mp4", file).ok());
   const nlohmann::json info = probe(file);
-  ASSERT_TRUE(info.contains("streams")) << info.dump();
-  ASSERT_EQ(info["streams"].size(), 1u);
+  ASSERT_EQ(test::streamSummary(info), "h264 yuv420p 320x240, 64 frames") << info.dump();
   const auto& video = info["streams"][0];
-  EXPECT_EQ(video["codec_name"], "h264");
-  EXPECT_EQ(video["pix_fmt"], "yuv420p");
-  EXPECT_EQ(video["width"], 320);
-  EXPECT_EQ(video["height"], 240);
   EXPECT_EQ(video["r_frame_rate"], "25/1");
-  EXPECT_EQ(video["nb_read_frames"], "64");
   EXPECT_EQ(video["color_space"], "bt709");
-  EXPECT_NEAR(std::stod(info["format"]["duration"].get<std::string>()), 64 / 25.0, 1 / 25.0);
+  EXPECT_NEAR(test::probedDuration(info), 64 / 25.0, 1 / 25.0);
   EXPECT_NEAR(std::stod(video["duration"].get<std::string>()), 64 / 25.0, 1 / 25.0);
   EXPECT_EQ(info["format"]["tags"]["title"], "MOVING SQUARE");
   // +faststart: the index (moov) before the media data (mdat), so a browser plays while it loads.
   const std::vector<std::string> boxes = test::topLevelBoxes(bytes(file));
   ASSERT_FALSE(boxes.empty());
   EXPECT_EQ(boxes.front(), "ftyp");
-  const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
-  const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
-  ASSERT_NE(moov, boxes.end());
-  ASSERT_NE(mdat, boxes.end());
-  EXPECT_LT(moov - boxes.begin(), mdat - boxes.begin());
+  EXPECT_EQ(test::indexBeforeMedia(bytes(file)), std::optional<bool>(true));
   expectSquare(file, 0, 320, 240, 10);
   expectSquare(file, 40, 320, 240, 10);
 }
@@ -239,21 +229,16 @@ TEST_F(VideoExport, Mp4AtAFractionalRateKeepsItExactly) {
   const double fps = 30000.0 / 1001.0;
   ASSERT_TRUE(write(clip("mp4", 30, fps, 160, 120), "mp4", file).ok());
   const nlohmann::json info = probe(file);
-  ASSERT_TRUE(info.contains("streams")) << info.dump();
+  ASSERT_EQ(test::streamSummary(info), "h264 yuv420p 160x120, 30 frames") << info.dump();
   EXPECT_EQ(info["streams"][0]["r_frame_rate"], "30000/1001");
-  EXPECT_EQ(info["streams"][0]["nb_read_frames"], "30");
-  EXPECT_NEAR(std::stod(info["format"]["duration"].get<std::string>()), 30 / fps, 1 / fps);
+  EXPECT_NEAR(test::probedDuration(info), 30 / fps, 1 / fps);
 }
 
 TEST_F(VideoExport, Mp4OfAnOddSizeIsPaddedToTheNextEvenOne) {
   SKIP_WITHOUT_FFMPEG();
   const fs::path file = dir_ / "odd.mp4";
   ASSERT_TRUE(write(clip("mp4", 10, 25.0, 161, 121), "mp4", file).ok());
-  const nlohmann::json info = probe(file);
-  ASSERT_TRUE(info.contains("streams")) << info.dump();
-  EXPECT_EQ(info["streams"][0]["width"], 162);
-  EXPECT_EQ(info["streams"][0]["height"], 122);
-  EXPECT_EQ(info["streams"][0]["nb_read_frames"], "10");
+  EXPECT_EQ(test::streamSummary(probe(file)), "h264 yuv420p 162x122, 10 frames");
   // The added column and row repeat the last ones: the ramp's end in the bottom right corner.
   const std::vector<std::uint8_t> rgb = decodeFrame(file, 5, dir_ / "odd.rgb");
   ASSERT_EQ(rgb.size(), 162u * 122u * 3u);
@@ -266,15 +251,9 @@ TEST_F(VideoExport, WebmIsVp9InYuv420) {
   const fs::path file = dir_ / "square.webm";
   ASSERT_TRUE(write(clip("webm", 64, 25.0, 320, 240), "webm", file).ok());
   const nlohmann::json info = probe(file);
-  ASSERT_TRUE(info.contains("streams")) << info.dump();
-  const auto& video = info["streams"][0];
-  EXPECT_EQ(video["codec_name"], "vp9");
-  EXPECT_EQ(video["pix_fmt"], "yuv420p");
-  EXPECT_EQ(video["width"], 320);
-  EXPECT_EQ(video["height"], 240);
-  EXPECT_EQ(video["r_frame_rate"], "25/1");
-  EXPECT_EQ(video["nb_read_frames"], "64");
-  EXPECT_NEAR(std::stod(info["format"]["duration"].get<std::string>()), 64 / 25.0, 1 / 25.0);
+  ASSERT_EQ(test::streamSummary(info), "vp9 yuv420p 320x240, 64 frames") << info.dump();
+  EXPECT_EQ(info["streams"][0]["r_frame_rate"], "25/1");
+  EXPECT_NEAR(test::probedDuration(info), 64 / 25.0, 1 / 25.0);
   expectSquare(file, 0, 320, 240, 12);
   expectSquare(file, 50, 320, 240, 12);
 }
@@ -284,13 +263,9 @@ TEST_F(VideoExport, GifLoopsForeverWithOnePaletteAndTheClipsDuration) {
   const fs::path file = dir_ / "square.gif";
   ASSERT_TRUE(write(clip("gif", 64, 25.0, 320, 240), "gif", file).ok());
   const nlohmann::json info = probe(file);
-  ASSERT_TRUE(info.contains("streams")) << info.dump();
-  const auto& video = info["streams"][0];
-  EXPECT_EQ(video["codec_name"], "gif");
-  EXPECT_EQ(video["width"], 320);
-  EXPECT_EQ(video["height"], 240);
-  EXPECT_EQ(video["nb_read_frames"], "64");
-  EXPECT_NEAR(std::stod(info["format"]["duration"].get<std::string>()), 64 / 25.0, 1 / 25.0);
+  // FFmpeg's GIF decoder gives BGRA.
+  ASSERT_EQ(test::streamSummary(info), "gif bgra 320x240, 64 frames") << info.dump();
+  EXPECT_NEAR(test::probedDuration(info), 64 / 25.0, 1 / 25.0);
   // The application extension NETSCAPE2.0 with loop count 0: forever.
   EXPECT_EQ(test::gifLoopCount(bytes(file)), std::optional<int>(0));
   // Flat colours are in the palette exactly.
@@ -305,7 +280,7 @@ TEST_F(VideoExport, GifAtSixtyFramesASecondKeepsItsDuration) {
   ASSERT_TRUE(write(clip("gif", 60, 60.0, 160, 120), "gif", file).ok());
   const nlohmann::json info = probe(file);
   ASSERT_TRUE(info.contains("streams")) << info.dump();
-  EXPECT_NEAR(std::stod(info["format"]["duration"].get<std::string>()), 1.0, 1 / 60.0);
+  EXPECT_NEAR(test::probedDuration(info), 1.0, 1 / 60.0);
   const int frames = std::stoi(info["streams"][0]["nb_read_frames"].get<std::string>());
   EXPECT_GE(frames, 30);
   EXPECT_LE(frames, 50);
@@ -317,20 +292,13 @@ TEST_F(VideoExport, PngFramesAreNamedByThePatternAndDecodeToTheClipsSize) {
   fs::create_directories(folder);
   ASSERT_TRUE(
       write(clip("png", 12, 25.0, 320, 240, {{"pattern", "sq-%03d.png"}}), "png", folder).ok());
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    names.push_back(entry.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
+  const std::vector<std::string> names = test::sortedFileNames(folder);
   ASSERT_EQ(names.size(), 12u);
   EXPECT_EQ(names.front(), "sq-000.png");
   EXPECT_EQ(names.back(), "sq-011.png");
   for (const std::string& name : {std::string("sq-000.png"), std::string("sq-011.png")}) {
-    const nlohmann::json info = probe(folder / name);
-    ASSERT_TRUE(info.contains("streams")) << info.dump();
-    EXPECT_EQ(info["streams"][0]["codec_name"], "png");
-    EXPECT_EQ(info["streams"][0]["width"], 320);
-    EXPECT_EQ(info["streams"][0]["height"], 240);
+    // RGB: the frames are opaque.
+    EXPECT_EQ(test::streamSummary(probe(folder / name)), "png rgb24 320x240, 1 frames");
   }
   // Lossless: frame 11 exactly as drawn.
   const std::vector<std::uint8_t> rgb = decodeFrame(folder / "sq-011.png", 0, dir_ / "png.rgb");

@@ -47,6 +47,28 @@ nlohmann::json probeVideo(const std::filesystem::path& file) {
   return nlohmann::json::parse(out, nullptr, false);
 }
 
+std::string streamSummary(const nlohmann::json& info) {
+  if (info.is_discarded() || !info.contains("streams") || info["streams"].empty()) {
+    return "unreadable";
+  }
+  const nlohmann::json& stream = info["streams"][0];
+  std::string summary = stream.value("codec_name", "?") + " " + stream.value("pix_fmt", "?") + " " +
+                        std::to_string(stream.value("width", 0)) + "x" +
+                        std::to_string(stream.value("height", 0)) + ", " +
+                        stream.value("nb_read_frames", "?") + " frames";
+  if (info["streams"].size() > 1) {
+    summary += ", " + std::to_string(info["streams"].size()) + " streams";
+  }
+  return summary;
+}
+
+double probedDuration(const nlohmann::json& info) {
+  if (info.is_discarded() || !info.contains("format") || !info["format"].contains("duration")) {
+    return -1.0;
+  }
+  return std::stod(info["format"]["duration"].get<std::string>());
+}
+
 std::vector<std::uint8_t> decodeVideoFrame(const std::filesystem::path& file, int index,
                                            const std::filesystem::path& rawFile) {
   std::filesystem::remove(rawFile);
@@ -79,6 +101,23 @@ std::vector<std::string> topLevelBoxes(const std::vector<std::uint8_t>& data) {
     at += size;
   }
   return boxes;
+}
+
+std::optional<bool> indexBeforeMedia(const std::vector<std::uint8_t>& data) {
+  const std::vector<std::string> boxes = topLevelBoxes(data);
+  const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
+  const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
+  if (moov == boxes.end() || mdat == boxes.end()) return std::nullopt;
+  return moov < mdat;
+}
+
+std::vector<std::string> sortedFileNames(const std::filesystem::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 std::optional<int> gifLoopCount(const std::vector<std::uint8_t>& data) {
