@@ -13,8 +13,10 @@ extern "C" {
 #include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -249,9 +251,9 @@ class YuvEncoder final : public FrameEncoder {
 };
 
 // GIF: one palette for the whole clip, so every frame is kept (compressed) until finish(), which
-// builds the palette from all of them, then dithers and encodes each. Frame delays are in
-// hundredths of a second: frame i starts at round(100 i / fps), and a frame that would last less
-// than 2 hundredths (which players stretch to 10) is left out, the one before lasting longer.
+// builds the palette from all of them, then dithers (on two threads) and encodes each. Frame delays
+// are in hundredths of a second: frame i starts at round(100 i / fps), and a frame that would last
+// less than 2 hundredths (which players stretch to 10) is left out, the one before lasting longer.
 class GifEncoder final : public FrameEncoder {
  public:
   GifEncoder(std::unique_ptr<Muxer> muxer, int width, int height, double fps)
@@ -282,41 +284,36 @@ class GifEncoder final : public FrameEncoder {
 
   Status finish() override {
     if (frames_.empty()) return Error{"no frames were added"};
-    PaletteMapper mapper(histogram_.medianCut(256));
+    const std::vector<Rgb> colours = histogram_.medianCut(256);
     std::uint32_t palette[256] = {};
-    for (std::size_t p = 0; p < mapper.palette().size(); ++p) {
-      const Rgb& c = mapper.palette()[p];
+    for (std::size_t p = 0; p < colours.size(); ++p) {
+      const Rgb& c = colours[p];
       palette[p] = 0xFF000000u | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
     }
+    // Two frames at a time, the second dithered on a thread of its own with a mapper of its own
+    // (the mappers cache what they look up); then both are encoded in order.
+    const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    struct Slot {
+      PaletteMapper mapper;
+      std::vector<std::uint8_t> rgb, indices;
+    };
+    std::array<Slot, 2> slots{Slot{PaletteMapper(colours), std::vector<std::uint8_t>(pixels * 3),
+                                   std::vector<std::uint8_t>(pixels)},
+                              Slot{PaletteMapper(colours), std::vector<std::uint8_t>(pixels * 3),
+                                   std::vector<std::uint8_t>(pixels)}};
     const std::int64_t end = centiseconds(count_);
-    std::vector<std::uint8_t> indices(static_cast<std::size_t>(width_) *
-                                      static_cast<std::size_t>(height_));
-    for (std::size_t f = 0; f < frames_.size(); ++f) {
-      uLongf size = static_cast<uLongf>(rgb_.size());
-      if (uncompress(rgb_.data(), &size, frames_[f].bytes.data(),
-                     static_cast<uLong>(frames_[f].bytes.size())) != Z_OK ||
-          size != rgb_.size()) {
-        return Error{"a kept GIF frame cannot be read back (zlib failed)"};
+    for (std::size_t f = 0; f < frames_.size(); f += 2) {
+      const bool pair = f + 1 < frames_.size();
+      std::future<Status> second;
+      if (pair) {
+        second = std::async(std::launch::async, [this, &slots, f] { return map(slots[1], f + 1); });
       }
-      frames_[f].bytes = {};
-      mapper.dither(rgb_, width_, height_, indices);
-      auto frame = muxer_->frame();
-      if (!frame) return frame.error();
-      for (int y = 0; y < height_; ++y) {
-        std::memcpy((*frame)->data[0] + static_cast<std::ptrdiff_t>(y) * (*frame)->linesize[0],
-                    indices.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width_),
-                    static_cast<std::size_t>(width_));
-      }
-      std::memcpy((*frame)->data[1], palette, sizeof palette);
-      const std::int64_t next = f + 1 < frames_.size() ? frames_[f + 1].start : end;
-      if (f + 1 == frames_.size()) {
-        // The muxer takes the last frame's delay from this option (otherwise it repeats the one
-        // before).
-        const std::int64_t last = std::max<std::int64_t>(next - frames_[f].start, kMinimumDelay);
-        av_opt_set_int(muxer_->format()->priv_data, "final_delay", last, 0);
-      }
-      if (Status sent = muxer_->send(frames_[f].start, next - frames_[f].start); !sent.ok()) {
-        return sent;
+      const Status first = map(slots[0], f);
+      const Status other = pair ? second.get() : Status{};
+      if (!first.ok()) return first;
+      if (!other.ok()) return other;
+      for (std::size_t k = 0; k < (pair ? 2u : 1u); ++k) {
+        if (Status sent = send(slots[k].indices, palette, f + k, end); !sent.ok()) return sent;
       }
     }
     return muxer_->finish();
@@ -328,6 +325,41 @@ class GifEncoder final : public FrameEncoder {
     std::int64_t start = 0;           // hundredths of a second
     std::vector<std::uint8_t> bytes;  // RGB, deflated
   };
+  // Kept frame `f` read back and dithered into the slot's indices.
+  template <typename Slot>
+  Status map(Slot& slot, std::size_t f) {
+    uLongf size = static_cast<uLongf>(slot.rgb.size());
+    if (uncompress(slot.rgb.data(), &size, frames_[f].bytes.data(),
+                   static_cast<uLong>(frames_[f].bytes.size())) != Z_OK ||
+        size != slot.rgb.size()) {
+      return Error{"a kept GIF frame cannot be read back (zlib failed)"};
+    }
+    frames_[f].bytes = {};
+    slot.mapper.dither(slot.rgb, width_, height_, slot.indices);
+    return {};
+  }
+
+  // Frame `f`'s indices encoded, lasting until the next kept frame (or `end`).
+  Status send(const std::vector<std::uint8_t>& indices, const std::uint32_t (&palette)[256],
+              std::size_t f, std::int64_t end) {
+    auto frame = muxer_->frame();
+    if (!frame) return frame.error();
+    for (int y = 0; y < height_; ++y) {
+      std::memcpy((*frame)->data[0] + static_cast<std::ptrdiff_t>(y) * (*frame)->linesize[0],
+                  indices.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width_),
+                  static_cast<std::size_t>(width_));
+    }
+    std::memcpy((*frame)->data[1], palette, sizeof palette);
+    const std::int64_t next = f + 1 < frames_.size() ? frames_[f + 1].start : end;
+    if (f + 1 == frames_.size()) {
+      // The muxer takes the last frame's delay from this option (otherwise it repeats the one
+      // before).
+      const std::int64_t last = std::max<std::int64_t>(next - frames_[f].start, kMinimumDelay);
+      av_opt_set_int(muxer_->format()->priv_data, "final_delay", last, 0);
+    }
+    return muxer_->send(frames_[f].start, next - frames_[f].start);
+  }
+
   std::int64_t centiseconds(std::int64_t frame) const {
     return static_cast<std::int64_t>(std::llround(static_cast<double>(frame) * 100.0 / fps_));
   }
