@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <future>
 #include <mutex>
 #include <thread>
@@ -27,6 +28,7 @@ struct Recording {
   std::mutex mutex;
   std::vector<int> values;
   std::vector<std::thread::id> threads;
+  std::atomic<int> entered{0};  // encode() calls begun
   std::atomic<bool> finished{false};
   std::atomic<bool> destroyed{false};
 };
@@ -37,6 +39,7 @@ class RecordingEncoder final : public FrameEncoder {
       : recording_(recording), gate_(std::move(gate)), failAt_(failAt) {}
   ~RecordingEncoder() override { recording_.destroyed = true; }
   Status encode(const plugin::Image& frame) override {
+    ++recording_.entered;
     gate_.wait();
     std::lock_guard lock(recording_.mutex);
     if (static_cast<int>(recording_.values.size()) == failAt_) return Error{"disk full"};
@@ -79,6 +82,27 @@ TEST(ThreadedSink, FramesAreEncodedInOrderOnTheSinksThreadAfterAddReturns) {
   // Nothing more after finish().
   EXPECT_FALSE((*sink)->add(image(4, 2, 0)).ok());
   EXPECT_FALSE((*sink)->finish().ok());
+}
+
+TEST(ThreadedSink, AddWaitsWhileTheQueueIsFull) {
+  Recording recording;
+  std::promise<void> open;
+  auto sink = threadedSink(
+      std::make_unique<RecordingEncoder>(recording, open.get_future().share(), -1), 4, 2, 2);
+  ASSERT_TRUE(sink);
+  // The encoder takes frame 1 and waits; frames 2 and 3 fill the queue of two.
+  ASSERT_TRUE((*sink)->add(image(4, 2, 1)).ok());
+  while (recording.entered.load() == 0) std::this_thread::yield();
+  // (EXPECT, not ASSERT, until the gate opens: a sink destroyed while its encoder waits would
+  // hang.)
+  EXPECT_TRUE((*sink)->add(image(4, 2, 2)).ok());
+  EXPECT_TRUE((*sink)->add(image(4, 2, 3)).ok());
+  auto fourth = std::async(std::launch::async, [&] { return (*sink)->add(image(4, 2, 4)); });
+  EXPECT_EQ(fourth.wait_for(std::chrono::milliseconds(200)), std::future_status::timeout);
+  open.set_value();
+  EXPECT_TRUE(fourth.get().ok());
+  ASSERT_TRUE((*sink)->finish().ok());
+  EXPECT_EQ(recording.values, (std::vector<int>{1, 2, 3, 4}));
 }
 
 TEST(ThreadedSink, AFrameOfAnotherSizeIsRefusedNamingBoth) {
