@@ -39,7 +39,8 @@ std::unique_ptr<plugin::PluginRegistry> loadPluginsSharingGlx(
 }  // namespace
 
 PluginServices::PluginServices(std::vector<std::string> pluginDirectories)
-    : registry_(loadPluginsSharingGlx(std::move(pluginDirectories))) {
+    : pluginDirectories_(pluginDirectories),
+      registry_(loadPluginsSharingGlx(std::move(pluginDirectories))) {
   // The renderer and the default character's body model by the plugin choice rule, as on the
   // command line: the chosen body model's characters come first.
   if (auto chosen = app::choosePlugin(*registry_, PluginKind::Renderer, std::nullopt)) {

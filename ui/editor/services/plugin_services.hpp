@@ -31,6 +31,9 @@ class PluginServices {
   PluginServices& operator=(const PluginServices&) = delete;
 
   plugin::PluginRegistry& registry() { return *registry_; }
+  // The folders given with --plugins, searched before the search path: the session's plugins
+  // are loaded again from them where a registry of its own is needed (an export's thread).
+  const std::vector<std::string>& pluginDirectories() const { return pluginDirectories_; }
 
   // The renderer plugin the views use, "" when none loaded; why not, for people.
   const std::string& rendererId() const { return rendererId_; }
@@ -53,6 +56,7 @@ class PluginServices {
   Result<plugin::PluginPtr<plugin::InputDevice>> createMouseKeyboard();
 
  private:
+  std::vector<std::string> pluginDirectories_;
   std::unique_ptr<plugin::PluginRegistry> registry_;
   std::string rendererId_;
   std::vector<Choice> styles_;

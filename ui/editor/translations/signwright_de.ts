@@ -224,6 +224,70 @@ Bereich: %4 bis %5</translation>
     </message>
 </context>
 <context>
+    <name>ExportDialog</name>
+    <message>
+        <source>Option %1: not JSON: %2</source>
+        <translation>Option %1: kein JSON: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ExportModel</name>
+    <message>
+        <source>posture</source>
+        <translation>haltung</translation>
+    </message>
+    <message>
+        <source>gesture</source>
+        <translation>geste</translation>
+    </message>
+    <message>
+        <source>The sign has no parts yet.</source>
+        <translation>Die Gebärde hat noch keine Teile.</translation>
+    </message>
+    <message>
+        <source>sign</source>
+        <translation>gebärde</translation>
+    </message>
+    <message>
+        <source>There is no text to export.</source>
+        <translation>Es gibt keinen Text zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>The text is empty: write something in the Write panel first.</source>
+        <translation>Der Text ist leer: Schreiben Sie zuerst etwas unter Schreiben.</translation>
+    </message>
+    <message>
+        <source>text</source>
+        <translation>text</translation>
+    </message>
+    <message>
+        <source>%1 (a folder)</source>
+        <translation>%1 (ein Ordner)</translation>
+    </message>
+    <message>
+        <source>Choose where the export goes.</source>
+        <translation>Wählen Sie, wohin der Export geschrieben wird.</translation>
+    </message>
+    <message>
+        <source>The export was cancelled; nothing was written.</source>
+        <translation>Der Export wurde abgebrochen; nichts wurde geschrieben.</translation>
+    </message>
+    <message>
+        <source>The export failed; nothing was written:
+%1</source>
+        <translation>Der Export ist fehlgeschlagen; nichts wurde geschrieben:
+%1</translation>
+    </message>
+    <message>
+        <source>Wrote %1 frames (%2 s) as %3 files into %4.</source>
+        <translation>%1 Bilder (%2 s) als %3 Dateien in %4 geschrieben.</translation>
+    </message>
+    <message>
+        <source>Wrote %1 frames (%2 s) to %3.</source>
+        <translation>%1 Bilder (%2 s) nach %3 geschrieben.</translation>
+    </message>
+</context>
+<context>
     <name>FacialSignalModel</name>
     <message>
         <source>Anger</source>
@@ -831,6 +895,183 @@ Pfeiltasten: Links/Rechts wählen ein Gelenk, Tab seine nächste Bewegung, Auf/A
     <message>
         <source>Promote the in-between at %1 s</source>
         <translation>Zwischenhaltung bei %1 s übernehmen</translation>
+    </message>
+</context>
+<context>
+    <name>signwright::editor::ExportDialog</name>
+    <message>
+        <source>Estimating the time left…</source>
+        <translation>Die Restzeit wird geschätzt…</translation>
+    </message>
+    <message>
+        <source>About %1 s left</source>
+        <translation>Noch etwa %1 s</translation>
+    </message>
+    <message>
+        <source>About %1 min %2 s left</source>
+        <translation>Noch etwa %1 min %2 s</translation>
+    </message>
+    <message>
+        <source>There is nothing to export.</source>
+        <translation>Es gibt nichts zu exportieren.</translation>
+    </message>
+    <message>
+        <source>%1 s: %2 frames at %3 frames per second.</source>
+        <translation>%1 s: %2 Bilder bei %3 Bildern pro Sekunde.</translation>
+    </message>
+    <message>
+        <source>The posture held still for a second: %1 frames.</source>
+        <translation>Die Haltung eine Sekunde lang gehalten: %1 Bilder.</translation>
+    </message>
+    <message>
+        <source>Drawn frames: the avatar rendered at the size, in the style and from the camera below.</source>
+        <translation>Gezeichnete Bilder: der Avatar in der Größe, im Stil und aus der Kamera unten gerendert.</translation>
+    </message>
+    <message>
+        <source>Motion: the postures of each frame (the size and camera give image coordinates).</source>
+        <translation>Bewegung: die Haltungen jedes Bildes (Größe und Kamera ergeben die Bildkoordinaten).</translation>
+    </message>
+    <message>
+        <source>No exporter plugin is loaded (see &apos;signwright plugins&apos;).</source>
+        <translation>Kein Export-Plugin ist geladen (siehe „signwright plugins“).</translation>
+    </message>
+    <message>
+        <source>Export the frames into</source>
+        <translation>Die Bilder exportieren in</translation>
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation>Exportieren nach</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Nothing was exported:
+%1</source>
+        <translation>Nichts wurde exportiert:
+%1</translation>
+    </message>
+    <message>
+        <source>Preparing the frames…</source>
+        <translation>Die Bilder werden vorbereitet…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Wird abgebrochen…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Stops the export; nothing is left behind.</source>
+        <translation>Hält den Export an; nichts bleibt zurück.</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>Was</translation>
+    </message>
+    <message>
+        <source>E&amp;xport:</source>
+        <translation>E&amp;xportieren:</translation>
+    </message>
+    <message>
+        <source>the current posture</source>
+        <translation>die aktuelle Haltung</translation>
+    </message>
+    <message>
+        <source>the gesture</source>
+        <translation>die Geste</translation>
+    </message>
+    <message>
+        <source>the sign being composed</source>
+        <translation>die Gebärde in Arbeit</translation>
+    </message>
+    <message>
+        <source>the text in the Write panel</source>
+        <translation>den Text unter Schreiben</translation>
+    </message>
+    <message>
+        <source>Format and destination</source>
+        <translation>Format und Ziel</translation>
+    </message>
+    <message>
+        <source>&amp;Format:</source>
+        <translation>&amp;Format:</translation>
+    </message>
+    <message>
+        <source>&amp;Destination:</source>
+        <translation>&amp;Ziel:</translation>
+    </message>
+    <message>
+        <source>The file, or for a sequence of images the folder they go into; its extension follows the format.</source>
+        <translation>Die Datei oder bei einer Bildfolge der Ordner für die Bilder; die Endung folgt dem Format.</translation>
+    </message>
+    <message>
+        <source>C&amp;hoose…</source>
+        <translation>Aus&amp;wählen…</translation>
+    </message>
+    <message>
+        <source>Options of the format</source>
+        <translation>Optionen des Formats</translation>
+    </message>
+    <message>
+        <source>Picture and timing</source>
+        <translation>Bild und Zeit</translation>
+    </message>
+    <message>
+        <source>&amp;Size (pixels):</source>
+        <translation>&amp;Größe (Pixel):</translation>
+    </message>
+    <message>
+        <source>Frames &amp;per second:</source>
+        <translation>Bilder &amp;pro Sekunde:</translation>
+    </message>
+    <message>
+        <source>Render st&amp;yle:</source>
+        <translation>Darstellungs&amp;stil:</translation>
+    </message>
+    <message>
+        <source>&amp;Camera:</source>
+        <translation>&amp;Kamera:</translation>
+    </message>
+    <message>
+        <source>front</source>
+        <translation>von vorn</translation>
+    </message>
+    <message>
+        <source>side (from the signer&apos;s right)</source>
+        <translation>seitlich (von rechts der gebärdenden Person)</translation>
+    </message>
+    <message>
+        <source>three-quarter</source>
+        <translation>Dreiviertelansicht</translation>
+    </message>
+    <message>
+        <source>the right hand</source>
+        <translation>die rechte Hand</translation>
+    </message>
+    <message>
+        <source>the left hand</source>
+        <translation>die linke Hand</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v von %m Bildern</translation>
     </message>
 </context>
 <context>
@@ -1888,6 +2129,14 @@ rechte Hand: %2; linke Hand: %3</translation>
     <message>
         <source>Write, input line empty: removes the selection.</source>
         <translation>Schreiben, Eingabezeile leer: entfernt die Auswahl.</translation>
+    </message>
+    <message>
+        <source>&amp;Export…</source>
+        <translation>&amp;Exportieren…</translation>
+    </message>
+    <message>
+        <source>Writes what the current panel holds as a video, images, BVH, glTF or a pose file.</source>
+        <translation>Schreibt, was das aktuelle Panel enthält, als Video, Bilder, BVH, glTF oder Pose-Datei.</translation>
     </message>
 </context>
 <context>

@@ -38,6 +38,8 @@
 #include "body_posture_model.hpp"
 #include "body_posture_panel.hpp"
 #include "editor_document.hpp"
+#include "export_dialog.hpp"
+#include "export_model.hpp"
 #include "facial_signal_model.hpp"
 #include "facial_signal_panel.hpp"
 #include "file_actions.hpp"
@@ -293,6 +295,8 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
 }
 
 MainWindow::~MainWindow() {
+  // An export still running is cancelled (and waited for) before the models it read go.
+  delete exportDialog_;
   // The file actions follow the document and the tabs: they go first.
   delete fileActions_;
   // The undo stack's commands refer to the models and the lexicon session: clear it first.
@@ -308,6 +312,9 @@ void MainWindow::buildMenus() {
       *this, *fileMenu_, *tabs_, static_cast<int>(Panel::Write), *document_, *writePanel_,
       {[this] { newDocument(); }, [this] { openDocument(); }, [this] { return saveDocument(); },
        [this] { return saveDocumentAs(); }});
+  fileMenu_->addSeparator();
+  export_ = fileMenu_->addAction(QString(), this, &MainWindow::showExport);
+  export_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   fileMenu_->addSeparator();
   quit_ = fileMenu_->addAction(QString(), this, &QWidget::close);
   quit_->setShortcut(QKeySequence::Quit);
@@ -416,6 +423,9 @@ void MainWindow::retranslate() {
     panelActions_[static_cast<std::size_t>(i)]->setText(tr("Show %1").arg(plain));
   }
   fileMenu_->setTitle(tr("&File"));
+  export_->setText(tr("&Export…"));
+  export_->setStatusTip(
+      tr("Writes what the current panel holds as a video, images, BVH, glTF or a pose file."));
   quit_->setText(tr("&Quit"));
   editMenu_->setTitle(tr("&Edit"));
   undo_->setText(tr("&Undo"));
@@ -620,6 +630,20 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   // A clean close leaves no copy to recover.
   autosave_->discard();
   event->accept();
+}
+
+void MainWindow::showExport() {
+  if (exportDialog_ == nullptr) {
+    ExportDialog::Context context;
+    context.source = [this](ExportSubject subject) {
+      return exportSource(subject, *document_, *signModel_, &writePanel_->model());
+    };
+    context.scene = [this] { return document_->scene(); };
+    exportDialog_ = new ExportDialog(services_, std::move(context), this);
+    connect(exportDialog_, &ExportDialog::message, this, &MainWindow::showMessage);
+  }
+  const auto panel = static_cast<Panel>(tabs_->currentIndex());
+  exportDialog_->openFor(exportSubjectForPanel(panelName(panel)));
 }
 
 void MainWindow::showHelp() {

@@ -30,6 +30,7 @@ class AvatarView;
 class BodyPostureModel;
 class BodyPosturePanel;
 class EditorDocument;
+class ExportDialog;
 class FacialSignalModel;
 class FacialSignalPanel;
 class FileActions;
@@ -95,6 +96,9 @@ class MainWindow : public QMainWindow {
   QAction* undoAction() const { return undo_; }
   QAction* redoAction() const { return redo_; }
   FileActions& fileActions() { return *fileActions_; }
+  // File > Export...; the dialog is made the first time it opens and kept (null before that).
+  QAction* exportAction() const { return export_; }
+  ExportDialog* exportDialog() const { return exportDialog_; }
   Autosave& autosave() { return *autosave_; }
 
   void showPanel(Panel panel);
@@ -129,6 +133,7 @@ class MainWindow : public QMainWindow {
   bool saveDocument();
   bool saveDocumentAs();
   void offerRecovery();
+  void showExport();
   void showHelp();
   void showShortcuts();
   void showAbout();
@@ -176,6 +181,8 @@ class MainWindow : public QMainWindow {
   QMenu* languageMenu_ = nullptr;
   QMenu* helpMenu_ = nullptr;
   FileActions* fileActions_ = nullptr;
+  QAction* export_ = nullptr;
+  ExportDialog* exportDialog_ = nullptr;
   QAction* quit_ = nullptr;
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;

@@ -5,7 +5,8 @@ if(NOT TARGET signwright_editor_widgets)
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
 signwright_add_test(editor_gui_tests
-  SOURCES editor_gui_test.cpp candidate_grid_gui_test.cpp write_panel_gui_test.cpp gui_main.cpp
+  SOURCES editor_gui_test.cpp candidate_grid_gui_test.cpp write_panel_gui_test.cpp
+          export_dialog_gui_test.cpp gui_main.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/gui_environment.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
   LIBS signwright_editor_widgets Qt6::Test
@@ -13,9 +14,13 @@ signwright_add_test(editor_gui_tests
 target_include_directories(editor_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tests/support)
 set_target_properties(editor_gui_tests PROPERTIES AUTOMOC ON)
+# The export dialog's tests load the zoo's exporter (tests/kernel/plugin_host) from its folder.
+target_compile_definitions(editor_gui_tests PRIVATE
+                           SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo")
 # The tests use the real plugins and the bundled lexicon from the build tree, and the executable.
 add_dependencies(editor_gui_tests signwright signwright_editor)
-foreach(needed sw_input_mouse_keyboard sw_renderer_gl sw_avatar_generated signwright_default_lexicon)
+foreach(needed sw_input_mouse_keyboard sw_renderer_gl sw_avatar_generated signwright_default_lexicon
+               sw_zoo_csv_exporter)
   if(TARGET ${needed})
     add_dependencies(editor_gui_tests ${needed})
   endif()

@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -27,7 +30,10 @@ inline bool waitUntil(const std::function<bool()>& done,
 
 class EditorWindow {
  public:
-  explicit EditorWindow(const std::string& lexiconName = "lexicon.sqlite") {
+  // `pluginDirectories`: folders searched before bin/plugins (as --plugins), e.g. a copy of a zoo
+  // plugin.
+  explicit EditorWindow(const std::string& lexiconName = "lexicon.sqlite",
+                        std::vector<std::string> pluginDirectories = {}) {
     lexiconPath_ = copyOfDefaultLexicon(lexiconName);
     auto opened = lexicon::Lexicon::open(lexiconPath_);
     if (!opened.ok()) {
@@ -35,7 +41,7 @@ class EditorWindow {
     } else {
       session_ = std::make_unique<editor::LexiconSession>(std::move(opened).value());
     }
-    services_ = std::make_unique<editor::PluginServices>(std::vector<std::string>{});
+    services_ = std::make_unique<editor::PluginServices>(std::move(pluginDirectories));
     editor::MainWindowOptions options;
     options.autosavePath =
         QString::fromStdString((guiScratchDirectory() / (lexiconName + ".autosave.json")).string());
