@@ -113,6 +113,9 @@ TEST_F(ExportFlow, BadNamesAndOptionsAreRefusedNamingWhatIsWritten) {
   EXPECT_NE(bare.error().message.find("learn: the name has no extension; it exports .csv"),
             std::string::npos)
       << bare.error().message;
+  auto tooWide = planExport(*registry_, "f-%012d.ppm");
+  ASSERT_FALSE(tooWide);
+  EXPECT_NE(tooWide.error().message.find("one frame number"), std::string::npos);
   auto twoNumbers = planExport(*registry_, "f-%d-%d.ppm");
   ASSERT_FALSE(twoNumbers);
   EXPECT_NE(twoNumbers.error().message.find("one frame number"), std::string::npos);

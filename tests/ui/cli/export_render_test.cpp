@@ -109,10 +109,17 @@ TEST_F(ExportDrawn, AFolderOfFramesOrAPattern) {
   ASSERT_EQ(folder.exitCode, 0) << folder.err;
   const std::vector<std::string> frames = namesIn(out_ / "frames");
   ASSERT_FALSE(frames.empty());
-  EXPECT_EQ(frames.front(), "frame_00000.ppm");
+  // A folder takes the first folder kind loaded: PNG when the video exporter is built, else the
+  // zoo's PPM.
+  const std::string first = read(out_ / "frames" / frames.front());
+  if (frames.front() == "frame_00000.png") {
+    EXPECT_EQ(first.rfind("\x89PNG\r\n", 0), 0u);
+  } else {
+    EXPECT_EQ(frames.front(), "frame_00000.ppm");
+    EXPECT_EQ(first.rfind("P6\n20 20\n255\n", 0), 0u);
+  }
   EXPECT_NE(folder.out.find(std::to_string(frames.size()) + " files"), std::string::npos)
       << folder.out;
-  EXPECT_EQ(read(out_ / "frames" / frames.front()).rfind("P6\n20 20\n255\n", 0), 0u);
 
   const auto pattern =
       runSignwright(zooArgs({"--sign", "LEARN", "--out", (out_ / "take" / "f%03d.ppm").string(),

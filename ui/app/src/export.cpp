@@ -22,9 +22,9 @@ std::string lowerCase(std::string text) {
   return text;
 }
 
-// A file name with one printf-style frame number: "frame-%04d.png".
+// A file name with one printf-style frame number of at most 9 digits: "frame-%04d.png".
 bool isFramePattern(const std::string& name) {
-  static const std::regex pattern(R"(^[^%]*%0?[0-9]*d[^%]*$)");
+  static const std::regex pattern(R"(^[^%]*%0?[1-9]?d[^%]*$)");
   return std::regex_match(name, pattern);
 }
 
@@ -134,7 +134,7 @@ Result<ExportPlan> planExport(plugin::PluginRegistry& registry, const std::strin
     }
     if (!isFramePattern(name)) {
       return Error{out +
-                   ": a frame pattern has one frame number such as %d or %04d "
+                   ": a frame pattern has one frame number such as %d or %04d (at most 9 digits) "
                    "(frame-%04d.png)"};
     }
     if (given.contains("pattern")) return Error{"option pattern: the name " + out + " gives it"};
