@@ -111,6 +111,19 @@ const std::vector<Example>& examples() {
       {"signwright render gesture.json --fps 10 --out frames/ --character adult-female-dark",
        {"frames/frame_00005.png"},
        {{"gesture.json", kGesture}}},
+      {"build/bin/signwright export --sentence \"WE LEARN ENGLISH\" --out we.gif --size 320x240",
+       {"wrote we.gif: Animated GIF (loops)", "320x240"}},
+      {"build/bin/signwright export --text bob.swtext --out bob.glb",
+       {"wrote bob.glb: glTF 2.0 binary (GLB)"}},
+      {"build/bin/signwright export --sign LEARN --out learn.mp4",
+       {"wrote learn.mp4: MP4 video (H.264)", "640x480"}},
+      {"build/bin/signwright export --sentence \"WE LEARN ENGLISH\" --out we.bvh --bone-names "
+       "mixamo",
+       {"wrote we.bvh: Biovision Hierarchy motion (BVH)"}},
+      {"build/bin/signwright export --sign LEARN --out learn.glb", {"wrote learn.glb: glTF 2.0"}},
+      {"build/bin/signwright export --sign LEARN --out learn.pose --size 1280x720",
+       {"wrote learn.pose: pose-format"}},
+      {"build/bin/signwright export --sign LEARN --out shots/ --fps 12", {"PNG images", " files"}},
       {"signwright render --contact-sheet handshapes --out docs/images/handshapes.png --cell "
        "160x160 --columns 8",
        {"docs/images/handshapes.png"}},
@@ -324,7 +337,8 @@ TEST_F(DocumentExampleRun, EveryExampleExitsZeroAndPrintsWhatTheTextSays) {
   }
   // What the examples say they write is there.
   for (const char* written : {"hand.json", "good.sign.json", "sign.svg", "hand.png", "easy.png",
-                              "learn/frame_00000.png", "docs/images/handshapes.png"}) {
+                              "learn/frame_00000.png", "docs/images/handshapes.png", "learn.mp4",
+                              "we.bvh", "learn.glb", "learn.pose", "shots/frame_00000.png"}) {
     EXPECT_TRUE(fs::exists(dir_ / written)) << written;
   }
 }
