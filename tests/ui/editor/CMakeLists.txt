@@ -9,6 +9,7 @@ signwright_add_test(editor_model_tests
   SOURCES editor_model_test.cpp write_model_test.cpp export_model_test.cpp
   LIBS signwright_editor_services
   LABELS unit)
+target_include_directories(editor_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # The translation test runs Qt Linguist's lupdate over the editor's sources.
 target_compile_definitions(editor_model_tests PRIVATE SIGNWRIGHT_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
   SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo")

@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include "folder_names.hpp"
+
 #include "editor_document.hpp"
 #include "export_model.hpp"
 #include "gesture_model.hpp"
@@ -81,14 +83,7 @@ const app::AvailableExportKind* zooKind(const std::vector<app::AvailableExportKi
   return found == kinds.end() ? nullptr : &*found;
 }
 
-// The names in `folder`, sorted.
-std::vector<std::string> namesIn(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using test::namesIn;
 
 // Waits (running the event loop) until the run says it finished.
 bool waitFor(ExportRun& run, int milliseconds = 60000) {

@@ -30,6 +30,8 @@
 
 #include <gtest/gtest.h>
 
+#include "folder_names.hpp"
+
 #include "editor_fixture.hpp"
 #include "export_dialog.hpp"
 #include "signwright/kernel/dof.hpp"
@@ -42,13 +44,7 @@ namespace fs = std::filesystem;
 using editor::ExportDialog;
 using editor::ExportSubject;
 
-std::vector<std::string> namesIn(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using test::namesIn;
 
 // Where the dialog's pictures go.
 fs::path screenshotFolder() {
