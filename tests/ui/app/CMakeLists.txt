@@ -19,3 +19,12 @@ foreach(needed signwright_default_lexicon sw_avatar_generated sw_renderer_gl)
     add_dependencies(app_tests ${needed})
   endif()
 endforeach()
+
+# The export flow of drawn kinds: a headless OpenGL context for the zoo's dots renderer (label
+# render, left out of the sanitizer run like the other tests that make GL contexts).
+signwright_add_test(app_render_tests SOURCES export_drawn_test.cpp
+                    LIBS Signwright::app LABELS render)
+target_include_directories(app_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(app_render_tests PRIVATE
+  SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo")
+add_dependencies(app_render_tests signwright_plugin_zoo)

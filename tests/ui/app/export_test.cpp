@@ -1,84 +1,11 @@
-// The app layer's export flow (ui/app/export.hpp) with the test zoo's exporters, stick figure and
-// CPU dots renderer, loaded by the real plugin loader: the destination's name chooses the kind,
-// options are checked before any work, and a written export appears only under its own name: a
-// failure at a frame, or Cancel mid-way, leaves the folder as it was.
-#include "signwright/app/export.hpp"
-
-#include <gtest/gtest.h>
-#include <stdlib.h>
-
-#include <fstream>
-#include <sstream>
-
-#include "folder_names.hpp"
-#include "signwright/kernel/forward_kinematics.hpp"
+// The app layer's export flow (ui/app/export.hpp) without drawing: the destination's name
+// chooses the kind, options and settings are checked before any work, a motion kind is written
+// under its own name. The drawn kinds are in export_drawn_test.cpp.
+#include "export_fixture.hpp"
 #include "signwright/kernel/gesture.hpp"
 
-namespace signwright::app {
+namespace signwright::app::test_export {
 namespace {
-
-namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
-using test::namesIn;
-
-constexpr const char* kZooExporter = "org.signwright.zoo.csv-exporter";
-constexpr const char* kStickFigure = "org.signwright.zoo.stick-figure";
-constexpr const char* kDots = "org.signwright.zoo.dots";
-
-std::unique_ptr<plugin::PluginRegistry> zooRegistry() {
-  plugin::SearchPathInputs inputs;
-  inputs.options = {SIGNWRIGHT_PLUGIN_ZOO_DIR};
-  inputs.includeInstallPrefix = false;
-  auto registry = std::make_unique<plugin::PluginRegistry>(plugin::pluginSearchPath(inputs));
-  registry->discover();
-  registry->loadAll();
-  return registry;
-}
-
-std::string contentsOf(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class ExportFlow : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "signwright-export-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    folder_ = pattern;
-    registry_ = zooRegistry();
-    settings_.bodyModel = kStickFigure;
-    settings_.renderer = kDots;
-    settings_.width = 64;
-    settings_.height = 48;
-    settings_.fps = 10.0;
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  ExportPlan plan(const std::string& out, const Json& options = Json::object()) {
-    auto planned = planExport(*registry_, out, options);
-    EXPECT_TRUE(planned) << planned.error().message;
-    return planned ? *planned : ExportPlan{};
-  }
-
-  // A posture whose right elbow bends a little more each frame, so the frames differ.
-  std::vector<Posture> bendingFrames(std::size_t count) const {
-    std::vector<Posture> frames;
-    for (std::size_t f = 0; f < count; ++f) {
-      Posture posture = Posture::neutral();
-      posture[Dof::rForearm_bendA] = 10.0f + 8.0f * static_cast<float>(f);
-      fillComputedFields(posture);
-      frames.push_back(posture);
-    }
-    return frames;
-  }
-
-  fs::path folder_;
-  std::unique_ptr<plugin::PluginRegistry> registry_;
-  ExportSettings settings_;
-};
 
 TEST_F(ExportFlow, TheNameChoosesTheKind) {
   EXPECT_EQ(plan("x.csv").kind.file.id, "csv");
@@ -189,104 +116,6 @@ TEST_F(ExportFlow, AMotionKindIsWrittenUnderItsName) {
   EXPECT_EQ(namesIn(folder_), std::vector<std::string>{"still.csv"});
 }
 
-TEST_F(ExportFlow, DrawnFramesReachTheSinkWithProgressAndAnEstimate) {
-  const fs::path out = folder_ / "clip.framesums";
-  std::vector<std::size_t> done;
-  std::size_t total = 0;
-  double lastLeft = -2.0;
-  ExportProgress progress([&](std::size_t d, std::size_t t, double left) {
-    done.push_back(d);
-    total = t;
-    lastLeft = left;
-  });
-  auto written =
-      runExport(zooRegistry(), plan(out.string()), settings_, bendingFrames(6), progress);
-  ASSERT_TRUE(written) << written.error().message;
-  EXPECT_EQ(written->renderer, kDots);
-  EXPECT_EQ(written->style, "dots");  // the renderer's first
-  EXPECT_EQ(done, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6}));
-  EXPECT_EQ(total, 6u);
-  EXPECT_DOUBLE_EQ(lastLeft, 0.0);  // nothing left at the end
-
-  // One line a frame, each of the asked size; the bending arm makes the frames differ.
-  std::istringstream lines(contentsOf(out));
-  std::vector<std::string> sums;
-  for (std::string size, sum; lines >> size >> sum;) {
-    EXPECT_EQ(size, "64x48");
-    sums.push_back(sum);
-  }
-  ASSERT_EQ(sums.size(), 6u);
-  EXPECT_NE(sums.front(), sums.back());
-  EXPECT_EQ(namesIn(folder_), std::vector<std::string>{"clip.framesums"});
-}
-
-TEST_F(ExportFlow, AFailureAtAFrameLeavesNothing) {
-  const fs::path out = folder_ / "clip.framesums";
-  ExportProgress progress;
-  auto failed = runExport(zooRegistry(), plan(out.string(), Json{{"failAtFrame", 2}}), settings_,
-                          bendingFrames(5), progress);
-  ASSERT_FALSE(failed);
-  EXPECT_EQ(failed.error().message, "frame 2: the zoo fails at frame 2");
-  EXPECT_TRUE(namesIn(folder_).empty());
-}
-
-TEST_F(ExportFlow, CancelMidWayLeavesNothingAndAnOldFileAsItWas) {
-  const fs::path out = folder_ / "clip.framesums";
-  std::ofstream(out) << "an earlier export\n";
-  ExportProgress* self = nullptr;
-  ExportProgress progress([&](std::size_t done, std::size_t, double) {
-    if (done == 3) self->cancel();
-  });
-  self = &progress;
-  auto cancelled =
-      runExport(zooRegistry(), plan(out.string()), settings_, bendingFrames(8), progress);
-  ASSERT_FALSE(cancelled);
-  EXPECT_EQ(cancelled.error().message, "cancelled");
-  EXPECT_EQ(namesIn(folder_), std::vector<std::string>{"clip.framesums"});
-  EXPECT_EQ(contentsOf(out), "an earlier export\n");
-
-  // Cancelled before it began: a motion kind is not written either.
-  ExportProgress early;
-  early.cancel();
-  auto motion = runExport(zooRegistry(), plan((folder_ / "m.csv").string()), settings_,
-                          bendingFrames(2), early);
-  ASSERT_FALSE(motion);
-  EXPECT_EQ(namesIn(folder_), std::vector<std::string>{"clip.framesums"});
-}
-
-TEST_F(ExportFlow, AFolderOfFramesIsMovedIntoPlaceWhole) {
-  const fs::path frames = folder_ / "frames";
-  ExportProgress progress;
-  auto written =
-      runExport(zooRegistry(), plan(frames.string() + "/"), settings_, bendingFrames(3), progress);
-  ASSERT_TRUE(written) << written.error().message;
-  EXPECT_EQ(namesIn(frames),
-            (std::vector<std::string>{"frame_00000.ppm", "frame_00001.ppm", "frame_00002.ppm"}));
-  EXPECT_EQ(written->files.size(), 3u);
-  EXPECT_EQ(contentsOf(frames / "frame_00001.ppm").rfind("P6\n64 48\n255\n", 0), 0u);
-  EXPECT_EQ(namesIn(folder_), std::vector<std::string>{"frames"});
-
-  // A pattern into a folder that exists keeps what else is there; a cancelled one adds nothing.
-  std::ofstream(frames / "notes.txt") << "mine";
-  ExportProgress again;
-  auto patterned = runExport(zooRegistry(), plan((frames / "take2-%02d.ppm").string()), settings_,
-                             bendingFrames(2), again);
-  ASSERT_TRUE(patterned) << patterned.error().message;
-  EXPECT_EQ(namesIn(frames),
-            (std::vector<std::string>{"frame_00000.ppm", "frame_00001.ppm", "frame_00002.ppm",
-                                      "notes.txt", "take2-00.ppm", "take2-01.ppm"}));
-  ExportProgress* self = nullptr;
-  ExportProgress cancelling([&](std::size_t done, std::size_t, double) {
-    if (done == 1) self->cancel();
-  });
-  self = &cancelling;
-  auto cancelled = runExport(zooRegistry(), plan((frames / "take3-%d.ppm").string()), settings_,
-                             bendingFrames(4), cancelling);
-  ASSERT_FALSE(cancelled);
-  EXPECT_EQ(namesIn(frames).size(), 6u);
-  EXPECT_EQ(namesIn(folder_), std::vector<std::string>{"frames"});
-}
-
 TEST(ExportFrames, AGestureIsSampledAtTheFrameRateAndAPostureHeldForASecond) {
   auto track = GestureTrack::build(Gesture::makeDefault());  // 0 s to 2 s
   ASSERT_TRUE(track) << track.error().message;
@@ -298,4 +127,4 @@ TEST(ExportFrames, AGestureIsSampledAtTheFrameRateAndAPostureHeldForASecond) {
 }
 
 }  // namespace
-}  // namespace signwright::app
+}  // namespace signwright::app::test_export
