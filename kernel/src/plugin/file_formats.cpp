@@ -128,7 +128,9 @@ Result<nlohmann::ordered_json> completeExportOptions(const ExportKind& kind,
   Problems problems;
   nlohmann::ordered_json options = nlohmann::ordered_json::object();
   if (given.is_object()) {
-    for (const auto& [name, value] : given.items()) {
+    for (const auto& item : given.items()) {
+      const std::string& name = item.key();
+      const nlohmann::ordered_json& value = item.value();
       const auto found = std::find_if(kind.options.begin(), kind.options.end(),
                                       [&](const ExportOption& o) { return o.name == name; });
       if (found == kind.options.end()) {
