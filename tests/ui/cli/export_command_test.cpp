@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "round_trip_documents.hpp"
 #include "folder_names.hpp"
+#include "round_trip_documents.hpp"
 #include "run_command.hpp"
 
 namespace signwright::test {

@@ -18,8 +18,8 @@
 #include <sstream>
 #include <thread>
 
-#include "round_trip_documents.hpp"
 #include "folder_names.hpp"
+#include "round_trip_documents.hpp"
 #include "run_command.hpp"
 
 extern char** environ;

@@ -52,11 +52,11 @@ plugin::ExportOption choiceOption(std::string name, std::string description,
 std::vector<plugin::ExportKind> videoExportKinds() {
   plugin::ExportKind mp4 = framesKind("mp4", "MP4 video (H.264)", ".mp4", "video/mp4");
   mp4.options.push_back(qualityOption(51, kDefaultMp4Quality, "x264's scale; 18 looks lossless"));
-  mp4.options.push_back(choiceOption(
-      "preset", "x264's speed preset: slower ones compress better and take longer",
-      {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower",
-       "veryslow"},
-      kDefaultMp4Preset));
+  mp4.options.push_back(
+      choiceOption("preset", "x264's speed preset: slower ones compress better and take longer",
+                   {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
+                    "slower", "veryslow"},
+                   kDefaultMp4Preset));
   plugin::ExportKind webm = framesKind("webm", "WebM video (VP9)", ".webm", "video/webm");
   webm.options.push_back(qualityOption(63, kDefaultWebmQuality, "libvpx's scale"));
   plugin::ExportOption speed;
