@@ -38,13 +38,15 @@ std::optional<TimelineInput> loadTimelineInput(CommandContext& ctx, const Argume
     exitCode = resolutionFailure(ctx, names, code);
     return false;
   };
+  // A document's problems, reported: bad input.
+  auto refused = [&](const std::string& source, const Error& error) {
+    reportProblems(ctx, source, error.message);
+    exitCode = kExitBadInput;
+    return false;
+  };
   auto build = [&](const Gesture& gesture, const std::string& source) -> bool {
     auto track = GestureTrack::build(gesture);
-    if (!track) {
-      reportProblems(ctx, source, track.error().message);
-      exitCode = kExitBadInput;
-      return false;
-    }
+    if (!track) return refused(source, track.error());
     input.track = std::move(track).value();
     return true;
   };
@@ -83,8 +85,7 @@ std::optional<TimelineInput> loadTimelineInput(CommandContext& ctx, const Argume
     }
     auto document = parseText(*text);
     if (!document) {
-      reportProblems(ctx, *textFile, document.error().message);
-      exitCode = kExitBadInput;
+      refused(*textFile, document.error());
       return std::nullopt;
     }
     if (!composeTextDocument(*document, *textFile)) return std::nullopt;
@@ -96,14 +97,7 @@ std::optional<TimelineInput> loadTimelineInput(CommandContext& ctx, const Argume
       reportProblems(ctx, source, timeline.error().message);
       return failedWith(kExitBadInput);
     }
-    auto track = GestureTrack::build(timeline->toGesture());
-    if (!track) {
-      reportProblems(ctx, source, track.error().message);
-      exitCode = kExitBadInput;
-      return false;
-    }
-    input.track = std::move(track).value();
-    return true;
+    return build(timeline->toGesture(), source);
   };
 
   if (gloss) {
@@ -182,20 +176,13 @@ std::optional<TimelineInput> loadTimelineInput(CommandContext& ctx, const Argume
       failedWith(kExitBadInput);
       return std::nullopt;
     }
-    auto track = GestureTrack::build(*gesture);
-    if (!track) {
-      reportProblems(ctx, source, track.error().message);
-      exitCode = kExitBadInput;
-      return std::nullopt;
-    }
-    input.track = std::move(track).value();
+    if (!build(*gesture, source)) return std::nullopt;
     return input;
   }
   if (format.rfind("signwright.text/", 0) == 0) {
     auto written = parseText(text);
     if (!written) {
-      reportProblems(ctx, source, written.error().message);
-      exitCode = kExitBadInput;
+      refused(source, written.error());
       return std::nullopt;
     }
     if (!composeTextDocument(*written, source)) return std::nullopt;
@@ -204,8 +191,7 @@ std::optional<TimelineInput> loadTimelineInput(CommandContext& ctx, const Argume
   if (format.rfind("signwright.sign/", 0) == 0) {
     auto sign = parseSign(text);
     if (!sign) {
-      reportProblems(ctx, source, sign.error().message);
-      exitCode = kExitBadInput;
+      refused(source, sign.error());
       return std::nullopt;
     }
     if (!flatten(*sign, source)) return std::nullopt;
@@ -213,8 +199,7 @@ std::optional<TimelineInput> loadTimelineInput(CommandContext& ctx, const Argume
   }
   auto posture = parsePosture(text);
   if (!posture) {
-    reportProblems(ctx, source, posture.error().message);
-    exitCode = kExitBadInput;
+    refused(source, posture.error());
     return std::nullopt;
   }
   input.posture = std::move(posture).value();

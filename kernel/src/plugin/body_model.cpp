@@ -11,6 +11,23 @@
 
 namespace signwright::plugin {
 
+glm::mat4 jointMatrix(const JointTransform& transform) {
+  glm::mat4 m = glm::mat4_cast(transform.rotation);
+  m[0] *= transform.scale.x;
+  m[1] *= transform.scale.y;
+  m[2] *= transform.scale.z;
+  m[3] = glm::vec4(transform.translation, 1.0f);
+  return m;
+}
+
+void worldMatrices(std::span<const int> parents, std::span<const JointTransform> local,
+                   std::span<glm::mat4> world) {
+  for (std::size_t j = 0; j < parents.size(); ++j) {
+    const glm::mat4 m = jointMatrix(local[j]);
+    world[j] = parents[j] < 0 ? m : world[static_cast<std::size_t>(parents[j])] * m;
+  }
+}
+
 std::vector<CharacterVariant> BodyModel::variants() const noexcept {
   return doVariants();
 }

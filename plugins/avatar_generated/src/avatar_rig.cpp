@@ -23,15 +23,6 @@ glm::vec3 axisVector(Axis axis) {
 
 }  // namespace
 
-glm::mat4 jointMatrix(const plugin::JointTransform& transform) {
-  glm::mat4 m = glm::mat4_cast(transform.rotation);
-  m[0] *= transform.scale.x;
-  m[1] *= transform.scale.y;
-  m[2] *= transform.scale.z;
-  m[3] = glm::vec4(transform.translation, 1.0f);
-  return m;
-}
-
 AvatarRig::AvatarRig() {
   const RawSkeleton raw = canonicalRawSkeleton();
   fromCanonical_.fill(-1);
@@ -110,7 +101,7 @@ void AvatarRig::localTransforms(const Posture& posture,
 void AvatarRig::worldMatrices(std::span<const plugin::JointTransform> local,
                               std::span<glm::mat4> world) const {
   for (std::size_t j = 0; j < joints_.size(); ++j) {
-    const glm::mat4 m = jointMatrix(local[j]);
+    const glm::mat4 m = plugin::jointMatrix(local[j]);
     const int parent = joints_[j].parent;
     world[j] = parent < 0 ? m : world[static_cast<std::size_t>(parent)] * m;
   }

@@ -81,7 +81,4 @@ class AvatarRig {
   std::vector<plugin::JointTransform> bindLocal_;
 };
 
-// local = T * R * S as a matrix.
-glm::mat4 jointMatrix(const plugin::JointTransform& transform);
-
 }  // namespace signwright::avatar

@@ -9,15 +9,6 @@
 namespace signwright::render {
 namespace {
 
-glm::mat4 jointMatrix(const plugin::JointTransform& t) {
-  glm::mat4 m = glm::mat4_cast(t.rotation);
-  m[0] *= t.scale.x;
-  m[1] *= t.scale.y;
-  m[2] *= t.scale.z;
-  m[3] = glm::vec4(t.translation, 1.0f);
-  return m;
-}
-
 // The rigid motion of a skin matrix as a unit dual quaternion: real part r (the rotation) and
 // dual part d = 1/2 (0, t) r.
 void toDualQuaternion(const glm::mat4& m, float* out) {
@@ -88,9 +79,8 @@ Status PosedBody::pose(const plugin::BodyModel& model, std::size_t levelIndex,
   if (posed_ && last_.sameValues(posture)) return {};
   posed_ = false;
   if (Status posed = model.pose(posture, local_); !posed) return posed;
+  plugin::worldMatrices(parents_, local_, world_);
   for (std::size_t j = 0; j < local_.size(); ++j) {
-    const glm::mat4 m = jointMatrix(local_[j]);
-    world_[j] = parents_[j] < 0 ? m : world_[static_cast<std::size_t>(parents_[j])] * m;
     skin_[j] = world_[j] * inverseBind_[j];
     toDualQuaternion(skin_[j], &dualQuaternions_[j * 8]);
   }

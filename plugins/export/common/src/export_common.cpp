@@ -4,28 +4,7 @@
 #include <cstring>
 #include <fstream>
 
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/quaternion.hpp>
-
 namespace signwright::exporting {
-
-glm::mat4 jointMatrix(const plugin::JointTransform& transform) {
-  glm::mat4 m = glm::mat4_cast(transform.rotation);
-  m[0] *= transform.scale.x;
-  m[1] *= transform.scale.y;
-  m[2] *= transform.scale.z;
-  m[3] = glm::vec4(transform.translation, 1.0f);
-  return m;
-}
-
-void worldMatrices(const plugin::BodySkeleton& skeleton,
-                   std::span<const plugin::JointTransform> local, std::span<glm::mat4> world) {
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-    const glm::mat4 m = jointMatrix(local[j]);
-    const int parent = skeleton.joints[j].parent;
-    world[j] = parent < 0 ? m : world[static_cast<std::size_t>(parent)] * m;
-  }
-}
 
 Result<PosedSkeleton> PosedSkeleton::of(const plugin::BodyModel& model) {
   auto skeleton = model.skeleton();
@@ -33,6 +12,8 @@ Result<PosedSkeleton> PosedSkeleton::of(const plugin::BodyModel& model) {
   PosedSkeleton posed;
   posed.model_ = &model;
   posed.skeleton_ = std::move(skeleton).value();
+  for (const plugin::BodyJoint& joint : posed.skeleton_.joints)
+    posed.parents_.push_back(joint.parent);
   posed.local_.resize(posed.skeleton_.joints.size());
   posed.world_.resize(posed.skeleton_.joints.size());
   return posed;
@@ -40,7 +21,7 @@ Result<PosedSkeleton> PosedSkeleton::of(const plugin::BodyModel& model) {
 
 Status PosedSkeleton::pose(const Posture& posture) {
   if (Status posed = model_->pose(posture, local_); !posed.ok()) return posed;
-  worldMatrices(skeleton_, local_, world_);
+  plugin::worldMatrices(parents_, local_, world_);
   return {};
 }
 

@@ -46,6 +46,14 @@ struct BodySkeleton {
   std::vector<BodyJoint> joints;
 };
 
+// A joint's local transform as a matrix: T(translation) * R(rotation) * S(scale).
+glm::mat4 jointMatrix(const JointTransform& transform);
+
+// The model-space matrix of every joint from its local transform and its parent's (`parents`:
+// each joint's parent index, -1 for a root; a parent precedes its children).
+void worldMatrices(std::span<const int> parents, std::span<const JointTransform> local,
+                   std::span<glm::mat4> world);
+
 inline constexpr std::size_t kMaxJointInfluences = 4;
 
 // A triangle mesh bound to the skeleton. Every per-vertex array has one entry per position (uvs

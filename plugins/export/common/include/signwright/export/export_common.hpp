@@ -15,14 +15,6 @@
 
 namespace signwright::exporting {
 
-// T(translation) * R(rotation) * S(scale).
-glm::mat4 jointMatrix(const plugin::JointTransform& transform);
-
-// The model-space matrix of every joint of `skeleton` from its local transforms (parents
-// precede children).
-void worldMatrices(const plugin::BodySkeleton& skeleton,
-                   std::span<const plugin::JointTransform> local, std::span<glm::mat4> world);
-
 // A body model posed: its skeleton once, then local transforms and world matrices per posture.
 class PosedSkeleton {
  public:
@@ -38,6 +30,7 @@ class PosedSkeleton {
  private:
   const plugin::BodyModel* model_ = nullptr;
   plugin::BodySkeleton skeleton_;
+  std::vector<int> parents_;
   std::vector<plugin::JointTransform> local_;
   std::vector<glm::mat4> world_;
 };
