@@ -185,23 +185,17 @@ void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level) {
   glBindVertexArray(0);
 }
 
-void makeBox(MeshBuffers& box, const plugin::EnvironmentBox& environment) {
-  const glm::vec3 a = environment.minimum, b = environment.maximum;
-  const glm::vec3 c(environment.colour);
-  struct Face {
-    glm::vec3 corner, u, v, normal;
-    float shade;
-  };
-  const glm::vec3 size = b - a;
-  // u x v is the inward normal, so the inner faces are the front faces.
-  const Face faces[6] = {
-      {a, {0, 0, size.z}, {size.x, 0, 0}, {0, 1, 0}, 0.90f},                 // floor
-      {{a.x, b.y, a.z}, {size.x, 0, 0}, {0, 0, size.z}, {0, -1, 0}, 1.05f},  // ceiling
-      {a, {size.x, 0, 0}, {0, size.y, 0}, {0, 0, 1}, 1.00f},                 // back (-Z)
-      {{a.x, a.y, b.z}, {0, size.y, 0}, {size.x, 0, 0}, {0, 0, -1}, 1.00f},  // front (+Z)
-      {a, {0, size.y, 0}, {0, 0, size.z}, {1, 0, 0}, 0.97f},                 // -X wall
-      {{b.x, a.y, a.z}, {0, 0, size.z}, {0, size.y, 0}, {-1, 0, 0}, 0.97f},  // +X wall
-  };
+namespace {
+
+// A face of the environment: the corner, its two edges and the normal (u x v), and the share of
+// the box's colour it has.
+struct Face {
+  glm::vec3 corner, u, v, normal;
+  float shade;
+};
+
+// The faces as two triangles each, coloured, into `buffers` (made on first use).
+void uploadFaces(MeshBuffers& buffers, std::span<const Face> faces, glm::vec3 colour) {
   std::vector<float> vertices;
   std::vector<glm::vec4> colours;
   std::vector<std::uint32_t> indices;
@@ -211,26 +205,58 @@ void makeBox(MeshBuffers& box, const plugin::EnvironmentBox& environment) {
                                   face.corner + face.v};
     for (const glm::vec3& p : corners) {
       vertices.insert(vertices.end(), {p.x, p.y, p.z, face.normal.x, face.normal.y, face.normal.z});
-      colours.emplace_back(glm::min(c * face.shade, glm::vec3(1.0f)), 1.0f);
+      colours.emplace_back(glm::min(colour * face.shade, glm::vec3(1.0f)), 1.0f);
     }
     indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   }
-  if (!box.vao) {
-    glGenVertexArrays(1, &box.vao);
-    glGenBuffers(1, &box.dynamicBuffer);
-    glGenBuffers(1, &box.colourBuffer);
-    glGenBuffers(1, &box.indexBuffer);
+  if (!buffers.vao) {
+    glGenVertexArrays(1, &buffers.vao);
+    glGenBuffers(1, &buffers.dynamicBuffer);
+    glGenBuffers(1, &buffers.colourBuffer);
+    glGenBuffers(1, &buffers.indexBuffer);
   }
-  glBindVertexArray(box.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, box.dynamicBuffer);
+  glBindVertexArray(buffers.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, buffers.dynamicBuffer);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
                vertices.data(), GL_DYNAMIC_DRAW);
-  setAttributes(box, colours, GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, box.indexBuffer);
+  setAttributes(buffers, colours, GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers.indexBuffer);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * 4), indices.data(),
                GL_DYNAMIC_DRAW);
-  box.indexCount = static_cast<GLsizei>(indices.size());
+  buffers.indexCount = static_cast<GLsizei>(indices.size());
   glBindVertexArray(0);
+}
+
+constexpr float kFloorShade = 0.90f;
+
+}  // namespace
+
+void makeBox(MeshBuffers& box, const plugin::EnvironmentBox& environment) {
+  const glm::vec3 a = environment.minimum, b = environment.maximum;
+  const glm::vec3 size = b - a;
+  // u x v is the inward normal, so the inner faces are the front faces.
+  const Face faces[6] = {
+      {a, {0, 0, size.z}, {size.x, 0, 0}, {0, 1, 0}, kFloorShade},           // floor
+      {{a.x, b.y, a.z}, {size.x, 0, 0}, {0, 0, size.z}, {0, -1, 0}, 1.05f},  // ceiling
+      {a, {size.x, 0, 0}, {0, size.y, 0}, {0, 0, 1}, 1.00f},                 // back (-Z)
+      {{a.x, a.y, b.z}, {0, size.y, 0}, {size.x, 0, 0}, {0, 0, -1}, 1.00f},  // front (+Z)
+      {a, {0, size.y, 0}, {0, 0, size.z}, {1, 0, 0}, 0.97f},                 // -X wall
+      {{b.x, a.y, a.z}, {0, 0, size.z}, {0, size.y, 0}, {-1, 0, 0}, 0.97f},  // +X wall
+  };
+  uploadFaces(box, faces, glm::vec3(environment.colour));
+}
+
+bool makeFloorPatch(MeshBuffers& patch, const plugin::EnvironmentBox& environment, glm::vec2 centre,
+                    float halfSize, glm::vec3& minimum, glm::vec3& maximum) {
+  const glm::vec3 a = environment.minimum, b = environment.maximum;
+  const float x0 = std::max(a.x, centre.x - halfSize), x1 = std::min(b.x, centre.x + halfSize);
+  const float z0 = std::max(a.z, centre.y - halfSize), z1 = std::min(b.z, centre.y + halfSize);
+  if (!(x0 < x1 && z0 < z1)) return false;
+  const Face floor{{x0, a.y, z0}, {0, 0, z1 - z0}, {x1 - x0, 0, 0}, {0, 1, 0}, kFloorShade};
+  uploadFaces(patch, std::span(&floor, 1), glm::vec3(environment.colour));
+  minimum = {x0, a.y, z0};
+  maximum = {x1, a.y, z1};
+  return true;
 }
 
 Status checkFramebuffer(const char* what) {

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <epoxy/gl.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -77,6 +79,17 @@ struct Framebuffer {
 
 void destroy(Framebuffer& f, bool textures);
 
+// What the environment box's pixels depend on: two draws with equal keys draw the same box.
+struct BackgroundKey {
+  int style = -1;  // -1: none yet
+  glm::mat4 view{1.0f}, viewProjection{1.0f};
+  glm::vec3 minimum{0.0f}, maximum{0.0f};
+  glm::vec4 colour{0.0f};
+  glm::vec3 background{0.0f};
+  int width = 0, height = 0, samples = 0;
+  bool operator==(const BackgroundKey&) const = default;
+};
+
 struct ContextResources {
   void* key = nullptr;
   GLuint sentinel = 0;  // a buffer that exists while these objects do
@@ -85,14 +98,20 @@ struct ContextResources {
   GLuint lineVao = 0, lineBuffer = 0;  // the outline's segments, two points each
   GLuint lineCorners = 0;              // the six corner indices of a segment's two triangles
   MeshBuffers box;
+  MeshBuffers floorPatch;  // the floor under the signer, drawn again with its shadow
   std::map<std::uint64_t, MeshBuffers> meshes;  // per posed id
   Framebuffer multisampled, outline, readback;
+  // The environment box of the last view drawn, kept (colour and depth) while views repeat.
+  Framebuffer background;
+  BackgroundKey lastBackground;
+  bool backgroundReady = false;
   int maxSamples = 1;
 
   void release() {
     for (auto& entry : meshes) releaseMesh(entry.second);
     meshes.clear();
     releaseMesh(box);
+    releaseMesh(floorPatch);
     for (Program* program : {&lifelike, &outlineFill, &outlineLines, &outlineResolve, &wireframe}) {
       if (program->id) glDeleteProgram(program->id);
       *program = Program{};
@@ -108,6 +127,8 @@ struct ContextResources {
     destroy(multisampled, false);
     destroy(outline, true);
     destroy(readback, false);
+    destroy(background, false);
+    backgroundReady = false;
     if (sentinel) glDeleteBuffers(1, &sentinel);
     sentinel = 0;
   }
@@ -124,6 +145,10 @@ struct ContextResources {
 void makeMeshBuffers(MeshBuffers& mesh, const plugin::LevelOfDetail& level);
 // The environment box's inner faces (wound to face inward), coloured per face.
 void makeBox(MeshBuffers& box, const plugin::EnvironmentBox& environment);
+// The square of the floor within `halfSize` of `centre` (world x, z), clipped to the box; false
+// when none of it is inside. Its world bounds go to minimum and maximum.
+bool makeFloorPatch(MeshBuffers& patch, const plugin::EnvironmentBox& environment, glm::vec2 centre,
+                    float halfSize, glm::vec3& minimum, glm::vec3& maximum);
 
 Status checkFramebuffer(const char* what);
 Status ensureMultisampled(Framebuffer& f, int width, int height, int samples);

@@ -29,6 +29,23 @@ void resetState(const plugin::RenderTarget& target) {
   glDisable(GL_SCISSOR_TEST);
 }
 
+// The shaded styles' state for drawing into the bound framebuffer, cleared if `clear`.
+void prepareShaded(const plugin::RenderTarget& target, const ViewSetup& setup, bool clear) {
+  glViewport(0, 0, target.width, target.height);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  if (clear) {
+    glClearColor(setup.background.x, setup.background.y, setup.background.z, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
+
 }  // namespace
 
 ViewSetup viewFor(const plugin::Scene& scene, int width, int height) {
@@ -294,6 +311,50 @@ Status GlRenderer::Impl::draw(const plugin::Scene& scene, const plugin::RenderTa
   return drawMany(std::span(&scene, 1), std::span(&target, 1));
 }
 
+Result<bool> GlRenderer::Impl::reuseBackground(ContextResources& gl, const plugin::Scene& scene,
+                                               const ViewSetup& setup,
+                                               const plugin::RenderTarget& target, int samples,
+                                               bool lifelike) {
+  if (!scene.environment.visible) return false;
+  BackgroundKey key;
+  key.style = lifelike ? 0 : 1;
+  key.view = setup.view;
+  key.viewProjection = setup.viewProjection;
+  key.minimum = scene.environment.minimum;
+  key.maximum = scene.environment.maximum;
+  key.colour = scene.environment.colour;
+  key.background = setup.background;
+  key.width = target.width;
+  key.height = target.height;
+  key.samples = samples;
+  if (!(key == gl.lastBackground)) {
+    gl.lastBackground = key;
+    gl.backgroundReady = false;
+    return false;
+  }
+  if (!gl.backgroundReady) {
+    if (Status made = ensureMultisampled(gl.background, target.width, target.height, samples);
+        !made) {
+      return made.error();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, gl.background.framebuffer);
+    prepareShaded(target, setup, true);
+    if (lifelike) {
+      drawLifelikeBox(gl, scene, setup);
+    } else {
+      drawWireframeBox(gl, scene, setup);
+    }
+    gl.backgroundReady = true;
+  }
+  // Equal sizes and sample counts: llvmpipe copies the samples as they are.
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.background.framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl.multisampled.framebuffer);
+  glBlitFramebuffer(0, 0, target.width, target.height, 0, 0, target.width, target.height,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  return true;
+}
+
 Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& scene,
                                     const plugin::RenderTarget& target) {
   auto level = levelFor(scene, target.height);
@@ -310,22 +371,16 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
       !made) {
     return made;
   }
+  const bool lifelike = style == kLifelikeStyle;
+  auto reused = reuseBackground(gl, scene, setup, target, samples, lifelike);
+  if (!reused.ok()) return reused.error();
+  const bool boxDrawn = *reused;
   glBindFramebuffer(GL_FRAMEBUFFER, gl.multisampled.framebuffer);
-  glViewport(0, 0, target.width, target.height);
-  glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  glDisable(GL_BLEND);
-  glClearColor(setup.background.x, setup.background.y, setup.background.z, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
-  if (style == kLifelikeStyle) {
-    drawLifelike(gl, scene, entry, setup);
+  prepareShaded(target, setup, !boxDrawn);
+  if (lifelike) {
+    drawLifelike(gl, scene, entry, setup, boxDrawn);
   } else {
-    drawWireframe(gl, scene, entry, setup);
+    drawWireframe(gl, scene, entry, setup, boxDrawn);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.multisampled.framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);

@@ -75,11 +75,21 @@ struct GlRenderer::Impl {
   Status drawShaded(ContextResources& gl, const plugin::Scene& scene,
                     const plugin::RenderTarget& target);
   // The shaded styles' draws into the bound multisampled framebuffer (lifelike_pass.cpp,
-  // wireframe_pass.cpp).
+  // wireframe_pass.cpp): the body, and the environment box unless `boxDrawn` (copied in from
+  // ContextResources::background, drawn there by the style's ...Box()).
   void drawLifelike(ContextResources& gl, const plugin::Scene& scene, const PosedEntry& entry,
-                    const ViewSetup& setup);
+                    const ViewSetup& setup, bool boxDrawn);
   void drawWireframe(ContextResources& gl, const plugin::Scene& scene, const PosedEntry& entry,
-                     const ViewSetup& setup);
+                     const ViewSetup& setup, bool boxDrawn);
+  void drawLifelikeBox(ContextResources& gl, const plugin::Scene& scene, const ViewSetup& setup);
+  void drawWireframeBox(ContextResources& gl, const plugin::Scene& scene, const ViewSetup& setup);
+  // A view that repeats the last one (a clip's frames from one camera) has its environment box
+  // drawn once into `gl.background` and copied, colour and depth, into the multisampled
+  // framebuffer for every frame after: whether it was copied. The first draw of a view draws
+  // the box itself (no copy is worth it for a view drawn once).
+  Result<bool> reuseBackground(ContextResources& gl, const plugin::Scene& scene,
+                               const ViewSetup& setup, const plugin::RenderTarget& target,
+                               int samples, bool lifelike);
   // The outline style's steps for one batch of scenes (outline_pass.cpp): every scene's fills in
   // its cell, gathering its contours; then every scene's lines.
   Status drawOutlineFills(ContextResources& gl, std::span<const plugin::Scene> scenes,

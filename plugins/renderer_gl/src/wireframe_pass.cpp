@@ -7,15 +7,24 @@
 
 namespace signwright::render {
 
-void GlRenderer::Impl::drawWireframe(ContextResources& gl, const plugin::Scene& scene,
-                                     const PosedEntry& entry, const ViewSetup& setup) {
+void GlRenderer::Impl::drawWireframeBox(ContextResources& gl, const plugin::Scene& scene,
+                                        const ViewSetup& setup) {
   Program& program = gl.wireframe;
   setCommon(program, setup);
-  if (scene.environment.visible) {
-    const glm::vec3 box = encodeSrgb(glm::vec3(scene.environment.colour));
-    glUniform1i(program["uUseVertexColour"], 0);
-    glUniform3f(program["uColour"], box.x, box.y, box.z);
-    drawBox(gl.box);
+  const glm::vec3 box = encodeSrgb(glm::vec3(scene.environment.colour));
+  glUniform1i(program["uUseVertexColour"], 0);
+  glUniform3f(program["uColour"], box.x, box.y, box.z);
+  drawBox(gl.box);
+}
+
+void GlRenderer::Impl::drawWireframe(ContextResources& gl, const plugin::Scene& scene,
+                                     const PosedEntry& entry, const ViewSetup& setup,
+                                     bool boxDrawn) {
+  Program& program = gl.wireframe;
+  if (scene.environment.visible && !boxDrawn) {
+    drawWireframeBox(gl, scene, setup);
+  } else {
+    setCommon(program, setup);
   }
   // Hidden surfaces first (pushed back a little), then the edges on top.
   const glm::vec3 hidden = glm::mix(setup.background, glm::vec3(1.0f), 0.55f);

@@ -114,6 +114,59 @@ TEST_F(RendererTest, SameInputGivesTheSameImage) {
   }
 }
 
+// The largest difference of any channel of two images of one size.
+int largestDifference(const plugin::Image& a, const plugin::Image& b) {
+  if (a.rgba.size() != b.rgba.size()) return 256;
+  int largest = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    largest = std::max(largest, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+  }
+  return largest;
+}
+
+// A view that repeats has its environment box drawn once and copied in after: what it draws
+// must be what a first draw of the view draws, the shadow on the floor included, where the
+// signer stands in each frame (a camera fixed in the room, the body moving over the floor).
+TEST_F(RendererTest, RepeatedViewsDrawWhatAFirstDrawDraws) {
+  Posture posture = test::armAt({-0.15f, 0.30f, 0.30f}, {0, 0, 1}, {0, 1, 0});
+  const float ground = canonicalLandmarks().groundY;
+  plugin::Scene s = scene(posture, CameraPreset::Front);
+  s.environment.minimum.y = ground;
+  s.camera.position = {0.9f, 0.9f, 2.6f};
+  s.camera.target = {0.0f, ground + 0.2f, 0.0f};
+  s.camera.up = {0, 1, 0};
+  for (const char* style : {"lifelike", "wireframe"}) {
+    s.style = style;
+    for (const glm::vec3 centre : {glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.35f, 0.0f, 0.2f),
+                                   glm::vec3(-0.3f, 0.0f, -0.25f)}) {
+      posture.setCenter(centre);
+      s.posture = &posture;
+      const plugin::Image repeated = draw(s);  // the view of the last draw: the box copied in
+      render::GlRenderer first;
+      auto direct = first.drawImage(s, 320, 240);
+      ASSERT_TRUE(direct.ok()) << direct.error().message;
+      first.releaseGraphicsResources();
+      EXPECT_LE(largestDifference(repeated, *direct), 1)
+          << style << " at (" << centre.x << ", " << centre.z << ")";
+    }
+  }
+  // The shadow is there to be drawn: the floor under the signer's feet is darker than the floor
+  // beside them.
+  s.style = "lifelike";
+  posture.setCenter(glm::vec3(0.0f));
+  s.posture = &posture;
+  draw(s);
+  const plugin::Image image = draw(s);
+  const glm::vec2 under = project(s.camera, {0.15f, ground, 0.15f}, 320, 240);
+  const glm::vec2 beside = project(s.camera, {-0.8f, ground, 0.2f}, 320, 240);
+  for (const glm::vec2 p : {under, beside}) {
+    ASSERT_TRUE(p.x >= 0 && p.x < 320 && p.y >= 0 && p.y < 240) << p.x << ", " << p.y;
+  }
+  const Pixel dark = pixelAt(image, int(under.x), int(under.y));
+  const Pixel light = pixelAt(image, int(beside.x), int(beside.y));
+  EXPECT_LT(dark.r + dark.g + dark.b + 30, light.r + light.g + light.b);
+}
+
 struct PalmCase {
   const char* name;
   Posture posture;
