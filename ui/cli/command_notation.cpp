@@ -1,4 +1,5 @@
-// signwright notation parse | validate | convert | transcribe | seed | symbols | search | draw
+// signwright notation parse | validate | convert | transcribe | seed | symbols | search | draw |
+//   check-corpus
 //   --system stokoe|hamnosys|signwriting
 // The notation systems are plugins (plugins/notation/*): this command finds the one whose id is
 // the --system, through the plugin host, and works only through the NotationSystem interface.
@@ -11,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -124,18 +127,30 @@ int runValidate(CommandContext& ctx) {
     auto text = textArgument(ctx, args, exit);
     if (!text) return exit;
     const auto issues = system.validate(*text);
-    if (args.flag("--json")) {
+    // Warnings: what is unusual but readable; a valid text may have them, and stays valid.
+    const auto warnings = issues.empty() ? system.warnings(*text) : decltype(issues){};
+    auto listOf = [](const std::vector<plugin::NotationIssue>& found) {
       Json list = Json::array();
-      for (const auto& issue : issues) {
+      for (const auto& issue : found) {
         list.push_back(
             {{"offset", issue.offset}, {"length", issue.length}, {"reason", issue.reason}});
       }
-      ctx.out
-          << Json{{"system", system.info().id}, {"valid", issues.empty()}, {"issues", list}}.dump(2)
-          << '\n';
+      return list;
+    };
+    if (args.flag("--json")) {
+      ctx.out << Json{{"system", system.info().id},
+                      {"valid", issues.empty()},
+                      {"issues", listOf(issues)},
+                      {"warnings", listOf(warnings)}}
+                     .dump(2)
+              << '\n';
       return issues.empty() ? kExitOk : static_cast<int>(kExitBadInput);
     }
     if (issues.empty()) {
+      for (const auto& warning : warnings) {
+        ctx.err << "signwright: " << ctx.name << ": warning: " << positioned(*text, warning)
+                << '\n';
+      }
       ctx.out << "valid " << system.info().name << '\n';
       return kExitOk;
     }
@@ -490,6 +505,269 @@ int runDraw(CommandContext& ctx) {
 }
 #endif  // SIGNWRIGHT_NOTATION_DRAW
 
+// check-corpus: one notation per line of each file, or SiGML documents (.sigml) of several signs.
+struct CorpusEntry {
+  std::string text;
+  std::string where;  // "FILE:LINE", or "FILE" with the sign's index for a SiGML document
+};
+
+// How often each message came, with the first place it came from, most frequent first.
+class MessageCounts {
+ public:
+  void add(const std::string& reason, const std::string& where) {
+    // Offsets inside messages ("the bracket opened at offset 12") differ from entry to entry.
+    std::string key;
+    for (std::size_t i = 0; i < reason.size(); ++i) {
+      key += reason[i];
+      if (reason.compare(i, 7, "offset ") == 0 && i + 7 < reason.size() &&
+          std::isdigit(static_cast<unsigned char>(reason[i + 7]))) {
+        key += "ffset N";
+        i += 7;
+        while (i + 1 < reason.size() && std::isdigit(static_cast<unsigned char>(reason[i + 1])))
+          ++i;
+      }
+    }
+    auto [it, inserted] = index_.try_emplace(key, counts_.size());
+    if (inserted) counts_.push_back({key, 0, where});
+    ++counts_[it->second].count;
+  }
+  struct Count {
+    std::string reason;
+    std::size_t count = 0;
+    std::string example;
+  };
+  std::vector<Count> sorted() const {
+    std::vector<Count> list = counts_;
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Count& a, const Count& b) { return a.count > b.count; });
+    return list;
+  }
+
+ private:
+  std::map<std::string, std::size_t> index_;
+  std::vector<Count> counts_;
+};
+
+struct CorpusCounts {
+  std::size_t entries = 0, valid = 0, withWarnings = 0, invalid = 0, seeded = 0, seedFailed = 0;
+  MessageCounts invalidMessages, seedMessages, warningMessages;
+};
+
+// The entries of FILE, or of every file of DIR (sorted by name); false with `why` when the path
+// cannot be read.
+bool readCorpus(const std::filesystem::path& path, bool sigmlDocuments,
+                std::vector<std::pair<std::string, std::vector<CorpusEntry>>>& files,
+                std::string& why) {
+  std::error_code error;
+  std::vector<std::filesystem::path> paths;
+  if (std::filesystem::is_directory(path, error)) {
+    for (const auto& item : std::filesystem::directory_iterator(path, error)) {
+      if (item.is_regular_file()) paths.push_back(item.path());
+    }
+    if (error) {
+      why = path.string() + ": cannot list the folder (" + error.message() + ")";
+      return false;
+    }
+    std::sort(paths.begin(), paths.end());
+    if (paths.empty()) {
+      why = path.string() + ": the folder holds no files";
+      return false;
+    }
+  } else if (std::filesystem::is_regular_file(path, error)) {
+    paths.push_back(path);
+  } else {
+    why = path.string() + ": no such file or folder";
+    return false;
+  }
+  for (const auto& file : paths) {
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) {
+      why = file.string() + ": cannot read";
+      return false;
+    }
+    const std::string name = file.filename().string();
+    std::vector<CorpusEntry> entries;
+    if (sigmlDocuments && file.extension() == ".sigml") {
+      std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+      entries.push_back({std::move(text), name});
+    } else {
+      std::string line;
+      std::size_t number = 0;
+      while (std::getline(stream, line)) {
+        ++number;
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        if (line.empty()) continue;
+        entries.push_back({line, name + ":" + std::to_string(number)});
+      }
+    }
+    files.emplace_back(name, std::move(entries));
+  }
+  return true;
+}
+
+// One text through validate, warnings and seed. A SiGML document of several signs is checked sign
+// by sign (each written back as a document of its own).
+void checkEntry(const NotationSystem& system, const CorpusEntry& entry, CorpusCounts& file,
+                CorpusCounts& all) {
+  auto each = [&](auto&& update) {
+    update(file);
+    update(all);
+  };
+  std::vector<CorpusEntry> parts{entry};
+  if (entry.text.find('<') != std::string::npos) {
+    if (auto document = system.parse(entry.text);
+        document && document->contains("signs") && (*document)["signs"].size() > 1) {
+      parts.clear();
+      std::size_t index = 0;
+      for (const auto& sign : (*document)["signs"]) {
+        Json one = *document;
+        one["signs"] = Json::array({sign});
+        one.erase("warnings");
+        auto text = system.format(one);
+        ++index;
+        parts.push_back(
+            {text ? *text : std::string(), entry.where + " sign " + std::to_string(index)});
+      }
+    }
+  }
+  const bool seeds = system.info().seeds;
+  for (const CorpusEntry& part : parts) {
+    const auto issues = system.validate(part.text);
+    if (!issues.empty()) {
+      each([&](CorpusCounts& c) {
+        ++c.entries;
+        ++c.invalid;
+        c.invalidMessages.add(issues.front().reason, part.where);
+      });
+      continue;
+    }
+    const auto warnings = system.warnings(part.text);
+    std::optional<Result<Json>> sign;
+    if (seeds) sign.emplace(system.seed(part.text));
+    each([&](CorpusCounts& c) {
+      ++c.entries;
+      ++c.valid;
+      if (!warnings.empty()) ++c.withWarnings;
+      for (const auto& warning : warnings) c.warningMessages.add(warning.reason, part.where);
+      if (!sign) return;
+      if (*sign) {
+        ++c.seeded;
+      } else {
+        ++c.seedFailed;
+        c.seedMessages.add(sign->error().message, part.where);
+      }
+    });
+  }
+}
+
+Json countsJson(const MessageCounts& messages) {
+  Json list = Json::array();
+  for (const auto& count : messages.sorted()) {
+    list.push_back({{"reason", count.reason}, {"count", count.count}, {"example", count.example}});
+  }
+  return list;
+}
+
+std::string percent(std::size_t part, std::size_t whole) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f %%",
+                whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0);
+  return buffer;
+}
+
+void printCounts(std::ostream& out, const CorpusCounts& c, std::size_t top) {
+  out << "  entries:        " << c.entries << '\n'
+      << "  valid:          " << c.valid << " (" << percent(c.valid, c.entries) << ")\n"
+      << "  with warnings:  " << c.withWarnings << '\n'
+      << "  invalid:        " << c.invalid << " (" << percent(c.invalid, c.entries) << ")\n"
+      << "  seeded:         " << c.seeded << " (" << percent(c.seeded, c.entries) << ")\n"
+      << "  seed failures:  " << c.seedFailed << '\n';
+  auto list = [&](const char* title, const MessageCounts& messages) {
+    const auto sorted = messages.sorted();
+    if (sorted.empty()) return;
+    out << "  " << title << ":\n";
+    for (std::size_t i = 0; i < sorted.size() && i < top; ++i) {
+      out << "    " << sorted[i].count << "  " << sorted[i].reason << "  (" << sorted[i].example
+          << ")\n";
+    }
+    if (sorted.size() > top) out << "    ... " << sorted.size() - top << " more messages\n";
+  };
+  list("invalid", c.invalidMessages);
+  list("seed failures", c.seedMessages);
+  list("warnings", c.warningMessages);
+}
+
+int runCheckCorpus(CommandContext& ctx) {
+  return withSystem(
+      ctx, {"--json"}, {"--top"},
+      [&](const Arguments& args, NotationSystem& system) -> int {
+        if (args.positionals().size() != 1)
+          return ctx.fail(kExitBadInput, "expected one FILE or DIR of notations");
+        std::size_t top = 10;
+        if (auto text = args.option("--top")) {
+          char* end = nullptr;
+          const long value = std::strtol(text->c_str(), &end, 10);
+          if (text->empty() || *end != '\0' || value < 1)
+            return ctx.fail(kExitBadInput, "--top " + *text + ": expected a number of 1 or more");
+          top = static_cast<std::size_t>(value);
+        }
+        std::vector<std::pair<std::string, std::vector<CorpusEntry>>> files;
+        std::string why;
+        if (!readCorpus(args.positionals()[0], system.info().id == "hamnosys", files, why))
+          return ctx.fail(kExitBadInput, why);
+        std::size_t total = 0;
+        for (const auto& file : files) total += file.second.size();
+        CorpusCounts all;
+        std::vector<std::pair<std::string, CorpusCounts>> perFile;
+        std::size_t done = 0;
+        for (const auto& [name, entries] : files) {
+          CorpusCounts counts;
+          for (const CorpusEntry& entry : entries) {
+            checkEntry(system, entry, counts, all);
+            if (++done % 1000 == 0 && total >= 2000) {
+              ctx.err << "signwright: " << ctx.name << ": " << done << " of " << total
+                      << " entries\n";
+            }
+          }
+          perFile.emplace_back(name, std::move(counts));
+        }
+        if (args.flag("--json")) {
+          auto toJson = [&](const CorpusCounts& c) {
+            return Json{{"entries", c.entries},
+                        {"valid", c.valid},
+                        {"validWithWarnings", c.withWarnings},
+                        {"invalid", c.invalid},
+                        {"seeded", c.seeded},
+                        {"seedFailed", c.seedFailed},
+                        {"invalidMessages", countsJson(c.invalidMessages)},
+                        {"seedMessages", countsJson(c.seedMessages)},
+                        {"warningMessages", countsJson(c.warningMessages)}};
+          };
+          Json document = toJson(all);
+          document["system"] = system.info().id;
+          Json list = Json::array();
+          for (const auto& [name, counts] : perFile) {
+            Json item = toJson(counts);
+            item["file"] = name;
+            list.push_back(std::move(item));
+          }
+          document["files"] = std::move(list);
+          ctx.out << document.dump(2) << '\n';
+          return kExitOk;
+        }
+        ctx.out << system.info().name << " corpus " << args.positionals()[0] << '\n';
+        printCounts(ctx.out, all, top);
+        if (perFile.size() > 1) {
+          for (const auto& [name, counts] : perFile) {
+            ctx.out << name << '\n';
+            printCounts(ctx.out, counts, top);
+          }
+        }
+        return kExitOk;
+      },
+      LexiconUse::HandShapesAndNames);
+}
+
 const char* const kSystems =
     "--system is the notation system plugin's id: stokoe, hamnosys or signwriting. Plugins are\n"
     "found on the plugin search path (signwright plugins lists them); --db PATH chooses the\n"
@@ -505,7 +783,10 @@ const CommandRegistration notation{
 const CommandRegistration validate{
     {"notation validate", "check a notation text: exit 0 when valid, 2 with the position when not",
      std::string("usage: signwright notation validate --system SYSTEM [--json] TEXT|-\n\n") +
-         "Prints 'valid' (exit 0) or the first problem with its byte offset (exit 2).\n" + kSystems,
+         "Prints 'valid' (exit 0) or the first problem with its byte offset (exit 2). What is\n"
+         "unusual but readable is a warning: on stderr, and under \"warnings\" with --json\n"
+         "(beside \"issues\", the errors); warnings leave the text valid.\n" +
+         kSystems,
      runValidate}};
 
 const CommandRegistration parse{
@@ -540,6 +821,23 @@ const CommandRegistration seed{
          "wrist, location through arm inverse kinematics, movements as paths.\n" +
          kSystems,
      runSeed}};
+
+const CommandRegistration checkCorpus{
+    {"notation check-corpus",
+     "check a corpus of notations (one per line, or SiGML files): valid, warnings, seeded",
+     std::string("usage: signwright notation check-corpus --system SYSTEM [--json] [--top N] "
+                 "FILE|DIR\n\n") +
+         "Reads one notation per line of FILE, or of every file of DIR (by name; empty lines are\n"
+         "skipped). With --system hamnosys, a .sigml file in DIR is a SiGML document of one or\n"
+         "more signs, each checked. Each entry is validated, its warnings are collected and, when\n"
+         "valid, it is seeded. Prints the counts (entries, valid, with warnings, invalid, seeded,\n"
+         "seed failures), the --top N (default 10) most frequent messages of each kind with their\n"
+         "count and the first FILE:LINE that gave them, and the same for each file of DIR.\n"
+         "--json prints them as a document. Progress goes to stderr every 1000 entries.\n"
+         "Exit 0 when the corpus could be read (whatever its entries say), 2 for a missing file\n"
+         "or folder or a bad option.\n" +
+         kSystems,
+     runCheckCorpus}};
 
 const CommandRegistration symbols{
     {"notation symbols", "list a notation system's symbols (a palette)",

@@ -33,6 +33,30 @@ Status checkSign(const nlohmann::ordered_json& sign) {
   return {};
 }
 
+// The "warnings" of a parse document as issues within the text.
+void readWarnings(const nlohmann::ordered_json& document, std::string_view text,
+                  std::vector<NotationIssue>& issues) {
+  const auto found = document.find("warnings");
+  if (found == document.end() || !found->is_array()) return;
+  for (const auto& item : *found) {
+    if (!item.is_object()) continue;
+    const auto offset = item.find("offset");
+    const auto length = item.find("length");
+    const auto reason = item.find("reason");
+    if (offset == item.end() || !offset->is_number_unsigned() || reason == item.end() ||
+        !reason->is_string()) {
+      continue;
+    }
+    NotationIssue issue;
+    issue.offset = std::min(offset->get<std::size_t>(), text.size());
+    issue.length = length != item.end() && length->is_number_unsigned()
+                       ? std::min(length->get<std::size_t>(), text.size() - issue.offset)
+                       : 0;
+    issue.reason = reason->get<std::string>();
+    issues.push_back(std::move(issue));
+  }
+}
+
 }  // namespace
 
 std::optional<std::size_t> firstInvalidUtf8(std::string_view text) {
@@ -69,6 +93,20 @@ std::vector<NotationIssue> NotationSystem::validate(std::string_view text) const
   for (NotationIssue& issue : issues) {
     issue.offset = std::min(issue.offset, text.size());
     issue.length = std::min(issue.length, text.size() - issue.offset);
+  }
+  std::stable_sort(
+      issues.begin(), issues.end(),
+      [](const NotationIssue& a, const NotationIssue& b) { return a.offset < b.offset; });
+  return issues;
+}
+
+std::vector<NotationIssue> NotationSystem::warnings(std::string_view text) const noexcept {
+  std::vector<NotationIssue> issues;
+  auto document = parse(text);
+  if (!document.ok()) return issues;
+  try {
+    readWarnings(*document, text, issues);
+  } catch (...) {  // a member of the wrong type is no warning
   }
   std::stable_sort(
       issues.begin(), issues.end(),

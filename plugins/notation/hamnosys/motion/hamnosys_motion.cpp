@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -93,21 +95,54 @@ std::vector<char32_t> shapeCodes(const HandShape& shape) {
   return codes;
 }
 
+// The basic shape nearest to each (its fingers closest in the HamNoSys chart), for a lexicon
+// without a configuration of the shape itself: the open C as the C of all fingers, the spread two
+// fingers as the two fingers, and so on; the flat hand last.
+constexpr std::array<std::pair<char32_t, char32_t>, 11> kNearerBase{{
+    {0xE00B, 0xE00A},  // hamceeopen -> hamceeall
+    {0xE00A, 0xE009},  // hamceeall -> hamceeonetwo
+    {0xE009, 0xE006},  // hamceeonetwo -> hampinchonetwo
+    {0xE008, 0xE006},  // hampinchonetwoopen -> hampinchonetwo
+    {0xE006, 0xE007},  // hampinchonetwo -> hampinchall
+    {0xE007, 0xE000},  // hampinchall -> hamfist
+    {0xE004, 0xE003},  // hamfingertwothreespread -> hamfingertwothree
+    {0xE003, 0xE002},  // hamfingertwothree -> hamfingertwo
+    {0xE002, 0xE000},  // hamfingertwo -> hamfist
+    {0xE005, 0xE001},  // hamfingertwothreefourfive -> hamflathand
+    {0xE000, 0xE001},  // hamfist -> hamflathand
+}};
+
+// The first configuration of the lexicon whose code starts with `base`, or null.
+const lexicon::HandConfigurationEntry* entryWithBase(char32_t base,
+                                                     const notation::HandShapeCatalog& catalog,
+                                                     std::string& code) {
+  for (const auto& entry : catalog.entries()) {
+    code = notation::HandShapeCatalog::codeOf(entry, "hamnosys");
+    std::vector<Token> tokens;
+    if (code.empty() || tokenize(code, tokens) || tokens.empty()) continue;
+    if (tokens.front().code == base) return &entry;
+  }
+  return nullptr;
+}
+
 // The hand shape's code; when the lexicon has no configuration with exactly these symbols, the
-// first with the same base symbol (noted).
+// first with the same base symbol, else with the nearest base that it has (noted).
 std::string shapeCode(const HandShape& shape, const notation::HandShapeCatalog& catalog,
                       std::vector<std::string>& notes) {
   const std::string exact = formatCodes(shapeCodes(shape), Encoding::Unicode);
   if (catalog.byCode("hamnosys", exact)) return exact;
-  for (const auto& entry : catalog.entries()) {
-    const std::string code = notation::HandShapeCatalog::codeOf(entry, "hamnosys");
-    std::vector<Token> tokens;
-    if (code.empty() || tokenize(code, tokens) || tokens.empty()) continue;
-    if (tokens.front().code == shape.base) {
+  char32_t base = shape.base;
+  for (std::size_t tries = 0; tries <= kNearerBase.size(); ++tries) {
+    std::string code;
+    if (const auto* entry = entryWithBase(base, catalog, code)) {
       notes.push_back("hand shape " + formatCodes(shapeCodes(shape), Encoding::Names) +
-                      " seeded as '" + entry.name + "'");
+                      " seeded as '" + entry->name + "'");
       return code;
     }
+    const auto nearer = std::find_if(kNearerBase.begin(), kNearerBase.end(),
+                                     [&](const auto& pair) { return pair.first == base; });
+    if (nearer == kNearerBase.end()) break;
+    base = nearer->second;
   }
   return exact;  // seedSign reports the unknown code
 }
@@ -248,11 +283,18 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
   if (sign.symmetry == code::kSymmPar || sign.symmetry == code::kSymmLr) {
     description.symmetric = !twoHanded;
   }
+  if (!sign.parts.empty()) {
+    description.notes.push_back("only the first of " + std::to_string(sign.parts.size() + 1) +
+                                " parts of the compound is seeded");
+  }
   if (twoHanded) {
     std::optional<Location> otherLocation = dominantLocation;
     if (sign.location && sign.location->nonDominant) otherLocation = sign.location->nonDominant;
+    // hamnondominant for the second hand's shape: it keeps the dominant hand's.
+    std::optional<HandShapeValue> otherShape = sign.handShape.nonDominant;
+    if (otherShape && otherShape->shape.base == code::kNonDominant) otherShape.reset();
     description.nonDominant =
-        readHand(sign.handShape.nonDominant.value_or(sign.handShape.dominant),
+        readHand(otherShape.value_or(sign.handShape.dominant),
                  sign.orientation.nonDominant.value_or(sign.orientation.dominant), otherLocation,
                  catalog, description.notes);
   }

@@ -49,6 +49,13 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
   Result<ordered_json> doParse(std::string_view text) const noexcept override {
     return signwright::plugin::guarded("parse", [&]() -> Result<ordered_json> {
       ordered_json signs = ordered_json::array();
+      // What is unusual but readable, for NotationSystem::warnings().
+      ordered_json warnings = ordered_json::array();
+      auto warn = [&warnings](const hns::ManualSign& manual) {
+        for (const hns::SyntaxError& w : manual.warnings) {
+          warnings.push_back({{"offset", w.offset}, {"length", w.length}, {"reason", w.reason}});
+        }
+      };
       std::string encoding;
       auto fail = [](const hns::SyntaxError& error) {
         return Error{"offset " + std::to_string(error.offset) + ": " + error.reason};
@@ -60,6 +67,7 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
         for (const hns::SigmlSign& s : document.signs) {
           hns::ManualSign manual;
           if (auto error = hns::parseTokens(s.manual, text.size(), manual)) return fail(*error);
+          warn(manual);
           signs.push_back(hns::signToJson(s, manual));
         }
       } else {
@@ -67,11 +75,13 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
         hns::Encoding used = hns::Encoding::Unicode;
         if (auto error = hns::parseManual(text, manual, &used)) return fail(*error);
         encoding = used == hns::Encoding::Names ? "names" : "unicode";
+        warn(manual);
         signs.push_back(hns::signToJson(hns::SigmlSign{}, manual));
       }
       return ordered_json{{"format", std::string(kNotation.documentFormat)},
                           {"encoding", encoding},
-                          {"signs", signs}};
+                          {"signs", signs},
+                          {"warnings", warnings}};
     });
   }
 

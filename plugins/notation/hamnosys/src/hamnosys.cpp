@@ -8,6 +8,8 @@ namespace {
 
 // hamcross (HamNoSys 4, U+E0D3): a contact symbol that inside a hand shape crosses fingers.
 constexpr char32_t kCrossCode = 0xE0D3;
+constexpr char32_t kAlternating = 0xE0DD;  // hamalternatingmotion
+constexpr char32_t kNonIpsi = 0xE0EB;      // hamnonipsi
 
 std::string hexCode(char32_t code) {
   char buffer[16];
@@ -41,45 +43,38 @@ class Parser {
   std::optional<SyntaxError> parse(ManualSign& sign) {
     sign = ManualSign{};
     sign.tokens = tokens_;
+    warnings_ = &sign.warnings;
     skipPunctuation();
     if (atEnd()) return SyntaxError{0, 0, "the text is empty: a sign starts with a hand shape"};
-    // A version mark may open the string.
-    while (!atEnd() && group() == Group::Meta) ++i_;
-    if (!atEnd() && group() == Group::Symmetry) {
-      sign.symmetry = code();
+    if (!readPart(sign)) return error_;
+    // hamplus between whole signs (the Dicta-Sign GSL lexicon writes compounds so): each part
+    // after it is a sign of its own, done after the first.
+    while (code() == code::kPlus) {
+      warnAt(i_,
+             "hamplus between whole signs: read as the parts of a compound, one after the other");
       ++i_;
-      while (!atEnd() && (code() == 0xE0DD || code() == 0xE0EB)) {
-        sign.symmetryModifiers.push_back(code());
-        ++i_;
-      }
-    } else if (!atEnd() && code() == code::kNonDominant) {
-      sign.symmetry = code();
-      ++i_;
+      ManualSign part;
+      if (!readPart(part)) return error_;
+      sign.parts.push_back(std::move(part));
     }
-    if (!readHands<HandShapeValue>(
-            sign.handShape, Group::HandShape,
-            [this](HandShapeValue& v) { return readHandShapeValue(v); },
-            "a sign starts with a hand shape (hamfist .. hamceeopen)")) {
-      return error_;
-    }
-    if (!readHands<Orientation>(
-            sign.orientation, Group::ExtendedFinger,
-            [this](Orientation& v) { return readOrientation(v); },
-            "expected an extended finger direction (hamextfingeru .. "
-            "hamextfingeruo) after the hand shape")) {
-      return error_;
-    }
-    skipPunctuation();
-    if (!atEnd() && startsLocation()) {
-      Hands<Location> location;
-      if (!readLocationHands(location)) return error_;
-      sign.location = std::move(location);
-    }
-    if (!readActions(sign.actions, 0)) return error_;
     return std::nullopt;
   }
 
  private:
+  // Symmetry, hand shape, orientation, location and actions, up to the end or a hamplus between
+  // whole signs.
+  bool readPart(ManualSign& sign) {
+    readPrefix(sign);
+    if (!readHandConfiguration(sign)) return false;
+    skipPunctuation();
+    if (!atEnd() && startsLocation()) {
+      Hands<Location> location;
+      if (!readLocationHands(location)) return false;
+      sign.location = std::move(location);
+    }
+    return readActions(sign.actions, 0, sign.location.has_value());
+  }
+
   bool atEnd() const { return i_ >= tokens_.size(); }
   char32_t code(std::size_t ahead = 0) const {
     return i_ + ahead < tokens_.size() ? tokens_[i_ + ahead].code : 0;
@@ -87,6 +82,9 @@ class Parser {
   Group group(std::size_t ahead = 0) const {
     const SymbolInfo* info = symbolByCode(code(ahead));
     return info ? info->group : Group::Meta;
+  }
+  bool is(Group wanted, std::size_t ahead = 0) const {
+    return i_ + ahead < tokens_.size() && group(ahead) == wanted;
   }
   std::string currentName() const { return atEnd() ? "the end" : nameOf(code()); }
 
@@ -102,47 +100,164 @@ class Parser {
     error_ = SyntaxError{tokens_[token].offset, tokens_[token].length, std::move(reason)};
     return false;
   }
+  void warnAt(std::size_t token, std::string reason) {
+    warnings_->push_back({tokens_[token].offset, tokens_[token].length, std::move(reason)});
+  }
 
   void skipPunctuation() {
     while (!atEnd() && group() == Group::Punctuation) ++i_;
   }
 
-  bool startsLocation() const {
-    if (isLocationStart(group())) return true;
-    return code() == code::kParBegin && isLocationStart(group(1));
+  bool startsLocation(std::size_t ahead = 0) const {
+    if (i_ + ahead >= tokens_.size()) return false;
+    if (isLocationStart(group(ahead))) return true;
+    return code(ahead) == code::kParBegin && isLocationStart(group(ahead + 1));
+  }
+  bool startsOrientation(std::size_t ahead = 0) const {
+    return is(Group::ExtendedFinger, ahead) || is(Group::Palm, ahead);
   }
 
-  // A value, or [ dominant hamplus non-dominant ].
-  template <typename T>
-  bool readHands(Hands<T>& hands, Group first, const std::function<bool(T&)>& read,
-                 const char* missing) {
+  // A version mark, hamnondominant, and a symmetry operator with what follows it.
+  void readPrefix(ManualSign& sign) {
+    while (!atEnd()) {
+      if (group() == Group::Meta) {
+        ++i_;
+      } else if (code() == code::kNonDominant) {
+        if (sign.symmetry == 0) {
+          sign.symmetry = code();
+        } else {
+          sign.symmetryModifiers.push_back(code());
+        }
+        ++i_;
+      } else if (code() == kAlternating || code() == kNonIpsi) {
+        warnAt(i_, nameOf(code()) + " without a symmetry operator before it");
+        sign.symmetryModifiers.push_back(code());
+        ++i_;
+      } else if (group() == Group::Symmetry) {
+        if (sign.symmetry == code::kSymmPar || sign.symmetry == code::kSymmLr) {
+          warnAt(i_, "a second symmetry operator: " + nameOf(code()) + " after " +
+                         nameOf(sign.symmetry));
+          sign.symmetryModifiers.push_back(code());
+        } else {
+          if (sign.symmetry == code::kNonDominant) sign.symmetryModifiers.push_back(sign.symmetry);
+          sign.symmetry = code();
+        }
+        ++i_;
+        // hamalternatingmotion, hamnonipsi, and the modifiers that say what the symmetry holds
+        // for (the DGS Corpus writes hamfingerstraightmod and hamlargemod here).
+        while (!atEnd() && (code() == kAlternating || code() == kNonIpsi ||
+                            group() == Group::Bending || group() == Group::Size)) {
+          sign.symmetryModifiers.push_back(code());
+          ++i_;
+        }
+      } else {
+        break;
+      }
+    }
+  }
+
+  // The hand shape and orientation of the start: one hand's, [ dominant (hamplus) non-dominant ]
+  // for each, or [ shape orientation (hamplus) shape orientation ] for both at once.
+  bool readHandConfiguration(ManualSign& sign) {
     skipPunctuation();
-    if (code() == code::kParBegin && group(1) == first) {
-      const std::size_t open = i_;
-      ++i_;
-      if (!read(hands.dominant)) return false;
-      if (code() != code::kPlus) {
-        return fail(
-            "expected hamplus between the two hands' values of the bracket opened at offset " +
-            std::to_string(tokens_[open].offset) + ", found " + currentName());
+    bool orientationRead = false;
+    if (code() == code::kParBegin && (is(Group::HandShape, 1) || code(1) == code::kNonDominant)) {
+      const std::size_t open = i_++;
+      Orientation dominantOrientation, otherOrientation;
+      bool dominantHas = false, otherHas = false;
+      if (!readHandShapeValue(sign.handShape.dominant)) return false;
+      if (startsOrientation() || (code() == code::kParBegin && startsOrientation(1))) {
+        if (!readOrientationValue(dominantOrientation)) return false;
+        dominantHas = true;
       }
-      ++i_;
-      T second{};
-      if (!read(second)) return false;
-      hands.nonDominant = std::move(second);
-      if (code() != code::kParEnd) {
-        return fail("expected hamparend to close the bracket opened at offset " +
-                    std::to_string(tokens_[open].offset) + ", found " + currentName());
+      if (code() == code::kNonDominant) {
+        sign.handShape.plus = false;
+      } else if (!readPlus(open, sign.handShape.plus, Group::HandShape)) {
+        return false;
       }
+      HandShapeValue second;
+      if (!readHandShapeValue(second)) return false;
+      sign.handShape.nonDominant = std::move(second);
+      if (startsOrientation()) {
+        if (!readOrientationValue(otherOrientation)) return false;
+        otherHas = true;
+      }
+      if (!close(open)) return false;
+      if (dominantHas != otherHas) {
+        return failAt(open, "the bracket gives one hand an orientation and the other none");
+      }
+      if (dominantHas) {
+        sign.orientation.dominant = dominantOrientation;
+        sign.orientation.nonDominant = otherOrientation;
+        sign.orientation.plus = sign.handShape.plus;
+        orientationRead = true;
+      }
+    } else if (is(Group::HandShape)) {
+      if (!readHandShapeValue(sign.handShape.dominant)) return false;
+    } else {
+      return fail("a sign starts with a hand shape (hamfist .. hamceeopen), found " +
+                  currentName());
+    }
+    if (orientationRead) return true;
+    skipPunctuation();
+    if (!startsOrientation() && !(code() == code::kParBegin && startsOrientation(1))) {
+      return fail(
+          "expected an extended finger direction (hamextfingeru .. hamextfingeruo) after the "
+          "hand shape, found " +
+          currentName());
+    }
+    if (!is(Group::ExtendedFinger) &&
+        !(code() == code::kParBegin && is(Group::ExtendedFinger, 1))) {
+      return fail(
+          "expected an extended finger direction (hamextfingeru .. hamextfingeruo) after the "
+          "hand shape, found " +
+          currentName());
+    }
+    return readOrientationHands(sign.orientation);
+  }
+
+  // The index of a hamparbegin that opens a bracket of the two hands' values (`starts`: what
+  // follows it begins such a value), stepped over; nullopt otherwise.
+  std::optional<std::size_t> openHandsBracket(bool starts) {
+    if (code() != code::kParBegin || !starts) return std::nullopt;
+    return i_++;
+  }
+
+  // hamplus between the two values of a bracket opened at `open`, or the second value right
+  // away (`plus` false).
+  bool readPlus(std::size_t open, bool& plus, Group second) {
+    if (code() == code::kPlus) {
       ++i_;
+      plus = true;
       return true;
     }
-    if (atEnd() || group() != first) return fail(std::string(missing) + ", found " + currentName());
-    return read(hands.dominant);
+    const bool secondStarts = second == Group::Location ? startsLocation() : is(second);
+    if (secondStarts || (second == Group::ExtendedFinger && startsOrientation())) {
+      plus = false;
+      return true;
+    }
+    return fail("expected hamplus between the two hands' values of the bracket opened at offset " +
+                std::to_string(tokens_[open].offset) + ", found " + currentName());
+  }
+  bool close(std::size_t open) {
+    if (code() != code::kParEnd) {
+      return fail("expected hamparend to close the bracket opened at offset " +
+                  std::to_string(tokens_[open].offset) + ", found " + currentName());
+    }
+    ++i_;
+    return true;
   }
 
   bool readHandShape(HandShape& shape) {
-    if (atEnd() || group() != Group::HandShape) {
+    if (code() == code::kNonDominant && (is(Group::Etc, 1) || is(Group::ExtendedFinger, 1))) {
+      // hamnondominant (hametc) for the second hand's shape: whatever the hand has.
+      warnAt(i_, "hamnondominant for a hand shape: the non-dominant hand keeps its own");
+      shape.base = code();
+      ++i_;
+      if (is(Group::Etc)) shape.details.push_back(code()), ++i_;
+      return true;
+    }
+    if (!is(Group::HandShape)) {
       return fail("expected a hand shape (hamfist .. hamceeopen), found " + currentName());
     }
     shape.base = code();
@@ -154,8 +269,16 @@ class Parser {
       } else if (g == Group::Bending && shape.bending == 0 && shape.details.empty()) {
         shape.bending = code();
       } else if (g == Group::Thumb || g == Group::Bending || g == Group::FingerPart ||
-                 (g == Group::Contact && code() == kCrossCode)) {
-        // hamcross in a hand shape: crossed fingers (the R hand: hamfinger23 hamcross).
+                 (g == Group::Contact && code() == kCrossCode) || g == Group::Etc ||
+                 (g == Group::Size && !shape.details.empty()) ||
+                 (code() == code::kBetween && is(Group::FingerPart, 1) && !shape.details.empty())) {
+        // hametc: a shape not given in full; a size modifier after a finger: how far it is
+        // spread or bent; hambetween two fingers.
+        // Fingers with their own bending, and hamcross in a hand shape: crossed fingers (the R
+        // hand: hamfinger23 hamcross).
+        if (!shape.details.empty() && shape.details.back() == code() && g != Group::FingerPart) {
+          warnAt(i_, nameOf(code()) + " is written twice in the hand shape");
+        }
         shape.details.push_back(code());
       } else {
         break;
@@ -167,7 +290,7 @@ class Parser {
 
   bool readHandShapeValue(HandShapeValue& value) {
     if (!readHandShape(value.shape)) return false;
-    if (code() == code::kBetween && group(1) == Group::HandShape) {
+    if (code() == code::kBetween && is(Group::HandShape, 1)) {
       ++i_;
       HandShape second;
       if (!readHandShape(second)) return false;
@@ -176,41 +299,98 @@ class Parser {
     return true;
   }
 
-  bool readOrientation(Orientation& orientation) {
-    if (atEnd() || group() != Group::ExtendedFinger) {
-      return fail(
-          "expected an extended finger direction (hamextfingeru .. hamextfingeruo), found " +
-          currentName());
-    }
+  bool readExtendedFinger(Orientation& orientation) {
     orientation.extendedFinger = code();
     ++i_;
+    if (is(Group::ExtendedFinger)) {
+      orientation.extendedFingerCombined = code();
+      ++i_;
+    }
     if (code() == code::kBetween) {
       ++i_;
-      if (group() != Group::ExtendedFinger) {
+      if (!is(Group::ExtendedFinger)) {
         return fail("hambetween needs a second extended finger direction, found " + currentName());
       }
       orientation.extendedFingerBetween = code();
       ++i_;
+      if (is(Group::ExtendedFinger)) ++i_;  // the second value combined, too
     }
-    if (code() == code::kOriRelative) {
-      orientation.relative = true;
-      ++i_;
-    }
-    if (atEnd() || group() != Group::Palm) {
-      return fail(
-          "expected a palm orientation (hampalmu .. hampalmul) after the extended finger "
-          "direction, found " +
-          currentName());
-    }
+    return true;
+  }
+  bool readPalm(Orientation& orientation) {
     orientation.palm = code();
     ++i_;
+    if (is(Group::Palm)) {
+      orientation.palmCombined = code();
+      ++i_;
+    }
     if (code() == code::kBetween) {
       ++i_;
-      if (group() != Group::Palm) {
+      if (!is(Group::Palm)) {
         return fail("hambetween needs a second palm orientation, found " + currentName());
       }
       orientation.palmBetween = code();
       ++i_;
+    }
+    return true;
+  }
+
+  // An extended finger direction and a palm orientation, either left out (not both), with
+  // hamorirelative after either.
+  bool readOrientationValue(Orientation& orientation) {
+    if (!startsOrientation()) {
+      return fail(
+          "expected an extended finger direction (hamextfingeru .. hamextfingeruo) or a palm "
+          "orientation (hampalmu .. hampalmul), found " +
+          currentName());
+    }
+    if (is(Group::ExtendedFinger) && !readExtendedFinger(orientation)) return false;
+    readRelative(orientation);
+    if (is(Group::Palm) && !readPalm(orientation)) return false;
+    return readRelative(orientation);
+  }
+  bool readRelative(Orientation& orientation) {
+    if (code() != code::kOriRelative) return true;
+    if (orientation.relative) warnAt(i_, "hamorirelative is written twice");
+    orientation.relative = true;
+    ++i_;
+    return true;
+  }
+
+  // An orientation for one hand or both: a value; [ value (hamplus) value ]; or an extended
+  // finger direction for both followed by [ palm (hamplus) palm ] (or the other way round).
+  bool readOrientationHands(Hands<Orientation>& hands) {
+    skipPunctuation();
+    if (const auto bracket = openHandsBracket(startsOrientation(1))) {
+      const std::size_t open = *bracket;
+      if (!readOrientationValue(hands.dominant)) return false;
+      if (!readPlus(open, hands.plus, Group::ExtendedFinger)) return false;
+      Orientation second;
+      if (!readOrientationValue(second)) return false;
+      if (!close(open)) return false;
+      // [ ext (+) ext ] palm: the palm holds for both; [ palm (+) palm ] after nothing is the
+      // same the other way round.
+      if (is(Group::Palm) && hands.dominant.palm == 0 && second.palm == 0) {
+        if (!readPalm(hands.dominant)) return false;
+        second.palm = hands.dominant.palm;
+        second.palmBetween = hands.dominant.palmBetween;
+        second.palmCombined = hands.dominant.palmCombined;
+      }
+      hands.nonDominant = second;
+      return true;
+    }
+    if (!readOrientationValue(hands.dominant)) return false;
+    if (hands.dominant.palm == 0 && code() == code::kParBegin && is(Group::Palm, 1)) {
+      const std::size_t open = i_++;
+      Orientation second = hands.dominant;
+      if (!readPalm(hands.dominant)) return false;
+      if (!readPlus(open, hands.plus, Group::Palm)) return false;
+      if (!is(Group::Palm)) {
+        return fail("expected the non-dominant hand's palm orientation, found " + currentName());
+      }
+      if (!readPalm(second)) return false;
+      if (!close(open)) return false;
+      hands.nonDominant = second;
     }
     return true;
   }
@@ -228,18 +408,28 @@ class Parser {
       location.side = code();
       ++i_;
     }
-    if (code() == code::kBetween && !location.places.empty()) {
+    if (code() == code::kBetween && (isPlace(group(1)) || is(Group::LocationSide, 1))) {
       ++i_;
+      if (is(Group::LocationSide)) ++i_;  // the second place's side
       while (!atEnd() && isPlace(group())) {
         location.between.push_back(code());
         ++i_;
       }
+      if (is(Group::LocationSide)) ++i_;
       if (location.between.empty()) {
         return fail("hambetween needs a second location, found " + currentName());
       }
     }
-    if (!atEnd() && group() == Group::Contact) {
-      location.contact = code();
+    while (!atEnd() && (group() == Group::Contact || group() == Group::Size ||
+                        (group() == Group::Bending && !location.places.empty()))) {
+      if (group() == Group::Contact && location.contact == 0) {
+        location.contact = code();
+      } else {
+        if (group() == Group::Bending) {
+          warnAt(i_, nameOf(code()) + " after a location: kept as a modifier of the location");
+        }
+        location.modifiers.push_back(code());
+      }
       ++i_;
     }
     if (location.places.empty() && location.contact == 0) {
@@ -248,13 +438,39 @@ class Parser {
           "found " +
           currentName());
     }
+    // [[ contact place ... ]] right after a location: the places the hand touches in turn.
+    while (code() == code::kSeqBegin && startsLocation(1) && inLocationBracket_ > 0) {
+      const std::size_t open = i_++;
+      while (!atEnd() && code() != code::kSeqEnd) {
+        Location next;
+        if (!readLocation(next)) return false;
+        location.then.push_back(std::move(next));
+      }
+      if (atEnd()) return failAt(open, "hamseqbegin is not closed (expected hamseqend)");
+      ++i_;
+    }
     return true;
   }
 
+  // A location for one hand or both ([ dominant (hamplus) non-dominant ] with an optional contact
+  // between the hands after it).
   bool readLocationHands(Hands<Location>& hands) {
-    return readHands<Location>(
-        hands, group(code() == code::kParBegin ? 1 : 0),
-        [this](Location& l) { return readLocation(l); }, "expected a location");
+    skipPunctuation();
+    if (const auto bracket = openHandsBracket(startsLocation(1))) {
+      const std::size_t open = *bracket;
+      ++inLocationBracket_;
+      const bool read = readLocation(hands.dominant) &&
+                        readPlus(open, hands.plus, Group::Location) &&
+                        readLocation(hands.nonDominant.emplace());
+      --inLocationBracket_;
+      if (!read || !close(open)) return false;
+      if (is(Group::Contact)) {
+        hands.contact = code();
+        ++i_;
+      }
+      return true;
+    }
+    return readLocation(hands.dominant);
   }
 
   // Modifiers after a movement; `between` joins a second movement of the same group.
@@ -282,19 +498,19 @@ class Parser {
     return true;
   }
 
-  // Actions up to the end or to a closing symbol (depth > 0: inside brackets).
-  bool readActions(std::vector<Action>& actions, int depth) {
+  // Actions up to the end or to a closing symbol (depth > 0: inside brackets; at depth 0 a
+  // hamplus ends the part). `located`: the sign has a location a repetition can repeat.
+  bool readActions(std::vector<Action>& actions, int depth, bool located = false) {
     while (true) {
       skipPunctuation();
       if (atEnd()) return true;
       const char32_t c = code();
       if (c == code::kSeqEnd || c == code::kParEnd || c == code::kFusionEnd || c == code::kPlus ||
           c == code::kAltSeparator || c == code::kAltEnd) {
-        if (depth > 0) return true;
-        if (c == code::kPlus) return fail("hamplus separates the two hands inside brackets only");
+        if (depth > 0 || c == code::kPlus) return true;
         return fail(nameOf(c) + " closes a bracket that was not opened");
       }
-      if (!readAction(actions, depth)) return false;
+      if (!readAction(actions, depth, located)) return false;
     }
   }
 
@@ -304,10 +520,15 @@ class Parser {
     action.kind = kind;
     ++i_;
     if (!readActions(action.children, depth + 1)) return false;
-    const bool plusAllowed = kind == ActionKind::Simultaneous;
+    // hamplus gives the two hands' actions in a simultaneity bracket; dictionaries also write it
+    // in sequence and fusion brackets (the two hands' sequences).
     const bool separatorAllowed = kind == ActionKind::Alternatives;
-    if ((plusAllowed && code() == code::kPlus) ||
+    if ((kind != ActionKind::Alternatives && code() == code::kPlus) ||
         (separatorAllowed && code() == code::kAltSeparator)) {
+      if (code() == code::kPlus && kind != ActionKind::Simultaneous) {
+        warnAt(i_, "hamplus in a " + std::string(actionKindName(kind)) +
+                       " bracket: read as the two hands' actions");
+      }
       action.hasPlus = true;
       ++i_;
       if (!readActions(action.second, depth + 1)) return false;
@@ -326,7 +547,48 @@ class Parser {
     return true;
   }
 
-  bool readAction(std::vector<Action>& actions, int depth) {
+  // hamreplace and what changes: a hand shape, an extended finger direction, a palm orientation,
+  // any of them, each for one hand or both.
+  bool readReplace(Action& action) {
+    const std::size_t replace = i_;
+    action.kind = ActionKind::Replace;
+    action.symbols.push_back(code());
+    ++i_;
+    // A change of size or manner before the new values (hamreplace hamincreasing ...).
+    while (is(Group::SizeChange) || is(Group::Manner) || is(Group::Size)) {
+      action.symbols.push_back(code());
+      ++i_;
+    }
+    if (is(Group::HandShape) || (code() == code::kParBegin && is(Group::HandShape, 1))) {
+      Hands<HandShapeValue> shape;
+      if (code() == code::kParBegin) {
+        const std::size_t open = i_++;
+        if (!readHandShapeValue(shape.dominant)) return false;
+        if (!readPlus(open, shape.plus, Group::HandShape)) return false;
+        HandShapeValue second;
+        if (!readHandShapeValue(second)) return false;
+        shape.nonDominant = std::move(second);
+        if (!close(open)) return false;
+      } else if (!readHandShapeValue(shape.dominant)) {
+        return false;
+      }
+      action.handShape = std::move(shape);
+    }
+    if (startsOrientation() || (code() == code::kParBegin && startsOrientation(1))) {
+      Hands<Orientation> orientation;
+      if (!readOrientationHands(orientation)) return false;
+      action.orientation = std::move(orientation);
+    }
+    if (!action.handShape && !action.orientation) {
+      return fail("hamreplace needs a new hand shape or orientation after it, found " +
+                  currentName());
+    }
+    (void)replace;
+    readModifiers(action, Group::Replace);
+    return true;
+  }
+
+  bool readAction(std::vector<Action>& actions, int depth, bool located) {
     const char32_t c = code();
     const Group g = group();
     Action action;
@@ -357,7 +619,14 @@ class Parser {
         actions.push_back(std::move(action));
         return true;
       case Group::Repetition:
-        if (actions.empty()) return fail(nameOf(c) + " repeats a movement: write it after one");
+        // At the start of a bracket a repetition repeats what came before the bracket; after a
+        // location alone, the contact.
+        if (actions.empty() && depth == 0 && !located) {
+          return fail(nameOf(c) + " repeats a movement: write it after one");
+        }
+        if (actions.empty() && depth == 0) {
+          warnAt(i_, nameOf(c) + " after the location: read as repeating the contact");
+        }
         action.kind = ActionKind::Repetition;
         action.symbols.push_back(c);
         ++i_;
@@ -367,40 +636,10 @@ class Parser {
         }
         actions.push_back(std::move(action));
         return true;
-      case Group::Replace: {
-        action.kind = ActionKind::Replace;
-        action.symbols.push_back(c);
-        ++i_;
-        if (group() == Group::HandShape ||
-            (code() == code::kParBegin && group(1) == Group::HandShape)) {
-          Hands<HandShapeValue> shape;
-          if (!readHands<HandShapeValue>(
-                  shape, Group::HandShape,
-                  [this](HandShapeValue& v) { return readHandShapeValue(v); },
-                  "expected a hand shape")) {
-            return false;
-          }
-          action.handShape = std::move(shape);
-        }
-        if (group() == Group::ExtendedFinger ||
-            (code() == code::kParBegin && group(1) == Group::ExtendedFinger)) {
-          Hands<Orientation> orientation;
-          if (!readHands<Orientation>(
-                  orientation, Group::ExtendedFinger,
-                  [this](Orientation& v) { return readOrientation(v); },
-                  "expected an extended finger direction")) {
-            return false;
-          }
-          action.orientation = std::move(orientation);
-        }
-        if (!action.handShape && !action.orientation) {
-          return fail("hamreplace needs a new hand shape or orientation after it, found " +
-                      currentName());
-        }
-        readModifiers(action, g);
+      case Group::Replace:
+        if (!readReplace(action)) return false;
         actions.push_back(std::move(action));
         return true;
-      }
       default:
         break;
     }
@@ -453,6 +692,8 @@ class Parser {
   std::size_t textSize_;
   std::size_t i_ = 0;
   std::optional<SyntaxError> error_;
+  std::vector<SyntaxError>* warnings_ = nullptr;
+  int inLocationBracket_ = 0;  // inside [ location (hamplus) location ]
 };
 
 nlohmann::ordered_json codeOrNull(char32_t code) {
@@ -479,19 +720,31 @@ nlohmann::ordered_json toJson(const Orientation& orientation) {
           {"extendedFingerBetween", codeOrNull(orientation.extendedFingerBetween)},
           {"relative", orientation.relative},
           {"palm", codeOrNull(orientation.palm)},
-          {"palmBetween", codeOrNull(orientation.palmBetween)}};
+          {"palmBetween", codeOrNull(orientation.palmBetween)},
+          {"extendedFingerCombined", codeOrNull(orientation.extendedFingerCombined)},
+          {"palmCombined", codeOrNull(orientation.palmCombined)}};
 }
 nlohmann::ordered_json toJson(const Location& location) {
-  return {{"side", codeOrNull(location.side)},
-          {"places", codesToJson(location.places)},
-          {"between", codesToJson(location.between)},
-          {"contact", codeOrNull(location.contact)}};
+  nlohmann::ordered_json json{{"side", codeOrNull(location.side)},
+                              {"places", codesToJson(location.places)},
+                              {"between", codesToJson(location.between)},
+                              {"contact", codeOrNull(location.contact)},
+                              {"modifiers", codesToJson(location.modifiers)}};
+  if (!location.then.empty()) {
+    nlohmann::ordered_json then = nlohmann::ordered_json::array();
+    for (const Location& next : location.then) then.push_back(toJson(next));
+    json["then"] = std::move(then);
+  }
+  return json;
 }
 template <typename T>
 nlohmann::ordered_json toJson(const Hands<T>& hands) {
-  return {{"dominant", toJson(hands.dominant)},
-          {"nonDominant",
-           hands.nonDominant ? toJson(*hands.nonDominant) : nlohmann::ordered_json(nullptr)}};
+  nlohmann::ordered_json json{{"dominant", toJson(hands.dominant)},
+                              {"nonDominant", hands.nonDominant ? toJson(*hands.nonDominant)
+                                                                : nlohmann::ordered_json(nullptr)}};
+  if (hands.nonDominant) json["plus"] = hands.plus;
+  if (hands.contact) json["contact"] = nameOf(hands.contact);
+  return json;
 }
 nlohmann::ordered_json toJson(const Action& action) {
   nlohmann::ordered_json json{{"kind", actionKindName(action.kind)},
@@ -621,18 +874,31 @@ std::string formatTokens(const std::vector<Token>& tokens, Encoding encoding) {
   return formatCodes(codes, encoding);
 }
 
-nlohmann::ordered_json manualToJson(const ManualSign& sign) {
+namespace {
+// The structure of one part of a sign (manualToJson without the symbols).
+nlohmann::ordered_json partToJson(const ManualSign& sign) {
   nlohmann::ordered_json actions = nlohmann::ordered_json::array();
   for (const Action& action : sign.actions) actions.push_back(toJson(action));
-  std::vector<char32_t> codes;
-  for (const Token& t : sign.tokens) codes.push_back(t.code);
   return {{"symmetry", codeOrNull(sign.symmetry)},
           {"symmetryModifiers", codesToJson(sign.symmetryModifiers)},
           {"handShape", toJson(sign.handShape)},
           {"orientation", toJson(sign.orientation)},
           {"location", sign.location ? toJson(*sign.location) : nlohmann::ordered_json(nullptr)},
-          {"actions", std::move(actions)},
-          {"symbols", codesToJson(codes)}};
+          {"actions", std::move(actions)}};
+}
+}  // namespace
+
+nlohmann::ordered_json manualToJson(const ManualSign& sign) {
+  nlohmann::ordered_json json = partToJson(sign);
+  std::vector<char32_t> codes;
+  for (const Token& t : sign.tokens) codes.push_back(t.code);
+  json["symbols"] = codesToJson(codes);
+  if (!sign.parts.empty()) {
+    nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+    for (const ManualSign& part : sign.parts) parts.push_back(partToJson(part));
+    json["parts"] = std::move(parts);
+  }
+  return json;
 }
 
 }  // namespace signwright::hamnosys

@@ -173,15 +173,14 @@ TEST(SyntaxErrors, NameTheSymbolThatDoesNotFit) {
       {"hamflathand hampalml", 1,
        "expected an extended finger direction (hamextfingeru .. hamextfingeruo) after the hand "
        "shape, found hampalml"},
-      {"hamflathand hamextfingeru", std::string::npos,
-       "expected a palm orientation (hampalmu .. hampalmul) after the extended finger direction, "
-       "found the end"},
+      {"hamflathand hamextfingeru hambetween hampalml", 3,
+       "hambetween needs a second extended finger direction, found hampalml"},
       {"hamflathand hamextfingeru hampalml hamseqbegin hammoveu", 3,
        "hamseqbegin is not closed (expected hamseqend)"},
       {"hamflathand hamextfingeru hampalml hammoveu hamparend", 4,
        "hamparend closes a bracket that was not opened"},
-      {"hamflathand hamextfingeru hampalml hamplus", 3,
-       "hamplus separates the two hands inside brackets only"},
+      {"hamflathand hamextfingeru hampalml hamplus", std::string::npos,
+       "a sign starts with a hand shape (hamfist .. hamceeopen), found the end"},
       {"hamflathand hamextfingeru hampalml hamfist", 3,
        "hamfist: a new hand shape or orientation among the movements needs hamreplace before it"},
       {"hamflathand hamextfingeru hampalml hamrepeatfromstart", 3,
@@ -190,9 +189,9 @@ TEST(SyntaxErrors, NameTheSymbolThatDoesNotFit) {
        "hamarcu modifies a movement: write it right after one"},
       {"hamflathand hamextfingeru hampalml hamreplace hamchest", 4,
        "hamreplace needs a new hand shape or orientation after it, found hamchest"},
-      {"hamparbegin hamflathand hamfist hamparend", 2,
+      {"hamparbegin hamflathand hamextfingeru hamparend", 3,
        "expected hamplus between the two hands' values of the bracket opened at offset 0, found "
-       "hamfist"},
+       "hamparend"},
   };
   for (const Case& c : cases) {
     const auto error = errorOf(c.names);

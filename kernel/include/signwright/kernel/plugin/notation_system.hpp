@@ -64,6 +64,11 @@ class NotationSystem : public PluginInterface {
   Result<nlohmann::ordered_json> parse(std::string_view text) const noexcept;
   // Every problem of the text, in order; empty when the text is valid.
   std::vector<NotationIssue> validate(std::string_view text) const noexcept;
+  // What is unusual but readable in a valid text, in order: the "warnings" array of its parse()
+  // document ({"offset", "length", "reason"} each), which a plugin may add; empty when the
+  // document has none or the text does not parse. Not virtual: plugins built before it had
+  // warnings keep working and simply have none.
+  std::vector<NotationIssue> warnings(std::string_view text) const noexcept;
   // The text of a document parse() could have made.
   Result<std::string> format(const nlohmann::ordered_json& document) const noexcept;
   // The notation of a posture (its hands, mainly). Needs info().transcribes.

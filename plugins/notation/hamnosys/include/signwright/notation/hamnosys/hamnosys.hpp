@@ -57,12 +57,18 @@ struct HandShapeValue {
   std::optional<HandShape> between;
 };
 
+// Either part may be left out (0) where HamNoSys lets it follow: in a replacement only what changes
+// is written, and after the initial extended finger direction the palm may be left out.
 struct Orientation {
   char32_t extendedFinger = 0;
   char32_t extendedFingerBetween = 0;
+  // A second direction written right after the first: the direction half way between the two
+  // (hamextfingeruo hamextfingerol).
+  char32_t extendedFingerCombined = 0;
   bool relative = false;  // hamorirelative
   char32_t palm = 0;
   char32_t palmBetween = 0;
+  char32_t palmCombined = 0;
 };
 
 struct Location {
@@ -70,13 +76,23 @@ struct Location {
   std::vector<char32_t> places;   // hamchest, or hamindexfinger hamfingertip ...
   std::vector<char32_t> between;  // the second place of "a hambetween b"
   char32_t contact = 0;           // hamtouch, hamclose, ...
+  // Contact symbols after the first (hamlrat hamarmextended), and size modifiers of the location.
+  std::vector<char32_t> modifiers;
+  // Inside a two-handed location bracket: [[ contact place ... ]] after the place, the places
+  // touched in turn.
+  std::vector<Location> then;
 };
 
 // The dominant hand's value, and the non-dominant hand's when written as [ a hamplus b ].
+// `plus` is false when the two values stand side by side in the bracket without hamplus, as
+// dictionaries also write them. For locations, `contact` is a contact written after the bracket:
+// the two hands' parts touching or close to each other (a hand constellation).
 template <typename T>
 struct Hands {
   T dominant;
   std::optional<T> nonDominant;
+  bool plus = true;
+  char32_t contact = 0;
 };
 
 enum class ActionKind : std::uint8_t {
@@ -109,20 +125,29 @@ struct Action {
   bool hasPlus = false;
 };
 
+struct SyntaxError {
+  std::size_t offset = 0;
+  std::size_t length = 1;
+  std::string reason;
+};
+
 struct ManualSign {
   char32_t symmetry = 0;  // hamsymmpar, hamsymmlr, or hamnondominant
+  // What follows the symmetry operator: hamalternatingmotion, hamnonipsi, and the modifiers that
+  // say what the symmetry holds for (hamfingerstraightmod, hamlargemod, ...); hamnondominant
+  // when it is written with a symmetry operator.
   std::vector<char32_t> symmetryModifiers;
   Hands<HandShapeValue> handShape;
   Hands<Orientation> orientation;
   std::optional<Hands<Location>> location;
   std::vector<Action> actions;
   std::vector<Token> tokens;  // every symbol, in order
-};
-
-struct SyntaxError {
-  std::size_t offset = 0;
-  std::size_t length = 1;
-  std::string reason;
+  // What is unusual but readable (a symbol written twice, a value in an unusual place), in order;
+  // the same structure as an error.
+  std::vector<SyntaxError> warnings;
+  // The signs after a hamplus between whole signs (a compound), each done after the one before.
+  // Their tokens and warnings are this sign's.
+  std::vector<ManualSign> parts;
 };
 
 // How HamNoSys is written down.
