@@ -32,6 +32,15 @@ if(TARGET bench_notation AND TARGET signwright_notation_signwriting_draw AND SIG
   add_dependencies(bench_notation signwright_sutton_fonts)
 endif()
 
+# bench_notation seeds HamNoSys with the default lexicon the build compiles.
+if(TARGET bench_notation AND TARGET signwright_notation_hamnosys_motion AND TARGET signwright_lexicon
+   AND TARGET signwright_default_lexicon)
+  target_link_libraries(bench_notation PRIVATE signwright_notation_hamnosys_motion)
+  target_compile_definitions(bench_notation PRIVATE
+    SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}")
+  add_dependencies(bench_notation signwright_default_lexicon)
+endif()
+
 # The editor under its own Xvfb, with the real widgets and plugins (as the GUI tests run it).
 # bench_candidate_grid: the Write panel's candidate grid alone, the same way.
 if(TARGET signwright_editor_widgets)

@@ -1,8 +1,10 @@
 // Notation parsing throughput. The figure of issue 10 is BM_ParseFswSign's signs_per_second
 // (budget: >= 1 M FSW signs/s; @sutton-signwriting/core's regular expressions do about 450 k/s
-// on this machine). BM_DrawSignPng and BM_DrawSignSvg draw a typical sign (a sort prefix, head,
-// hand, movement and contact, LEARN of the default lexicon's kind) with the Sutton fonts, from
-// the FSW text to the encoded PNG or the SVG text.
+// on this machine). Issue 23's are BM_ParseHamNoSysSign's signs_per_second over dictionary-like
+// entries (budget: >= 1 M signs/s) and BM_SeedHamNoSysSign's time for one sign (budget: 1 ms).
+// BM_DrawSignPng and BM_DrawSignSvg draw a typical sign (a sort prefix, head, hand, movement and
+// contact, LEARN of the default lexicon's kind) with the Sutton fonts, from the FSW text to the
+// encoded PNG or the SVG text.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -12,6 +14,11 @@
 #include "signwright/notation/signwriting/iswa2010.hpp"
 #ifdef SIGNWRIGHT_SUTTON_FONTS_DIR
 #include "signwright/notation/signwriting/drawing.hpp"
+#endif
+#include "signwright/notation/hamnosys/hamnosys.hpp"
+#ifdef SIGNWRIGHT_DEFAULT_LEXICON_FILE
+#include "signwright/lexicon/lexicon.hpp"
+#include "signwright/notation/hamnosys/motion.hpp"
 #endif
 
 namespace sw = signwright::signwriting;
@@ -135,11 +142,138 @@ void BM_DrawSignSvg(benchmark::State& state) {
 }
 #endif
 
+// HamNoSys entries shaped like those of the DGS, PJM, GSL and LSF dictionaries (one- and
+// two-handed, symmetry operators, hand constellations, replacements, repetitions; 13 symbols on
+// average, as theirs), made up from these templates with a fixed seed. {H}: a hand shape with a
+// modifier, {E}: an extended finger direction, {P}: a palm orientation, {L}: a location, {M}: a
+// straight movement.
+std::vector<std::string> hamnosysCorpus() {
+  const std::vector<std::string> templates{
+      "{H} {E} {P} {L} {M}",
+      "hamsymmlr {H} {E} {P} {L} hamlrat hamclose hamparbegin {M} hamsmallmod hamreplace {E} "
+      "hamparend hamrepeatfromstart",
+      "hamparbegin {H} {E} {P} hamplus {H} {E} {P} hamparend hamtouch {M} hamarcu",
+      "{H} {E} {P} {L} hamseqbegin hamtouch hamthumb hamfingerpad hamseqend hamreplace {E} {P}",
+      "hamsymmlr hamalternatingmotion {H} {E} {P} hamparbegin hamshoulders hamlrat hamclose "
+      "hamplus hamchest hamparend hamcircleo hamrepeatfromstart",
+      "{H} hambetween {H} {E} hamextfingerol {P} hamchest hamclose hamparbegin {M} hamreplace {H} "
+      "hamparend",
+      "hamsymmpar {H} hamparbegin {E} {P} hamplus {E} {P} hamparend hamparbegin hampalm hamplus "
+      "hamhandback hamparend hamtouch {M} hamsmallmod hamrepeatfromstartseveral",
+      "{H} {E} {P} {L} hamtouch {M} hamplus {H} {E} {P} {L} {M}",
+  };
+  const std::vector<std::string> shapes{"hamflathand",
+                                        "hamfist hamthumboutmod",
+                                        "hamfinger2 hamthumbacrossmod",
+                                        "hamfinger2345",
+                                        "hamfinger23spread hamfingerbendmod",
+                                        "hampinchall",
+                                        "hamceeall hamthumbopenmod",
+                                        "hampinch12open"};
+  const std::vector<std::string> fingers{"hamextfingeru",  "hamextfingerol", "hamextfingero",
+                                         "hamextfingeruo", "hamextfingerl",  "hamextfingerdl"};
+  const std::vector<std::string> palms{"hampalml",  "hampalmd", "hampalmdl",
+                                       "hampalmul", "hampalmu", "hampalmr"};
+  const std::vector<std::string> places{"hamchest",        "hamforehead", "hamchin", "hamshoulders",
+                                        "hamneutralspace", "hamlips",     "hamcheek"};
+  const std::vector<std::string> moves{"hammoveo", "hammoved", "hammovei", "hammoveu", "hammovel"};
+  std::uint32_t state = 2023;
+  auto pick = [&state](const std::vector<std::string>& from) -> const std::string& {
+    state = state * 1664525u + 1013904223u;
+    return from[(state >> 8) % from.size()];
+  };
+  std::vector<std::string> signs;
+  for (int i = 0; i < 1024; ++i) {
+    std::string names;
+    for (const char* c = pick(templates).c_str(); *c; ++c) {
+      if (*c != '{') {
+        names += *c;
+        continue;
+      }
+      const char slot = c[1];
+      c += 2;
+      names += pick(slot == 'H'   ? shapes
+                    : slot == 'E' ? fingers
+                    : slot == 'P' ? palms
+                    : slot == 'L' ? places
+                                  : moves);
+    }
+    std::vector<signwright::hamnosys::Token> tokens;
+    if (signwright::hamnosys::tokenize(names, tokens)) std::abort();
+    signs.push_back(
+        signwright::hamnosys::formatTokens(tokens, signwright::hamnosys::Encoding::Unicode));
+  }
+  return signs;
+}
+
+void BM_ParseHamNoSysSign(benchmark::State& state) {
+  const auto signs = hamnosysCorpus();
+  signwright::hamnosys::ManualSign sign;
+  std::size_t parsed = 0, symbols = 0;
+  for (const std::string& text : signs) symbols += text.size() / 3;
+  for (auto _ : state) {
+    for (const std::string& text : signs) {
+      const auto error = signwright::hamnosys::parseManual(text, sign);
+      if (error) state.SkipWithError(error->reason.c_str());
+      benchmark::DoNotOptimize(sign.tokens.data());
+    }
+    parsed += signs.size();
+  }
+  state.counters["signs_per_second"] =
+      benchmark::Counter(static_cast<double>(parsed), benchmark::Counter::kIsRate);
+  state.counters["symbols_per_sign"] =
+      static_cast<double>(symbols) / static_cast<double>(signs.size());
+}
+
+#ifdef SIGNWRIGHT_DEFAULT_LEXICON_FILE
+// One dictionary sign seeded with the default lexicon's hand configurations: read into the
+// description, then arm inverse kinematics for the start and each movement's key.
+void BM_SeedHamNoSysSign(benchmark::State& state) {
+  signwright::lexicon::OpenOptions options;
+  options.readOnly = true;
+  auto opened = signwright::lexicon::Lexicon::open(SIGNWRIGHT_DEFAULT_LEXICON_FILE, options);
+  if (!opened) {
+    state.SkipWithError(opened.error().message.c_str());
+    return;
+  }
+  auto content = opened->exportContent();
+  if (!content) {
+    state.SkipWithError(content.error().message.c_str());
+    return;
+  }
+  const signwright::notation::HandShapeCatalog catalog(content->handConfigurations);
+  std::vector<signwright::hamnosys::Token> tokens;
+  signwright::hamnosys::tokenize(
+      "hamflathand hamthumboutmod hamextfingerul hampalml hamchin hamtouch hamparbegin hammoveo "
+      "hamarcd hamreplace hamextfingeruo hampalmul hamparend",
+      tokens);
+  const std::string text =
+      signwright::hamnosys::formatTokens(tokens, signwright::hamnosys::Encoding::Unicode);
+  for (auto _ : state) {
+    auto description = signwright::hamnosys::describe(text, catalog);
+    if (!description) {
+      state.SkipWithError(description.error().message.c_str());
+      break;
+    }
+    auto sign = signwright::notation::seedSign(*description, catalog);
+    if (!sign) {
+      state.SkipWithError(sign.error().message.c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(sign->size());
+  }
+}
+#endif
+
 }  // namespace
 
 BENCHMARK(BM_ParseFswSign);
 BENCHMARK(BM_ParseSwuSign);
 BENCHMARK(BM_ConvertFswToSwu);
+BENCHMARK(BM_ParseHamNoSysSign);
+#ifdef SIGNWRIGHT_DEFAULT_LEXICON_FILE
+BENCHMARK(BM_SeedHamNoSysSign)->Unit(benchmark::kMicrosecond);
+#endif
 #ifdef SIGNWRIGHT_SUTTON_FONTS_DIR
 BENCHMARK(BM_DrawSignPng)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DrawSignSvg)->Unit(benchmark::kMicrosecond);
