@@ -442,8 +442,17 @@ class Parser {
     while (code() == code::kSeqBegin && startsLocation(1) && inLocationBracket_ > 0) {
       const std::size_t open = i_++;
       while (!atEnd() && code() != code::kSeqEnd) {
+        // Each is a contact and the place it is made at (hamclose hamfingermidjoint hampalm).
+        char32_t contact = 0;
+        if (is(Group::Contact)) contact = code(), ++i_;
         Location next;
-        if (!readLocation(next)) return false;
+        if (contact == 0 || startsLocation()) {
+          if (!readLocation(next)) return false;
+        }
+        if (contact != 0) {
+          if (next.contact != 0) next.modifiers.insert(next.modifiers.begin(), next.contact);
+          next.contact = contact;
+        }
         location.then.push_back(std::move(next));
       }
       if (atEnd()) return failAt(open, "hamseqbegin is not closed (expected hamseqend)");
