@@ -23,6 +23,14 @@
 // after T. Hanke, "HamNoSys — representing sign language data in language resources and language
 // processing contexts" (LREC 2004 workshop) and the HamNoSys 4 symbol set. Errors give the byte
 // offset of the first symbol that does not fit and why.
+//
+// As dictionaries write it (docs/notation.md, "As dictionaries write it"), also: two-handed
+// brackets without hamplus, and [ shape orientation hamplus shape orientation ]; symmetry
+// operators followed by the modifiers they hold for; the palm left out, two directions side by
+// side; [ part hamplus part ] contact (hand constellations) and places touched in turn; hamreplace
+// with any subset of shape, finger direction and palm; repetitions at a bracket's start; hamplus
+// between whole signs (a compound: `parts`). What is unusual but readable is a warning
+// (ManualSign::warnings), not an error.
 
 #include <cstddef>
 #include <cstdint>
