@@ -53,7 +53,7 @@ constexpr const char* kCorpus =
     "hamfinger2,hamextfingeru,hampalmd,hamlips,hamplus,hamflathand,hamextfingero,hampalmd,"
     "hamchest\n"
     "hamextfingeru,hampalmd,hamchest\n"
-    "hampalmd,hamchest\n"
+    "hamextfingeru,hampalml,hamchin\n"
     "hamflathand,hamextfingeru,hampalml,hammoveo,hamextfingerol\n";
 
 TEST(NotationCheckCorpus, CountsValidWarningsInvalidAndSeededEntries) {

@@ -359,13 +359,20 @@ class Parser {
 
   // An orientation for one hand or both: a value; [ value (hamplus) value ]; or an extended
   // finger direction for both followed by [ palm (hamplus) palm ] (or the other way round).
-  bool readOrientationHands(Hands<Orientation>& hands) {
+  // In a replacement (`replacing`) the second hand's value may be hamnomotion: that hand keeps
+  // its orientation (the value is left empty).
+  bool readOrientationHands(Hands<Orientation>& hands, bool replacing = false) {
     skipPunctuation();
     if (const auto bracket = openHandsBracket(startsOrientation(1))) {
       const std::size_t open = *bracket;
       if (!readOrientationValue(hands.dominant)) return false;
-      if (!readPlus(open, hands.plus, Group::ExtendedFinger)) return false;
       Orientation second;
+      if (replacing && code() == code::kPlus && is(Group::NoMotion, 1)) {
+        i_ += 2;
+        hands.nonDominant = second;
+        return close(open);
+      }
+      if (!readPlus(open, hands.plus, Group::ExtendedFinger)) return false;
       if (!readOrientationValue(second)) return false;
       if (!close(open)) return false;
       // [ ext (+) ext ] palm: the palm holds for both; [ palm (+) palm ] after nothing is the
@@ -585,7 +592,7 @@ class Parser {
     }
     if (startsOrientation() || (code() == code::kParBegin && startsOrientation(1))) {
       Hands<Orientation> orientation;
-      if (!readOrientationHands(orientation)) return false;
+      if (!readOrientationHands(orientation, true)) return false;
       action.orientation = std::move(orientation);
     }
     if (!action.handShape && !action.orientation) {

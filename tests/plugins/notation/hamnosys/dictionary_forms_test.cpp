@@ -152,6 +152,13 @@ TEST(Replacement, ChangesAnySubset) {
       "hampalmu hamparend");
   ASSERT_TRUE(both.actions[0].orientation->nonDominant);
   EXPECT_EQ(name(both.actions[0].orientation->nonDominant->palm), "hampalmu");
+  // hamnomotion for the hand that keeps its orientation.
+  const auto one = parsed(
+      "hamsymmlr hamfinger2 hamextfingeruo hampalmdl hamreplace hamparbegin hampalml hamplus "
+      "hamnomotion hamparend hamrepeatfromstartseveral");
+  ASSERT_TRUE(one.actions[0].orientation->nonDominant);
+  EXPECT_EQ(one.actions[0].orientation->nonDominant->palm, 0u);
+  EXPECT_EQ(name(one.actions[0].orientation->dominant.palm), "hampalml");
 }
 
 TEST(Locations, ReadHandConstellationsAndPlacesTouchedInTurn) {
