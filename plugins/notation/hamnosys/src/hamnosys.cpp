@@ -121,6 +121,7 @@ class Parser {
   void readPrefix(ManualSign& sign) {
     while (!atEnd()) {
       if (group() == Group::Meta) {
+        sign.marks.push_back(code());
         ++i_;
       } else if (code() == code::kNonDominant) {
         if (sign.symmetry == 0) {
@@ -895,12 +896,15 @@ namespace {
 nlohmann::ordered_json partToJson(const ManualSign& sign) {
   nlohmann::ordered_json actions = nlohmann::ordered_json::array();
   for (const Action& action : sign.actions) actions.push_back(toJson(action));
-  return {{"symmetry", codeOrNull(sign.symmetry)},
-          {"symmetryModifiers", codesToJson(sign.symmetryModifiers)},
-          {"handShape", toJson(sign.handShape)},
-          {"orientation", toJson(sign.orientation)},
-          {"location", sign.location ? toJson(*sign.location) : nlohmann::ordered_json(nullptr)},
-          {"actions", std::move(actions)}};
+  nlohmann::ordered_json json{
+      {"symmetry", codeOrNull(sign.symmetry)},
+      {"symmetryModifiers", codesToJson(sign.symmetryModifiers)},
+      {"handShape", toJson(sign.handShape)},
+      {"orientation", toJson(sign.orientation)},
+      {"location", sign.location ? toJson(*sign.location) : nlohmann::ordered_json(nullptr)},
+      {"actions", std::move(actions)}};
+  if (!sign.marks.empty()) json["marks"] = codesToJson(sign.marks);
+  return json;
 }
 }  // namespace
 

@@ -216,6 +216,14 @@ TEST(Actions, ReadRepetitionsBetweenAndCompounds) {
   EXPECT_EQ(hns::manualToJson(sign)["parts"][0]["handShape"]["dominant"]["base"], "hamflathand");
 }
 
+TEST(Marks, AreKeptBeforeTheSign) {
+  const auto sign = parsed("hamversionfourzero hammime hamflathand hamextfingeru hampalml");
+  ASSERT_EQ(sign.marks.size(), 2u);
+  EXPECT_EQ(name(sign.marks[1]), "hammime");
+  EXPECT_EQ(hns::manualToJson(sign)["marks"][0], "hamversionfourzero");
+  EXPECT_FALSE(hns::manualToJson(parsed("hamfist hamextfingeru hampalml")).contains("marks"));
+}
+
 TEST(GenuineErrors, ExitWithTheirOffset) {
   struct Case {
     std::string names;

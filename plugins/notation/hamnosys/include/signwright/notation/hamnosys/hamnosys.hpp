@@ -140,6 +140,9 @@ struct SyntaxError {
 };
 
 struct ManualSign {
+  // Marks before the sign: the version (hamversionfourzero), hammime (the sign is mimed, not
+  // signed: a non-manual reading of the whole).
+  std::vector<char32_t> marks;
   char32_t symmetry = 0;  // hamsymmpar, hamsymmlr, or hamnondominant
   // What follows the symmetry operator: hamalternatingmotion, hamnonipsi, and the modifiers that
   // say what the symmetry holds for (hamfingerstraightmod, hamlargemod, ...); hamnondominant
