@@ -1,5 +1,6 @@
 #include "signwright/notation/hamnosys/hamnosys.hpp"
 
+#include <array>
 #include <cstdio>
 #include <functional>
 
@@ -35,14 +36,39 @@ bool isMovementModifier(Group group) {
          group == Group::Clock || group == Group::Etc || group == Group::Coreference;
 }
 
+// The group of each code point, looked up once: the parser asks for groups several times per
+// symbol (a fifth of its time went to the symbol table's look-up).
+struct GroupTable {
+  std::array<Group, 0x100> privateUse{};
+  std::array<Group, 0x80> ascii{};
+  GroupTable() {
+    privateUse.fill(Group::Meta);
+    ascii.fill(Group::Meta);
+    for (const SymbolInfo& info : allSymbols()) {
+      if (info.code >= 0xE000 && info.code < 0xE100) privateUse[info.code - 0xE000] = info.group;
+      if (info.code < 0x80) ascii[info.code] = info.group;
+    }
+  }
+};
+// Built when the library is loaded (allSymbols() builds its own table on first use).
+const GroupTable kGroups;
+// What symbolByCode(code)->group gives, Meta for no symbol.
+inline Group groupOf(char32_t code) {
+  if (code >= 0xE000 && code < 0xE100) return kGroups.privateUse[code - 0xE000];
+  return code < 0x80 ? kGroups.ascii[code] : Group::Meta;
+}
+
 class Parser {
  public:
   Parser(const std::vector<Token>& tokens, std::size_t textSize)
       : tokens_(tokens), textSize_(textSize) {}
 
+  // `tokens_` may be `sign.tokens` itself (parseManual tokenizes into it).
   std::optional<SyntaxError> parse(ManualSign& sign) {
+    std::vector<Token> tokens = std::move(sign.tokens);
     sign = ManualSign{};
-    sign.tokens = tokens_;
+    sign.tokens = std::move(tokens);
+    if (&tokens_ != &sign.tokens) sign.tokens.assign(tokens_.begin(), tokens_.end());
     warnings_ = &sign.warnings;
     skipPunctuation();
     if (atEnd()) return SyntaxError{0, 0, "the text is empty: a sign starts with a hand shape"};
@@ -79,10 +105,7 @@ class Parser {
   char32_t code(std::size_t ahead = 0) const {
     return i_ + ahead < tokens_.size() ? tokens_[i_ + ahead].code : 0;
   }
-  Group group(std::size_t ahead = 0) const {
-    const SymbolInfo* info = symbolByCode(code(ahead));
-    return info ? info->group : Group::Meta;
-  }
+  Group group(std::size_t ahead = 0) const { return groupOf(code(ahead)); }
   bool is(Group wanted, std::size_t ahead = 0) const {
     return i_ + ahead < tokens_.size() && group(ahead) == wanted;
   }
@@ -866,9 +889,10 @@ std::optional<SyntaxError> parseTokens(const std::vector<Token>& tokens, std::si
 
 std::optional<SyntaxError> parseManual(std::string_view text, ManualSign& sign,
                                        Encoding* encoding) {
-  std::vector<Token> tokens;
-  if (auto error = tokenize(text, tokens, encoding)) return error;
-  return parseTokens(tokens, text.size(), sign);
+  // Tokenized into the sign's own vector, whose capacity a caller that parses sign after sign
+  // into one ManualSign reuses.
+  if (auto error = tokenize(text, sign.tokens, encoding)) return error;
+  return parseTokens(sign.tokens, text.size(), sign);
 }
 
 std::string formatCodes(const std::vector<char32_t>& codes, Encoding encoding) {
