@@ -1,6 +1,7 @@
 #include "signwright/kernel/plugin/notation_system.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "plugin_checks.hpp"
@@ -43,13 +44,15 @@ void readWarnings(const nlohmann::ordered_json& document, std::string_view text,
     const auto offset = item.find("offset");
     const auto length = item.find("length");
     const auto reason = item.find("reason");
-    if (offset == item.end() || !offset->is_number_unsigned() || reason == item.end() ||
-        !reason->is_string()) {
+    auto count = [](const auto& value) {
+      return value->is_number_integer() && value->template get<std::int64_t>() >= 0;
+    };
+    if (offset == item.end() || !count(offset) || reason == item.end() || !reason->is_string()) {
       continue;
     }
     NotationIssue issue;
     issue.offset = std::min(offset->get<std::size_t>(), text.size());
-    issue.length = length != item.end() && length->is_number_unsigned()
+    issue.length = length != item.end() && count(length)
                        ? std::min(length->get<std::size_t>(), text.size() - issue.offset)
                        : 0;
     issue.reason = reason->get<std::string>();

@@ -74,6 +74,7 @@ class FakeNotation final : public NotationSystem {
   mutable int calls = 0;
   std::string answeredFormat = "signwright.notation.fake/1";
   bool transcribes = true;
+  ordered_json answeredWarnings;  // the parse document's "warnings", when not null
 
  private:
   NotationInfo doInfo() const noexcept override {
@@ -81,7 +82,9 @@ class FakeNotation final : public NotationSystem {
   }
   Result<ordered_json> doParse(std::string_view) const noexcept override {
     ++calls;
-    return ordered_json{{"format", answeredFormat}};
+    ordered_json document{{"format", answeredFormat}};
+    if (!answeredWarnings.is_null()) document["warnings"] = answeredWarnings;
+    return document;
   }
   std::vector<NotationIssue> doValidate(std::string_view) const noexcept override {
     ++calls;
@@ -126,6 +129,32 @@ TEST(NotationSystemChecks, IssuesAreClampedToTheTextAndSorted) {
   EXPECT_EQ(issues[0].length, 9u);
   EXPECT_EQ(issues[1].offset, 10u);
   EXPECT_EQ(issues[1].length, 0u);
+}
+
+TEST(NotationSystemChecks, WarningsComeFromTheParseDocumentClampedAndSorted) {
+  FakeNotation notation;
+  EXPECT_TRUE(notation.warnings("0123456789").empty());  // a document without "warnings"
+  notation.answeredWarnings = ordered_json::array(
+      {{{"offset", 7}, {"length", 20}, {"reason", "late"}},
+       {{"offset", 2}, {"length", 1}, {"reason", "early"}},
+       {{"offset", "x"}, {"reason", "an offset that is not a number is left out"}},
+       {{"offset", 3}},  // no reason: left out
+       "not an object"});
+  const auto warnings = notation.warnings("0123456789");
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0].reason, "early");
+  EXPECT_EQ(warnings[0].offset, 2u);
+  EXPECT_EQ(warnings[1].reason, "late");
+  EXPECT_EQ(warnings[1].length, 3u);  // within the text
+  notation.answeredWarnings = "not an array";
+  EXPECT_TRUE(notation.warnings("0123456789").empty());
+  // Invalid UTF-8 never reaches the plugin, and a document of the wrong format has no warnings.
+  const int before = notation.calls;
+  EXPECT_TRUE(notation.warnings("ab\xFF").empty());
+  EXPECT_EQ(notation.calls, before);
+  notation.answeredFormat = "signwright.notation.wrong/1";
+  notation.answeredWarnings = ordered_json::array({{{"offset", 0}, {"reason", "kept out"}}});
+  EXPECT_TRUE(notation.warnings("x").empty());
 }
 
 TEST(NotationSystemChecks, DocumentsMustHaveTheNotationsFormat) {
