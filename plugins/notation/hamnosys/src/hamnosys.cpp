@@ -190,7 +190,7 @@ class Parser {
       Orientation dominantOrientation, otherOrientation;
       bool dominantHas = false, otherHas = false;
       if (!readHandShapeValue(sign.handShape.dominant)) return false;
-      if (startsOrientation() || (code() == code::kParBegin && startsOrientation(1))) {
+      if (startsOrientation()) {
         if (!readOrientationValue(dominantOrientation)) return false;
         dominantHas = true;
       }
@@ -224,12 +224,7 @@ class Parser {
     }
     if (orientationRead) return true;
     skipPunctuation();
-    if (!startsOrientation() && !(code() == code::kParBegin && startsOrientation(1))) {
-      return fail(
-          "expected an extended finger direction (hamextfingeru .. hamextfingeruo) after the "
-          "hand shape, found " +
-          currentName());
-    }
+    // The initial orientation starts with the extended finger direction; the palm may follow.
     if (!is(Group::ExtendedFinger) &&
         !(code() == code::kParBegin && is(Group::ExtendedFinger, 1))) {
       return fail(
@@ -278,7 +273,10 @@ class Parser {
       warnAt(i_, "hamnondominant for a hand shape: the non-dominant hand keeps its own");
       shape.base = code();
       ++i_;
-      if (is(Group::Etc)) shape.details.push_back(code()), ++i_;
+      if (is(Group::Etc)) {
+        shape.details.push_back(code());
+        ++i_;
+      }
       return true;
     }
     if (!is(Group::HandShape)) {
@@ -296,10 +294,9 @@ class Parser {
                  (g == Group::Contact && code() == kCrossCode) || g == Group::Etc ||
                  (g == Group::Size && !shape.details.empty()) ||
                  (code() == code::kBetween && is(Group::FingerPart, 1) && !shape.details.empty())) {
-        // hametc: a shape not given in full; a size modifier after a finger: how far it is
-        // spread or bent; hambetween two fingers.
-        // Fingers with their own bending, and hamcross in a hand shape: crossed fingers (the R
-        // hand: hamfinger23 hamcross).
+        // Fingers with their own thumb position or bending; hamcross: crossed fingers (the R
+        // hand: hamfinger23 hamcross); hametc: a shape not given in full; a size modifier after
+        // a finger: how far it is spread or bent; hambetween two fingers.
         if (!shape.details.empty() && shape.details.back() == code() && g != Group::FingerPart) {
           warnAt(i_, nameOf(code()) + " is written twice in the hand shape");
         }

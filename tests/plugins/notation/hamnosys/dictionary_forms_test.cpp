@@ -216,6 +216,20 @@ TEST(Actions, ReadRepetitionsBetweenAndCompounds) {
   EXPECT_EQ(hns::manualToJson(sign)["parts"][0]["handShape"]["dominant"]["base"], "hamflathand");
 }
 
+TEST(HandShapes, ReadFingersWithTheirOwnModifiersAndWarnOfOneWrittenTwice) {
+  const auto sign = parsed(
+      "hamfinger2345 hamthumboutmod hamindexfinger hamdoublebent hammiddlefinger hamlargemod "
+      "hamextfingeru hampalml");
+  EXPECT_EQ(sign.handShape.dominant.shape.details.size(), 4u);
+  EXPECT_TRUE(sign.warnings.empty());
+  const std::string twice =
+      "hamflathand hamindexfinger hamfingerbendmod hamfingerbendmod hamextfingeru hampalml";
+  const auto doubled = parsed(twice);
+  ASSERT_EQ(doubled.warnings.size(), 1u);
+  EXPECT_EQ(doubled.warnings[0].reason, "hamfingerbendmod is written twice in the hand shape");
+  EXPECT_EQ(doubled.warnings[0].offset, offsetOf(twice, 3));
+}
+
 TEST(Marks, AreKeptBeforeTheSign) {
   const auto sign = parsed("hamversionfourzero hammime hamflathand hamextfingeru hampalml");
   ASSERT_EQ(sign.marks.size(), 2u);
