@@ -64,10 +64,15 @@ class Parser {
       : tokens_(tokens), textSize_(textSize) {}
 
   // `tokens_` may be `sign.tokens` itself (parseManual tokenizes into it).
+  // The sign's vectors keep their capacity from an earlier parse (a corpus parsed sign after sign
+  // into one ManualSign allocates less).
   std::optional<SyntaxError> parse(ManualSign& sign) {
     std::vector<Token> tokens = std::move(sign.tokens);
+    std::vector<Action> actions = std::move(sign.actions);
+    actions.clear();
     sign = ManualSign{};
     sign.tokens = std::move(tokens);
+    sign.actions = std::move(actions);
     if (&tokens_ != &sign.tokens) sign.tokens.assign(tokens_.begin(), tokens_.end());
     warnings_ = &sign.warnings;
     skipPunctuation();
