@@ -1,6 +1,7 @@
 #include "signwright/kernel/plugin/notation_system.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "plugin_checks.hpp"
@@ -31,6 +32,32 @@ Status checkSign(const nlohmann::ordered_json& sign) {
                  "<n>\"), got " + (format.empty() ? std::string("none") : "\"" + format + "\"")};
   }
   return {};
+}
+
+// The "warnings" of a parse document as issues within the text.
+void readWarnings(const nlohmann::ordered_json& document, std::string_view text,
+                  std::vector<NotationIssue>& issues) {
+  const auto found = document.find("warnings");
+  if (found == document.end() || !found->is_array()) return;
+  for (const auto& item : *found) {
+    if (!item.is_object()) continue;
+    const auto offset = item.find("offset");
+    const auto length = item.find("length");
+    const auto reason = item.find("reason");
+    auto count = [](const auto& value) {
+      return value->is_number_integer() && value->template get<std::int64_t>() >= 0;
+    };
+    if (offset == item.end() || !count(offset) || reason == item.end() || !reason->is_string()) {
+      continue;
+    }
+    NotationIssue issue;
+    issue.offset = std::min(offset->get<std::size_t>(), text.size());
+    issue.length = length != item.end() && count(length)
+                       ? std::min(length->get<std::size_t>(), text.size() - issue.offset)
+                       : 0;
+    issue.reason = reason->get<std::string>();
+    issues.push_back(std::move(issue));
+  }
 }
 
 }  // namespace
@@ -69,6 +96,20 @@ std::vector<NotationIssue> NotationSystem::validate(std::string_view text) const
   for (NotationIssue& issue : issues) {
     issue.offset = std::min(issue.offset, text.size());
     issue.length = std::min(issue.length, text.size() - issue.offset);
+  }
+  std::stable_sort(
+      issues.begin(), issues.end(),
+      [](const NotationIssue& a, const NotationIssue& b) { return a.offset < b.offset; });
+  return issues;
+}
+
+std::vector<NotationIssue> NotationSystem::warnings(std::string_view text) const noexcept {
+  std::vector<NotationIssue> issues;
+  auto document = parse(text);
+  if (!document.ok()) return issues;
+  try {
+    readWarnings(*document, text, issues);
+  } catch (...) {  // a member of the wrong type is no warning
   }
   std::stable_sort(
       issues.begin(), issues.end(),
