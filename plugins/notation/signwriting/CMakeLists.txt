@@ -58,3 +58,11 @@ else()
   message(STATUS "SignWriting: npm not found or SIGNWRIGHT_SUTTON_NPM=OFF; no Sutton fonts (no drawing)")
   set(SIGNWRIGHT_SUTTON_AVAILABLE OFF CACHE INTERNAL "The Sutton npm packages are installed by the build")
 endif()
+
+# Every ISWA 2010 hand base as finger states (data/iswa2010_hands.json, motion/hand_shapes.cpp):
+# the seed's hand shape when the lexicon has none with the symbol's base.
+if(TARGET signwright_notation_signwriting_motion)
+  signwright_notation_data(signwright_notation_signwriting_motion
+                           ${CMAKE_CURRENT_SOURCE_DIR}/data/iswa2010_hands.json
+                           signwright::signwriting::detail iswa2010HandsJsonText)
+endif()

@@ -280,6 +280,12 @@ Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
     if (hand.handShapeCode.empty())
       return static_cast<const lexicon::HandConfigurationEntry*>(nullptr);
     const auto* entry = catalog.byCode(description.system, hand.handShapeCode);
+    if (!entry && hand.ownShape) {
+      std::string note = "hand shape " + hand.ownShape->name +
+                         " from the notation: no hand configuration of the lexicon has its code";
+      if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
+      return &*hand.ownShape;
+    }
     if (!entry) {
       return Error{"hand shape '" + hand.handShapeCode +
                    "': no hand configuration of the lexicon has this " + description.system +

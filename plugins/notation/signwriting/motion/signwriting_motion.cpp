@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "signwright/notation/signwriting/hand_shapes.hpp"
 #include "signwright/notation/signwriting/iswa2010.hpp"
 #include "signwright/notation/signwriting/motion.hpp"
 
@@ -105,31 +106,31 @@ int nearestRotation(glm::vec3 v, bool floor, bool leftHand) {
 
 void handOrientation(SymbolKey key, glm::vec3& palmNormal, glm::vec3& fingerDirection) {
   const bool leftHand = key.rotation >= 8;
-  const int rotation = key.rotation % 8;
   const bool floor = key.fill >= 3;
-  fingerDirection = turned(rotation, floor, leftHand);
   const int facing = key.fill % 3;  // 0 palm toward the signer / up, 1 side on, 2 away / down
-  if (floor) {
-    if (facing == 0) palmNormal = {0, 1, 0};
-    if (facing == 2) palmNormal = {0, -1, 0};
-  } else {
-    if (facing == 0) palmNormal = {0, 0, -1};
-    if (facing == 2) palmNormal = {0, 0, 1};
+  // A right hand at rotation 0: fingers up (wall plane) or away from the signer (floor plane);
+  // the palm toward the signer or up, away or down, or side on facing the midline (+x).
+  glm::vec3 finger = floor ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  glm::vec3 palm(1, 0, 0);
+  if (facing == 0) palm = floor ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, -1);
+  if (facing == 2) palm = floor ? glm::vec3(0, -1, 0) : glm::vec3(0, 0, 1);
+  // The symbol is that hand turned counterclockwise as the signer sees it (about the forward axis
+  // in the wall plane, about the vertical one seen from above in the floor plane), palm and
+  // fingers together; a left hand (rotations 8-f) is the right hand's mirror image.
+  const float angle = static_cast<float>(key.rotation % 8) * kStep;
+  const float c = std::cos(angle), s = std::sin(angle);
+  auto turn = [&](glm::vec3 v) {
+    if (floor) return glm::vec3(c * v.x + s * v.z, v.y, -s * v.x + c * v.z);
+    return glm::vec3(c * v.x + s * v.y, -s * v.x + c * v.y, v.z);
+  };
+  finger = turn(finger);
+  palm = turn(palm);
+  if (leftHand) {
+    finger.x = -finger.x;
+    palm.x = -palm.x;
   }
-  if (facing == 1) {
-    // Side on: the palm faces the midline (+x for the right hand), a quarter turn from the
-    // fingers in their plane; fingers pointing across the body leave it facing down (wall plane)
-    // or toward the signer (floor plane).
-    const glm::vec3 normal = floor ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
-    glm::vec3 side = glm::normalize(glm::cross(normal, fingerDirection));
-    const float midline = leftHand ? -1.0f : 1.0f;
-    if (std::abs(side.x) < 0.1f) {
-      side = floor ? glm::vec3(0, 0, -1) : glm::vec3(0, -1, 0);
-    } else if (side.x * midline < 0.0f) {
-      side = -side;
-    }
-    palmNormal = side;
-  }
+  fingerDirection = finger;
+  palmNormal = palm;
 }
 
 SymbolKey handSymbol(SymbolKey shape, glm::vec3 palmNormal, glm::vec3 fingerDirection, Side side) {
@@ -195,6 +196,16 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
     const std::string key = keyText(symbol.key);
     const auto* entry = catalog.byCode("signwriting", key);
     hand.handShapeCode = entry ? notation::HandShapeCatalog::codeOf(*entry, "signwriting") : key;
+    if (!entry) {
+      if (const IswaHandShape* shape = iswaHandShape(symbol.key.base)) {
+        lexicon::HandConfigurationEntry own;
+        own.name = key.substr(0, 4) + " " + shape->name;
+        own.angles = shape->angles;
+        own.contacts = shape->contacts;
+        own.notations.push_back({"signwriting", key});
+        hand.ownShape = std::move(own);
+      }
+    }
     glm::vec3 palm, finger;
     handOrientation(symbol.key, palm, finger);
     hand.palmNormal = palm;

@@ -68,7 +68,11 @@ RoundTrip roundTrip(const NotationCodec& codec, const notation::HandShapeCatalog
   }
   const auto* shapeBefore = catalog.byCode(codec.system, before->dominant.handShapeCode);
   const auto* shapeAfter = catalog.byCode(codec.system, after->dominant.handShapeCode);
-  if (shapeBefore != shapeAfter || !shapeAfter) {
+  // A hand shape survives as its own configuration or as one with the same joint angles (a letter's
+  // configuration that repeats another shape: the ASL 2 is the V hand, written S10e and S10f).
+  const bool sameShape = shapeBefore && shapeAfter &&
+                         (shapeBefore == shapeAfter || shapeBefore->angles == shapeAfter->angles);
+  if (!sameShape) {
     result.failure = "hand shape " + before->dominant.handShapeCode + " came back as " +
                      after->dominant.handShapeCode;
   } else if (before->dominant.location != after->dominant.location) {

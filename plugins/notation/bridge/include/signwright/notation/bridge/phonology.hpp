@@ -64,6 +64,11 @@ std::optional<glm::vec3> directionVector(std::string_view name, Side side = Side
 
 struct HandDescription {
   std::string handShapeCode;  // the notation's own code for the shape ("B", "S14c", ...)
+  // The shape the notation itself defines for handShapeCode (SignWriting: the finger states of the
+  // symbol's ISWA 2010 base), seeded when no hand configuration of the catalog has that code: the
+  // lexicon's codes come first. Its name says where it came from ("S1f7 Hand-Fist Thumb Side
+  // Diagonal"); unset: the catalog must have the code.
+  std::optional<lexicon::HandConfigurationEntry> ownShape;
   std::optional<glm::vec3> fingerDirection;  // unit, body frame
   std::optional<glm::vec3> palmNormal;       // unit, body frame
   BodyLocation location = BodyLocation::Neutral;
