@@ -48,6 +48,18 @@ std::string path(std::string_view base, std::size_t i, std::string_view member) 
 
 }  // namespace
 
+bool solveHandShape(HandConfiguration& angles, ThumbContacts contacts) {
+  Posture posture = Posture::neutral();
+  applyHandConfiguration(posture, Side::Right, angles);
+  HandConstraintSolver solver;
+  solver.dofs = posture.dofs;
+  solver.side = Side::Right;
+  solver.thumbContacts = contacts;
+  if (!solver.Run()) return false;
+  angles = handConfiguration(posture, Side::Right);
+  return true;
+}
+
 Result<std::vector<IswaHandShape>> parseIswaHandShapes(std::string_view text) {
   const Json document = Json::parse(text, nullptr, false);
   if (document.is_discarded() || !document.is_object()) return Error{"not a JSON object"};
@@ -101,9 +113,8 @@ Result<std::vector<IswaHandShape>> parseIswaHandShapes(std::string_view text) {
     const Json& hand = hands[i];
     IswaHandShape shape;
     const std::string key = hand.value("base", "");
-    const unsigned long base = key.size() == 4 && key[0] == 'S'
-                                   ? std::strtoul(key.c_str() + 1, nullptr, 16)
-                                   : 0;
+    const unsigned long base =
+        key.size() == 4 && key[0] == 'S' ? std::strtoul(key.c_str() + 1, nullptr, 16) : 0;
     const auto expected = static_cast<unsigned long>(kFirstHandBase + i);
     if (base != expected) {
       char wanted[8];
@@ -157,17 +168,10 @@ Result<std::vector<IswaHandShape>> parseIswaHandShapes(std::string_view text) {
       if (!known) problem(path("hands", i, "touches") + ": \"" + finger + "\" is not a finger");
     }
     // The shape as the hand can take it: the kernel's constraint solver, with the contact.
-    Posture posture = Posture::neutral();
-    applyHandConfiguration(posture, Side::Right, shape.angles);
-    HandConstraintSolver solver;
-    solver.dofs = posture.dofs;
-    solver.side = Side::Right;
-    solver.thumbContacts = shape.contacts;
-    if (!solver.Run()) {
+    if (!solveHandShape(shape.angles, shape.contacts)) {
       problem(path("hands", i, "base") + ": the hand constraint solver refused the shape");
       continue;
     }
-    shape.angles = handConfiguration(posture, Side::Right);
     shapes.push_back(std::move(shape));
   }
   if (problems.empty() && shapes.size() != kHandBaseCount) {

@@ -23,11 +23,15 @@ inline constexpr std::uint16_t kLastHandBase = 0x204;
 inline constexpr std::size_t kHandBaseCount = kLastHandBase - kFirstHandBase + 1;  // 261
 
 struct IswaHandShape {
-  std::uint16_t base = 0;       // 0x100 .. 0x204
-  std::string name;             // the chart's name, "Hand-Fist Index"
-  HandConfiguration angles{};   // a right hand, degrees, a fixed point of the solver
-  ThumbContacts contacts = 0;   // the finger tip the thumb tip touches, if any
+  std::uint16_t base = 0;      // 0x100 .. 0x204
+  std::string name;            // the chart's name, "Hand-Fist Index"
+  HandConfiguration angles{};  // a right hand, degrees, a fixed point of the solver
+  ThumbContacts contacts = 0;  // the finger tip the thumb tip touches, if any
 };
+
+// Solves a right hand in place with the kernel's hand constraint solver (every default group) and
+// the thumb contacts; false when the solver refuses it (a joint angle that is not finite).
+bool solveHandShape(HandConfiguration& angles, ThumbContacts contacts);
 
 // Reads a "signwright.iswa-hands/1" document: every hand base once, in order, each finger and
 // thumb state one the document defines. Errors name the JSON path ("hands[3].ring: ...").
