@@ -2,7 +2,11 @@
 // (budget: >= 1 M FSW signs/s; @sutton-signwriting/core's regular expressions do about 450 k/s
 // on this machine). BM_DrawSignPng and BM_DrawSignSvg draw a typical sign (a sort prefix, head,
 // hand, movement and contact, LEARN of the default lexicon's kind) with the Sutton fonts, from
-// the FSW text to the encoded PNG or the SVG text.
+// the FSW text to the encoded PNG or the SVG text. BM_SeedSignWritingSign seeds each sign of the
+// default lexicon from its SignWriting as `signwright notation seed` does (the reader, then the
+// bridge's seeder with the lexicon's hand configurations: inverse kinematics for every key);
+// BM_SeedSignWritingHandFromTable a hand symbol that no hand configuration has, whose shape comes
+// from the ISWA 2010 table (budget: seeding a sign <= 1 ms).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -12,6 +16,10 @@
 #include "signwright/notation/signwriting/iswa2010.hpp"
 #ifdef SIGNWRIGHT_SUTTON_FONTS_DIR
 #include "signwright/notation/signwriting/drawing.hpp"
+#endif
+#ifdef SIGNWRIGHT_DEFAULT_LEXICON_FILE
+#include "signwright/lexicon/lexicon.hpp"
+#include "signwright/notation/signwriting/motion.hpp"
 #endif
 
 namespace sw = signwright::signwriting;
@@ -135,6 +143,59 @@ void BM_DrawSignSvg(benchmark::State& state) {
 }
 #endif
 
+#ifdef SIGNWRIGHT_DEFAULT_LEXICON_FILE
+// The default lexicon's hand configurations and the SignWriting of its signs.
+struct SeedingLexicon {
+  signwright::notation::HandShapeCatalog catalog;
+  std::vector<std::string> signs;
+};
+const SeedingLexicon& seedingLexicon() {
+  static const SeedingLexicon loaded = [] {
+    SeedingLexicon result;
+    signwright::lexicon::OpenOptions options;
+    options.readOnly = true;
+    auto opened = signwright::lexicon::Lexicon::open(SIGNWRIGHT_DEFAULT_LEXICON_FILE, options);
+    if (!opened) return result;
+    auto content = opened->exportContent();
+    if (!content) return result;
+    result.catalog = signwright::notation::HandShapeCatalog(content->handConfigurations);
+    for (const auto& sign : content->signs) {
+      for (const auto& notation : sign.notations) {
+        if (notation.system == "signwriting") result.signs.push_back(notation.code);
+      }
+    }
+    return result;
+  }();
+  return loaded;
+}
+
+void seedSigns(benchmark::State& state, const std::vector<std::string>& signs) {
+  const SeedingLexicon& lexicon = seedingLexicon();
+  if (lexicon.signs.empty()) {
+    state.SkipWithError("the default lexicon could not be read: " SIGNWRIGHT_DEFAULT_LEXICON_FILE);
+    return;
+  }
+  std::size_t i = 0, seeded = 0;
+  for (auto _ : state) {
+    const std::string& text = signs[i++ % signs.size()];
+    auto description = sw::describe(text, lexicon.catalog);
+    if (!description) continue;
+    auto sign = signwright::notation::seedSign(*description, lexicon.catalog);
+    if (sign) ++seeded;
+    benchmark::DoNotOptimize(sign);
+  }
+  state.counters["seeded"] = static_cast<double>(seeded) / static_cast<double>(state.iterations());
+}
+
+void BM_SeedSignWritingSign(benchmark::State& state) {
+  seedSigns(state, seedingLexicon().signs);
+}
+void BM_SeedSignWritingHandFromTable(benchmark::State& state) {
+  // Hand-Fist Index Thumb Hook, palm away, at the chin with a touch and a straight arrow down.
+  seedSigns(state, {"M518x560S2ff00482x483S1e620490x503S20500515x503S22a04495x530"});
+}
+#endif
+
 }  // namespace
 
 BENCHMARK(BM_ParseFswSign);
@@ -143,5 +204,9 @@ BENCHMARK(BM_ConvertFswToSwu);
 #ifdef SIGNWRIGHT_SUTTON_FONTS_DIR
 BENCHMARK(BM_DrawSignPng)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DrawSignSvg)->Unit(benchmark::kMicrosecond);
+#endif
+#ifdef SIGNWRIGHT_DEFAULT_LEXICON_FILE
+BENCHMARK(BM_SeedSignWritingSign)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SeedSignWritingHandFromTable)->Unit(benchmark::kMicrosecond);
 #endif
 BENCHMARK_MAIN();

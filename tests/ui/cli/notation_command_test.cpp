@@ -109,5 +109,23 @@ TEST(NotationSeedAndTranscribe, ASeededSignTranscribesToValidNotation) {
   }
 }
 
+// Any SignWriting hand symbol seeds: the ASL A as SignPuddle writes it through the lexicon's code,
+// and a hand no hand configuration has (Hand-Fist Index Thumb Hook) from the ISWA 2010 table, which
+// the note names.
+TEST(NotationSeed, SeedsEverySignWritingHandSymbol) {
+  auto letter = runSignwright(
+      {"notation", "seed", "--system", "signwriting", "--db", lexicon(), "M507x507S1f720487x492"});
+  ASSERT_EQ(letter.exitCode, 0) << letter.err;
+  EXPECT_EQ(letter.out.find("from the notation"), std::string::npos) << letter.out;
+
+  auto table = runSignwright(
+      {"notation", "seed", "--system", "signwriting", "--db", lexicon(), "M524x524S1e620500x500"});
+  ASSERT_EQ(table.exitCode, 0) << table.err;
+  const auto sign = nlohmann::json::parse(table.out, nullptr, false);
+  ASSERT_FALSE(sign.is_discarded()) << table.out;
+  EXPECT_NE(sign.value("note", "").find("S1e6 Hand-Fist Index Thumb Hook"), std::string::npos)
+      << table.out;
+}
+
 }  // namespace
 }  // namespace signwright::test

@@ -49,17 +49,77 @@ bool isHand(SymbolKey key) {
 bool isHead(SymbolKey key) {
   return categoryOf(key) == SymbolCategory::Head;
 }
-bool isTouch(SymbolKey key) {
-  return key.base >= 0x205 && key.base <= 0x20e;
+// Contact symbols: touch (205 single, 206 multiple, 207 between), grasp (208 .. 20a), strike
+// (20b .. 20d), brush (20e .. 210) and rub (211 .. 213). Each is seeded as the hand touching its
+// location; what kind of contact it is, and a repeated one, goes into the note.
+bool isContact(SymbolKey key) {
+  return key.base >= 0x205 && key.base <= 0x213;
+}
+std::string_view contactKind(SymbolKey key) {
+  static constexpr std::array<std::string_view, 5> kKinds{"touch", "grasp", "strike", "brush",
+                                                          "rub"};
+  return kKinds[static_cast<std::size_t>(key.base - 0x205) / 3];
+}
+bool isRepeatedContact(SymbolKey key) {
+  return (key.base - 0x205) % 3 == 1;  // "multiple"
 }
 // Straight arrows (ISWA 2010, as the Unicode Sutton SignWriting block names the bases): in the
-// wall plane single (22a small .. 22d largest) and double (22f); in the floor plane single (265 ..
-// 268) and double (26a). Their rotation gives the direction.
+// wall plane single (22a small .. 22d largest), double (22f) and triple (234); in the floor plane
+// single (265 .. 268), double (26a) and triple (26f). Their rotation gives the direction.
 bool isWallArrow(SymbolKey key) {
-  return (key.base >= 0x22a && key.base <= 0x22d) || key.base == 0x22f;
+  return (key.base >= 0x22a && key.base <= 0x22d) || key.base == 0x22f || key.base == 0x234;
 }
 bool isFloorArrow(SymbolKey key) {
-  return (key.base >= 0x265 && key.base <= 0x268) || key.base == 0x26a;
+  return (key.base >= 0x265 && key.base <= 0x268) || key.base == 0x26a || key.base == 0x26f;
+}
+// The length of a straight or diagonal arrow by its size: small, medium, large, largest (metres;
+// Signwright's reading of the sizes, which SignWriting gives relative to each other only). The
+// double and triple arrows are as long as the small one, which the seed took for every arrow
+// before.
+float arrowLength(SymbolKey key) {
+  static constexpr std::array<float, 4> kLengths{0.15f, 0.20f, 0.25f, 0.30f};
+  for (const int first : {0x22a, 0x255, 0x259, 0x265}) {
+    const int size = key.base - first;
+    if (size >= 0 && size < 4) return kLengths[static_cast<std::size_t>(size)];
+  }
+  return kLengths[0];
+}
+// Wrist movements, seeded as the wrist turning to and fro with the hand in place: wrist flexes in
+// the wall plane (22e, 230, 232, 235, 237) and the floor plane (269, 26b, 26d, 270, 272),
+// rotations in the wall plane (2a2 .. 2a4) and the floor plane (2df .. 2e1), and shaking (2a5,
+// 2e2, 251, 287; twice).
+bool isWristMovement(SymbolKey key) {
+  switch (key.base) {
+    case 0x22e:
+    case 0x230:
+    case 0x232:
+    case 0x235:
+    case 0x237:
+    case 0x269:
+    case 0x26b:
+    case 0x26d:
+    case 0x270:
+    case 0x272:
+    case 0x2a2:
+    case 0x2a3:
+    case 0x2a4:
+    case 0x2df:
+    case 0x2e0:
+    case 0x2e1:
+      return true;
+    default:
+      return false;
+  }
+}
+bool isShaking(SymbolKey key) {
+  return key.base == 0x2a5 || key.base == 0x2e2 || key.base == 0x251 || key.base == 0x287;
+}
+// Wrist circles: small circles in the wall plane (2ed, 2ee) and the floor plane (2ef, 2f0).
+bool isWallWristCircle(SymbolKey key) {
+  return key.base == 0x2ed || key.base == 0x2ee;
+}
+bool isFloorWristCircle(SymbolKey key) {
+  return key.base == 0x2ef || key.base == 0x2f0;
 }
 // Diagonal arrows: the wall-plane direction of their rotation, and away from the signer (255 ..
 // 258) or toward the signer (259 .. 25c) at the same time.
@@ -237,25 +297,54 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
                                   " is not seeded");
     }
   }
+  std::string unreadMovements, unreadFaces;
+  auto unread = [](std::string& list, SymbolKey key) {
+    list += (list.empty() ? "" : ", ") + keyText(key);
+  };
   for (const SpatialSymbol& symbol : sign.symbols) {
-    if (isTouch(symbol.key)) {
+    const SymbolKey key = symbol.key;
+    if (isContact(key)) {
       description.dominant.contact = description.dominant.location != BodyLocation::Neutral;
-    } else if (isWallArrow(symbol.key) || isFloorArrow(symbol.key)) {
+      if (contactKind(key) != "touch" || isRepeatedContact(key)) {
+        description.notes.push_back(
+            "contact " + keyText(key) + " (" + std::string(contactKind(key)) +
+            (isRepeatedContact(key) ? ", repeated" : "") + ") is seeded as one touch");
+      }
+    } else if (isWallArrow(key) || isFloorArrow(key)) {
       Movement movement;
-      movement.direction =
-          turned(symbol.key.rotation % 8, isFloorArrow(symbol.key), symbol.key.rotation >= 8);
+      movement.direction = turned(key.rotation % 8, isFloorArrow(key), key.rotation >= 8);
+      movement.size = arrowLength(key);
       description.movements.push_back(movement);
-    } else if (const int depth = diagonalDepth(symbol.key)) {
+    } else if (const int depth = diagonalDepth(key)) {
       Movement movement;
-      const glm::vec3 wall = turned(symbol.key.rotation % 8, false, symbol.key.rotation >= 8);
+      const glm::vec3 wall = turned(key.rotation % 8, false, key.rotation >= 8);
       movement.direction = glm::normalize(wall + glm::vec3(0.0f, 0.0f, static_cast<float>(depth)));
+      movement.size = arrowLength(key);
       description.movements.push_back(movement);
-    } else if (isWallCircle(symbol.key) || isFloorCircle(symbol.key)) {
+    } else if (isWallCircle(key) || isFloorCircle(key) || isWallWristCircle(key) ||
+               isFloorWristCircle(key)) {
       Movement movement;
       movement.kind = MovementKind::Circular;
-      movement.direction = isWallCircle(symbol.key) ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+      const bool wall = isWallCircle(key) || isWallWristCircle(key);
+      movement.direction = wall ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+      if (isWallWristCircle(key) || isFloorWristCircle(key)) movement.size = 0.05f;
       description.movements.push_back(movement);
+    } else if (isWristMovement(key) || isShaking(key)) {
+      Movement movement;
+      movement.kind = MovementKind::Wrist;
+      movement.repetitions = isShaking(key) ? 2 : 1;
+      description.movements.push_back(movement);
+    } else if (categoryOf(key) == SymbolCategory::Movement) {
+      unread(unreadMovements, key);
+    } else if (categoryOf(key) == SymbolCategory::Head && key.base != kHead.base) {
+      unread(unreadFaces, key);
     }
+  }
+  if (!unreadMovements.empty()) {
+    description.notes.push_back("movement symbols not seeded: " + unreadMovements);
+  }
+  if (!unreadFaces.empty()) {
+    description.notes.push_back("head and face symbols not seeded: " + unreadFaces);
   }
   return description;
 }
