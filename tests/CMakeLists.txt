@@ -26,6 +26,16 @@ function(signwright_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# signwright_use_default_lexicon(<target>): the target reads the default lexicon the build compiles
+# from lexicon/data (SIGNWRIGHT_DEFAULT_LEXICON_FILE) and is built after it.
+function(signwright_use_default_lexicon target)
+  target_compile_definitions(${target} PRIVATE
+    SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}")
+  if(TARGET signwright_default_lexicon)
+    add_dependencies(${target} signwright_default_lexicon)
+  endif()
+endfunction()
+
 # The folders of tests/ that have a CMakeLists.txt, except bench (below). A folder without one
 # only groups others (tests/plugins: one folder per plugin; tests/ui: app, cli, editor), and its
 # subfolders are added the same way; a folder with one adds its own subfolders

@@ -35,11 +35,7 @@ endif()
 # bench_notation seeds SignWriting signs with the default lexicon's hand configurations.
 if(TARGET bench_notation AND TARGET signwright_notation_signwriting_motion)
   target_link_libraries(bench_notation PRIVATE signwright_notation_signwriting_motion)
-  target_compile_definitions(bench_notation PRIVATE
-    SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}")
-  if(TARGET signwright_default_lexicon)
-    add_dependencies(bench_notation signwright_default_lexicon)
-  endif()
+  signwright_use_default_lexicon(bench_notation)
 endif()
 
 # The editor under its own Xvfb, with the real widgets and plugins (as the GUI tests run it).

@@ -39,11 +39,7 @@ if(TARGET signwright_notation_stokoe_motion AND TARGET signwright_notation_hamno
   target_include_directories(notation_bridge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bridge)
   # sign_notation_test.cpp compares each default sign's notations with the sign, in the lexicon
   # the build compiles from lexicon/data.
-  target_compile_definitions(notation_bridge_tests PRIVATE
-    SIGNWRIGHT_DEFAULT_LEXICON_FILE="${SIGNWRIGHT_DEFAULT_LEXICON_FILE}")
-  if(TARGET signwright_default_lexicon)
-    add_dependencies(notation_bridge_tests signwright_default_lexicon)
-  endif()
+  signwright_use_default_lexicon(notation_bridge_tests)
 endif()
 
 # Drawing with the Sutton SignWriting fonts, when the build installed them.
