@@ -123,6 +123,13 @@ Result<std::vector<IswaHandShape>> parseIswaHandShapes(std::string_view text) {
       continue;
     }
     shape.base = static_cast<std::uint16_t>(base);
+    shape.iswaId = hand.value("iswaId", "");
+    // Category 01 (hands), group, base within the group, variation: "01-GG-BBB-VV".
+    const bool idWellFormed = shape.iswaId.size() == 12 && shape.iswaId.starts_with("01-") &&
+                              shape.iswaId[5] == '-' && shape.iswaId[9] == '-';
+    if (!idWellFormed) {
+      problem(path("hands", i, "iswaId") + ": expected an ISWA 2010 hand symbol ID (01-GG-BBB-VV)");
+    }
     shape.name = hand.value("name", "");
     if (shape.name.empty()) problem(path("hands", i, "name") + ": the chart's name is missing");
     const bool spreadFingers = hand.value("spread", false);

@@ -112,12 +112,13 @@ Seeded seed(const std::string& fsw, const notation::HandShapeCatalog& catalog) {
 TEST(IswaHandShapes, EveryHandBaseHasItsChartNameAndASolvedShape) {
   const auto shapes = signwriting::iswaHandShapes();
   ASSERT_EQ(shapes.size(), signwriting::kHandBaseCount);
-  std::set<std::string> names;
+  std::set<std::string> names, ids;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const auto& shape = shapes[i];
     EXPECT_EQ(shape.base, signwriting::kFirstHandBase + i);
     EXPECT_TRUE(shape.name.starts_with("Hand-")) << shape.name;
     EXPECT_TRUE(names.insert(shape.name).second) << "two bases are named " << shape.name;
+    EXPECT_TRUE(ids.insert(shape.iswaId).second) << "two bases have the ID " << shape.iswaId;
     EXPECT_EQ(signwriting::iswaHandShape(shape.base), &shape);
     // A fixed point of the solver: playing the seeded hand changes nothing.
     HandConfiguration solved = shape.angles;
@@ -126,6 +127,13 @@ TEST(IswaHandShapes, EveryHandBaseHasItsChartNameAndASolvedShape) {
       EXPECT_NEAR(solved[j], shape.angles[j], 0.05f) << shape.name << " joint " << j;
     }
   }
+  // The IDs of ISWA 2010 (@sutton-signwriting/core's key2symid): groups 1 (index) to 10 (thumb).
+  EXPECT_EQ(signwriting::iswaHandShape(0x100)->iswaId, "01-01-001-01");
+  EXPECT_EQ(signwriting::iswaHandShape(0x10e)->iswaId, "01-02-001-01");
+  EXPECT_EQ(signwriting::iswaHandShape(0x1f7)->iswaId, "01-10-003-01");
+  EXPECT_EQ(signwriting::iswaHandShape(0x204)->iswaId, "01-10-016-01");
+  EXPECT_EQ(signwriting::iswaHandShape(0x100)->name, "Hand-Fist Index");
+  EXPECT_EQ(signwriting::iswaHandShape(0x1f7)->name, "Hand-Fist Thumb Side Diagonal");
   EXPECT_EQ(signwriting::iswaHandShape(0xff), nullptr);
   EXPECT_EQ(signwriting::iswaHandShape(0x205), nullptr);
 }
@@ -199,6 +207,14 @@ TEST(IswaHandShapes, ATableWithAProblemIsRefusedByItsPath) {
             std::string::npos)
       << refused.error().message;
   EXPECT_NE(refused.error().message.find("fingerStates.closed.pipFE: expected a number"),
+            std::string::npos)
+      << refused.error().message;
+
+  auto badId = bundled;
+  badId["hands"][7]["iswaId"] = "1-1-8";
+  refused = signwriting::parseIswaHandShapes(badId.dump());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("hands[7].iswaId: expected an ISWA 2010 hand symbol ID"),
             std::string::npos)
       << refused.error().message;
 

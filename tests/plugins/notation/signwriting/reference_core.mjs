@@ -1,5 +1,6 @@
 // Answers, for each line of FSW on standard input, what @sutton-signwriting/core makes of it: one
-// JSON object per line with its SWU, the SWU converted back and the parsed sign. Run by
+// JSON object per line with its SWU, the SWU converted back, the parsed sign and the ISWA 2010
+// symbol ID of each spatial symbol's base (convert.key2symid). Run by
 // reference_test.cpp with NODE_PATH set to the build tree's npm folder.
 import { createRequire } from 'node:module';
 import readline from 'node:readline';
@@ -19,5 +20,6 @@ for await (const fsw of lines) {
     max: sign.max || [],
     spatials: (sign.spatials || []).map(s => [s.symbol, s.coord[0], s.coord[1]]),
     style: sign.style || '',
+    baseSymids: (sign.spatials || []).map(s => core.convert.key2symid(s.symbol.slice(0, 4))),
   }) + '\n');
 }

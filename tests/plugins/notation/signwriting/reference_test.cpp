@@ -1,6 +1,7 @@
 // This parser against the reference implementation, @sutton-signwriting/core (npm, MIT), run
 // with node: every ISWA 2010 key in a sign and a few thousand generated signs, converted to SWU
-// and back and parsed by both. Also checks that data/iswa2010.json is what the installed font says.
+// and back and parsed by both. Also checks that data/iswa2010.json is what the installed font says,
+// and that data/iswa2010_hands.json gives each hand base the symbol ID the reference gives it.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -64,32 +65,43 @@ std::vector<std::string> corpus() {
   return signs;
 }
 
-}  // namespace
-
-TEST(ReferenceImplementation, AgreesOnEverySignOfTheCorpus) {
+// What reference_core.mjs answers for the signs, one JSON object each (none when node fails, which
+// is a test failure): the signs are written into the build tree as `name` and piped into node.
+std::vector<nlohmann::json> referenceAnswers(const std::vector<std::string>& signs,
+                                             const std::string& name) {
   const fs::path dir =
       fs::path(SIGNWRIGHT_BINARY_DIR) / "tests" / "plugins" / "notation" / "reference";
   fs::create_directories(dir);
-  const auto signs = corpus();
   {
-    std::ofstream input(dir / "signs.txt");
+    std::ofstream input(dir / name);
     for (const auto& s : signs) input << s << '\n';
   }
   int status = 0;
   const std::string output = signwright::test::runShellCommand(
       "NODE_PATH='" SIGNWRIGHT_SUTTON_NPM_DIR "/node_modules' '" SIGNWRIGHT_NODE "' '" +
           std::string(SIGNWRIGHT_SOURCE_DIR) +
-          "/tests/plugins/notation/signwriting/reference_core.mjs' < '" +
-          (dir / "signs.txt").string() + "'",
+          "/tests/plugins/notation/signwriting/reference_core.mjs' < '" + (dir / name).string() +
+          "'",
       status);
-  ASSERT_EQ(status, 0) << output;
+  std::vector<nlohmann::json> answers;
+  if (status != 0) {
+    ADD_FAILURE() << "node exited with " << status << ": " << output;
+    return answers;
+  }
   std::istringstream lines(output);
-  std::string line;
-  std::size_t index = 0;
-  for (; std::getline(lines, line); ++index) {
-    ASSERT_LT(index, signs.size());
+  for (std::string line; std::getline(lines, line);) answers.push_back(nlohmann::json::parse(line));
+  return answers;
+}
+
+}  // namespace
+
+TEST(ReferenceImplementation, AgreesOnEverySignOfTheCorpus) {
+  const auto signs = corpus();
+  const auto answers = referenceAnswers(signs, "signs.txt");
+  ASSERT_EQ(answers.size(), signs.size());
+  for (std::size_t index = 0; index < signs.size(); ++index) {
     const std::string& fsw = signs[index];
-    const auto reference = nlohmann::json::parse(line);
+    const auto& reference = answers[index];
     const auto swu = sw::convertText(fsw, sw::Encoding::Swu);
     ASSERT_FALSE(swu.error) << fsw << ": " << swu.error->reason;
     ASSERT_EQ(swu.text, reference.at("swu").get<std::string>()) << fsw;
@@ -113,7 +125,30 @@ TEST(ReferenceImplementation, AgreesOnEverySignOfTheCorpus) {
     if (sign.style) sw::appendStyle(style, *sign.style);
     ASSERT_EQ(reference.at("style").get<std::string>(), style) << fsw;
   }
-  EXPECT_EQ(index, signs.size());
+}
+
+TEST(ReferenceImplementation, GivesEachHandBaseTheIswaIdOfTheHandTable) {
+  const auto hands = nlohmann::json::parse(readFile(
+      fs::path(SIGNWRIGHT_SOURCE_DIR) / "plugins/notation/signwriting/data/iswa2010_hands.json"));
+  // One sign per hand base, with the first key of the base that ISWA 2010 has.
+  std::vector<std::string> bases, signs;
+  for (const sw::SymbolKey key : sw::iswa2010Keys()) {
+    if (key.base < 0x100 || key.base > 0x204) continue;
+    const std::string base = sw::keyText(key).substr(0, 4);
+    if (!bases.empty() && bases.back() == base) continue;
+    bases.push_back(base);
+    signs.push_back("M518x529" + sw::keyText(key) + "481x471");
+  }
+  ASSERT_EQ(bases.size(), hands.at("hands").size());
+  const auto answers = referenceAnswers(signs, "hands.txt");
+  ASSERT_EQ(answers.size(), bases.size());
+  for (std::size_t i = 0; i < bases.size(); ++i) {
+    const auto& hand = hands.at("hands").at(i);
+    EXPECT_EQ(hand.at("base").get<std::string>(), bases[i]);
+    EXPECT_EQ(hand.at("iswaId").get<std::string>(),
+              answers[i].at("baseSymids").at(0).get<std::string>())
+        << bases[i];
+  }
 }
 
 TEST(ReferenceImplementation, FontHasExactlyTheKeysOfTheTable) {

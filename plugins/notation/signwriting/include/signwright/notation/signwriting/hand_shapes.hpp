@@ -24,6 +24,7 @@ inline constexpr std::size_t kHandBaseCount = kLastHandBase - kFirstHandBase + 1
 
 struct IswaHandShape {
   std::uint16_t base = 0;      // 0x100 .. 0x204
+  std::string iswaId;          // the ISWA 2010 symbol ID, "01-01-001-01"
   std::string name;            // the chart's name, "Hand-Fist Index"
   HandConfiguration angles{};  // a right hand, degrees, a fixed point of the solver
   ThumbContacts contacts = 0;  // the finger tip the thumb tip touches, if any
