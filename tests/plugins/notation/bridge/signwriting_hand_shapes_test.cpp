@@ -410,3 +410,28 @@ TEST(ManualAlphabet, GSeedsIndexAndThumbStraight) {
   EXPECT_LT(thumb(hand, ThumbDof::IpFE), 20.0f);
   EXPECT_LT(meanJointDifference(hand, configuration("G")->angles), 0.01f);
 }
+
+// The table against the lexicon: each default hand configuration's SignWriting base, taken from the
+// table alone, against the configuration itself (the lexicon's shapes were made by hand, the table
+// from the chart's names: where they differ much, one of them reads the symbol wrong).
+TEST(IswaHandShapes, AgreeWithTheLexiconsShapesOfTheirBase) {
+  float worst = 0.0f;
+  std::string worstName;
+  for (const auto& entry : defaultCatalog().entries()) {
+    const std::string code = notation::HandShapeCatalog::codeOf(entry, "signwriting");
+    const auto base = static_cast<std::uint16_t>(std::stoul(code.substr(1, 3), nullptr, 16));
+    const float difference =
+        meanJointDifference(signwriting::iswaHandShape(base)->angles, entry.angles);
+    std::printf("%-8s %s %-45s %.2f\n", entry.name.c_str(), code.c_str(),
+                signwriting::iswaHandShape(base)->name.c_str(), difference);
+    // M and N (Hand-Hinge Index Middle Ring Conjoined, Hand-Fist Index Middle Conjoined Hinged,
+    // as SignPuddle writes them) are the furthest: the chart's fingers are hinged, the lexicon's
+    // fold over the thumb. Every other shape is within 11 degrees.
+    EXPECT_LE(difference, 20.0f) << entry.name << " " << code;
+    if (difference > worst) {
+      worst = difference;
+      worstName = entry.name;
+    }
+  }
+  std::printf("largest difference: %.2f degrees (%s)\n", worst, worstName.c_str());
+}
