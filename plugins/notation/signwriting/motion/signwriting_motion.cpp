@@ -249,7 +249,13 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
       head = &symbol;
     }
   }
-  if (!right && left) std::swap(right, left);  // a sign with a left hand only: that is the one
+  // A sign with a left hand only (as a left-handed signer writes a one-handed sign) is seeded as
+  // its mirror image, on the right hand: the hand's orientation and place are mirrored.
+  if (!right && left) {
+    std::swap(right, left);
+    description.notes.push_back(
+        "written with the left hand only: seeded as its mirror image on the right hand");
+  }
   if (!right) return Error{"the sign has no hand symbol"};
   auto readHand = [&](const SpatialSymbol& symbol, Side side) {
     HandDescription hand;
@@ -266,14 +272,19 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
         hand.ownShape = std::move(own);
       }
     }
+    // A left hand read for the right hand (a sign written with the left hand only) is mirrored:
+    // rotations 8-f are the left hand's mirror images of 0-7.
+    const bool mirrored = side == Side::Right && symbol.key.rotation >= 8;
+    SymbolKey oriented = symbol.key;
+    if (mirrored) oriented.rotation = static_cast<std::uint8_t>(oriented.rotation - 8);
     glm::vec3 palm, finger;
-    handOrientation(symbol.key, palm, finger);
+    handOrientation(oriented, palm, finger);
     hand.palmNormal = palm;
     hand.fingerDirection = finger;
     if (head) {
       const int dx = (symbol.coord.x + kHandHalf) - (head->coord.x + kHeadHalf);
       const int dy = (symbol.coord.y + kHandHalf) - (head->coord.y + kHeadHalf);
-      const int mirroredDx = side == Side::Left ? -dx : dx;
+      const int mirroredDx = side == Side::Left || mirrored ? -dx : dx;
       int bestDistance = 1 << 30;
       for (const LocationOffset& o : kOffsets) {
         const int d = (o.dx - mirroredDx) * (o.dx - mirroredDx) + (o.dy - dy) * (o.dy - dy);

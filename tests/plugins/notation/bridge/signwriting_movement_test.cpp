@@ -96,3 +96,26 @@ TEST(SignWritingMovement, WhatIsNotSeededIsNamedInTheNote) {
   EXPECT_TRUE(noted(face, "head and face symbols not seeded: S30a00"));
   EXPECT_FALSE(noted(describeWith("S20500"), "head and face"));
 }
+
+// A sign written with the left hand only is seeded as its mirror image on the right hand: the left
+// hand's side-on palm faces the midline (-x for it), the mirrored right hand's the midline too
+// (+x), and a left hand drawn left of the head at the ear is the right hand at the right ear.
+TEST(SignWritingMovement, ALeftHandOnlyIsSeededAsItsMirrorImage) {
+  auto description =
+      signwriting::describe("M540x560S2ff00482x483S1e618450x483", notation::HandShapeCatalog());
+  ASSERT_TRUE(description.ok()) << description.error().message;
+  EXPECT_FALSE(description->nonDominant);
+  ASSERT_TRUE(description->dominant.palmNormal);
+  EXPECT_GT(description->dominant.palmNormal->x, 0.99f);
+  EXPECT_GT(description->dominant.fingerDirection->y, 0.99f);
+  EXPECT_EQ(description->dominant.location, notation::BodyLocation::Ear);
+  EXPECT_TRUE(noted(*description, "written with the left hand only"));
+  // Written with both hands, the left one keeps its own side.
+  auto both = signwriting::describe("M560x560S2ff00482x483S1e610512x483S1e618450x483",
+                                    notation::HandShapeCatalog());
+  ASSERT_TRUE(both.ok()) << both.error().message;
+  ASSERT_TRUE(both->nonDominant);
+  EXPECT_LT(both->nonDominant->palmNormal->x, -0.99f);
+  EXPECT_EQ(both->nonDominant->location, notation::BodyLocation::Ear);
+  EXPECT_EQ(both->dominant.location, notation::BodyLocation::Ear);
+}

@@ -18,7 +18,8 @@
 // 2e7-2ec) and wrist circles (2ed-2f0) are circular movements in that plane; wrist flexes,
 // rotations and shaking are wrist movements. The other movement symbols and the face symbols are
 // listed in the description's notes. A second symbol of the dominant hand is the orientation it
-// turns to. A sign text (signs separated by spaces: a compound) seeds its first sign. The offsets
+// turns to; a sign with a left hand only is seeded as its mirror image on the right hand. A sign
+// text (signs separated by spaces: a compound) seeds its first sign. The offsets
 // of the locations are Signwright's convention for writing and reading
 // (motion/signwriting_motion.cpp), so a transcription reads back to the same location.
 
