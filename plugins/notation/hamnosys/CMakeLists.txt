@@ -16,3 +16,7 @@ add_custom_command(OUTPUT ${hamnosys_generated}/hamnosys_table.inc
   VERBATIM)
 target_sources(signwright_notation_hamnosys PRIVATE ${hamnosys_generated}/hamnosys_table.inc)
 target_include_directories(signwright_notation_hamnosys PRIVATE ${hamnosys_generated})
+
+# The gestural SiGML vocabulary (data/gestural_sigml.json), embedded like the groups.
+signwright_notation_data(signwright_notation_hamnosys ${CMAKE_CURRENT_SOURCE_DIR}/data/gestural_sigml.json
+                         signwright::hamnosys::detail gesturalSigmlJsonText)

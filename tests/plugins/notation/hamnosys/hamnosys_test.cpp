@@ -293,7 +293,10 @@ TEST(Sigml, ErrorsPointIntoTheXml) {
       {"<sigml><hns_sign><hamnosys_manual></hns_sign></sigml>", "hns_sign></sigml>",
        "SiGML: </hns_sign> closes <hamnosys_manual>"},
       {"<sigml><hamgestural_sign/></sigml>", "<hamgestural_sign/>",
-       "SiGML: <hamgestural_sign> is not supported: only H-SiGML signs (<hns_sign>)"},
+       "gestural SiGML: <hamgestural_sign> needs a <sign_manual>"},
+      {"<sigml><hns_signs/></sigml>", "<hns_signs/>",
+       "SiGML: <hns_signs> is not a sign: <sigml> holds <hns_sign> (H-SiGML) and "
+       "<hamgestural_sign> (gestural SiGML)"},
       {"<sigml><hns_sign gloss=\"A\"/></sigml>", "<hns_sign",
        "SiGML: <hns_sign> needs a <hamnosys_manual>"},
       {"<sigml>", "<sigml>", "SiGML: <sigml> is not closed"},
