@@ -172,7 +172,8 @@ int runConvert(CommandContext& ctx) {
     if (!to)
       return ctx.fail(
           kExitBadInput,
-          "--to ENCODING is required (signwriting: fsw, swu; hamnosys: unicode, names, sigml)");
+          "--to ENCODING is required (signwriting: fsw, swu; hamnosys: unicode, names, sigml, "
+          "gestural-sigml)");
     if (auto issues = system.validate(*text); !issues.empty()) {
       return ctx.fail(kExitBadInput, positioned(*text, issues.front()));
     }
@@ -264,11 +265,37 @@ int runSeed(CommandContext& ctx) {
         if (auto issues = system.validate(*text); !issues.empty()) {
           return ctx.fail(kExitBadInput, positioned(*text, issues.front()));
         }
-        auto sign = system.seed(*text);
-        if (!sign) return ctx.fail(kExitFailed, sign.error().message);
-        if (auto gloss = args.option("--gloss")) (*sign)["gloss"] = *gloss;
-        if (auto language = args.option("--language")) (*sign)["language"] = *language;
-        ctx.out << sign->dump(2) << '\n';
+        // A document of several signs (SiGML) seeds each, named by its gloss: one text per sign,
+        // written by the plugin in the document's own encoding.
+        std::vector<std::pair<std::string, std::string>> texts;  // gloss, text
+        if (auto document = system.parse(*text);
+            document && document->contains("signs") && (*document)["signs"].size() > 1) {
+          for (const Json& one : (*document)["signs"]) {
+            Json single = *document;
+            single["signs"] = Json::array({one});
+            auto formatted = system.format(single);
+            if (!formatted) return ctx.fail(kExitFailed, formatted.error().message);
+            texts.emplace_back(one.value("gloss", std::string()), *formatted);
+          }
+        } else {
+          texts.emplace_back(std::string(), *text);
+        }
+        Json seeded = Json::array();
+        for (const auto& [gloss, one] : texts) {
+          auto sign = system.seed(one);
+          if (!sign) {
+            return ctx.fail(kExitFailed, (texts.size() > 1 ? "sign '" + gloss + "': " : "") +
+                                             sign.error().message);
+          }
+          if (auto given = args.option("--gloss")) {
+            (*sign)["gloss"] = *given;
+          } else if (!gloss.empty()) {
+            (*sign)["gloss"] = gloss;
+          }
+          if (auto language = args.option("--language")) (*sign)["language"] = *language;
+          seeded.push_back(std::move(*sign));
+        }
+        ctx.out << (seeded.size() == 1 ? seeded[0] : seeded).dump(2) << '\n';
         return kExitOk;
       },
       LexiconUse::HandShapesAndNames);
@@ -505,7 +532,9 @@ const CommandRegistration notation{
 const CommandRegistration validate{
     {"notation validate", "check a notation text: exit 0 when valid, 2 with the position when not",
      std::string("usage: signwright notation validate --system SYSTEM [--json] TEXT|-\n\n") +
-         "Prints 'valid' (exit 0) or the first problem with its byte offset (exit 2).\n" + kSystems,
+         "Prints 'valid' (exit 0) or the first problem with its byte offset (exit 2). HamNoSys\n"
+         "reads Unicode, symbol names, H-SiGML and gestural SiGML.\n" +
+         kSystems,
      runValidate}};
 
 const CommandRegistration parse{
@@ -519,7 +548,9 @@ const CommandRegistration parse{
 const CommandRegistration convert{
     {"notation convert", "write a notation text in another encoding (FSW/SWU, HamNoSys/SiGML)",
      std::string("usage: signwright notation convert --system SYSTEM --to ENCODING TEXT|-\n\n") +
-         "signwriting: --to fsw | swu. hamnosys: --to unicode | names | sigml.\n" + kSystems,
+         "signwriting: --to fsw | swu. hamnosys: --to unicode | names | sigml (H-SiGML) |\n"
+         "gestural-sigml (gestural SiGML, as JASigning animates it); either SiGML form reads.\n" +
+         kSystems,
      runConvert}};
 
 const CommandRegistration transcribe{
@@ -537,7 +568,9 @@ const CommandRegistration seed{
      std::string(
          "usage: signwright notation seed --system SYSTEM [--gloss G] [--language L] TEXT|-\n\n") +
          "Hand shapes come from the lexicon's notation codes, orientation through the forearm and\n"
-         "wrist, location through arm inverse kinematics, movements as paths.\n" +
+         "wrist, location through arm inverse kinematics, movements as paths. A SiGML text\n"
+         "(H-SiGML or gestural) of several signs seeds each: a JSON array of sign documents,\n"
+         "each named by its gloss unless --gloss is given.\n" +
          kSystems,
      runSeed}};
 

@@ -222,7 +222,22 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
     if (auto error = parseSigml(text, document)) {
       return Error{"offset " + std::to_string(error->offset) + ": " + error->reason};
     }
-    tokens = document.signs.front().manual;
+    const SigmlSign& first = document.signs.front();
+    tokens = first.manual;
+    // What the description cannot hold is said: gestural SiGML left out of HamNoSys, and the
+    // non-manual part (the SiGML text keeps it).
+    notes.insert(notes.end(), first.notes.begin(), first.notes.end());
+    if (!first.nonManual.empty()) {
+      std::string nonManual = "the non-manual part is not seeded:";
+      for (const XmlElement& element : first.nonManual) {
+        nonManual += " " + element.name;
+        for (const auto& [name, value] : element.attributes) nonManual += " " + name + "=" + value;
+        if (!element.children.empty()) nonManual += " (...)";
+        nonManual += ";";
+      }
+      nonManual.pop_back();
+      notes.push_back(nonManual);
+    }
     // A document of several signs (a compound, a phrase) seeds its first.
     if (document.signs.size() > 1) {
       notes.push_back("only the first of " + std::to_string(document.signs.size()) +

@@ -1,11 +1,13 @@
-// The HamNoSys notation system plugin: HamNoSys 4 as Unicode text, as symbol names, or as H-SiGML,
-// through the NotationSystem interface, with transcription and seeding through the phonological
-// description. A document's "encoding" ("unicode", "names" or "sigml") says what format() writes.
+// The HamNoSys notation system plugin: HamNoSys 4 as Unicode text, as symbol names, as H-SiGML or
+// as gestural SiGML, through the NotationSystem interface, with transcription and seeding through
+// the phonological description. A document's "encoding" ("unicode", "names", "sigml" or
+// "gestural-sigml") says what format() writes.
 #include <memory>
 #include <string>
 
 #include "signwright/kernel/plugin/export.hpp"
 #include "signwright/notation/bridge/notation_plugin.hpp"
+#include "signwright/notation/hamnosys/gestural_sigml.hpp"
 #include "signwright/notation/hamnosys/hamnosys.hpp"
 #include "signwright/notation/hamnosys/motion.hpp"
 #include "signwright/notation/hamnosys/sigml.hpp"
@@ -32,7 +34,8 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
   static constexpr signwright::notation::MotionNotation kNotation{
       "hamnosys",
       "HamNoSys",
-      "The Hamburg Notation System 4 (Unicode private use symbols, symbol names, or H-SiGML)",
+      "The Hamburg Notation System 4 (Unicode private use symbols, symbol names, H-SiGML or "
+      "gestural SiGML)",
       "signwright.notation.hamnosys/1",
       hns::describe,
       [](const signwright::notation::SignDescription& description) {
@@ -54,9 +57,10 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
         return Error{"offset " + std::to_string(error.offset) + ": " + error.reason};
       };
       if (hns::looksLikeXml(text)) {
-        encoding = "sigml";
         hns::SigmlDocument document;
         if (auto error = hns::parseSigml(text, document)) return fail(*error);
+        encoding =
+            document.signs.front().form == hns::SigmlForm::Gestural ? "gestural-sigml" : "sigml";
         for (const hns::SigmlSign& s : document.signs) {
           hns::ManualSign manual;
           if (auto error = hns::parseTokens(s.manual, text.size(), manual)) return fail(*error);
@@ -78,8 +82,10 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
   Result<std::string> doFormat(const ordered_json& document) const noexcept override {
     return signwright::plugin::guarded("format", [&]() -> Result<std::string> {
       const std::string encoding = document.value("encoding", std::string("unicode"));
-      if (encoding != "unicode" && encoding != "names" && encoding != "sigml") {
-        return Error{"encoding: \"" + encoding + "\" is not unicode, names or sigml"};
+      if (encoding != "unicode" && encoding != "names" && encoding != "sigml" &&
+          encoding != "gestural-sigml") {
+        return Error{"encoding: \"" + encoding +
+                     "\" is not unicode, names, sigml or gestural-sigml"};
       }
       auto read = hns::signsFromJson(document.at("signs"));
       if (!read) return read.error();
@@ -87,9 +93,14 @@ class HamNoSysNotation final : public signwright::notation::MotionNotationSystem
       std::string text;
       if (encoding == "sigml") {
         text = hns::writeSigml(sigml);
+      } else if (encoding == "gestural-sigml") {
+        auto written = hns::writeGesturalSigml(sigml);
+        if (!written) return written.error();
+        text = std::move(*written);
       } else {
         if (sigml.signs.size() != 1)
-          return Error{"signs: plain HamNoSys holds one sign; write several as sigml"};
+          return Error{
+              "signs: plain HamNoSys holds one sign; write several as sigml or gestural-sigml"};
         text =
             hns::formatTokens(sigml.signs[0].manual,
                               encoding == "names" ? hns::Encoding::Names : hns::Encoding::Unicode);

@@ -150,11 +150,8 @@ ordered_json signToJson(const SigmlSign& sign, const ManualSign& manual) {
   ordered_json json{{"gloss", sign.gloss},
                     {"nonManual", sign.hasNonManual ? nonManual : ordered_json(nullptr)},
                     {"manual", manualToJson(manual)}};
-  if (sign.form == SigmlForm::Gestural) {
-    json["form"] = "gestural";
-    if (sign.compoundPart > 0) json["compoundPart"] = sign.compoundPart;
-    if (!sign.notes.empty()) json["notes"] = sign.notes;
-  }
+  if (sign.compoundPart > 0) json["compoundPart"] = sign.compoundPart;
+  if (!sign.notes.empty()) json["notes"] = sign.notes;
   return json;
 }
 
@@ -184,10 +181,6 @@ Result<SigmlDocument> signsFromJson(const ordered_json& signs) {
         sign.nonManual.push_back(std::move(*element));
       }
     }
-    const std::string form = signs[i].value("form", std::string("hns"));
-    if (form != "hns" && form != "gestural")
-      return Error{path + ".form: \"" + form + "\" is not hns or gestural"};
-    if (form == "gestural") sign.form = SigmlForm::Gestural;
     sign.compoundPart = signs[i].value("compoundPart", 0);
     sign.notes = signs[i].value("notes", std::vector<std::string>());
     sigml.signs.push_back(std::move(sign));

@@ -18,10 +18,10 @@ class XmlReader {
   std::optional<SyntaxError> error;
 
   bool readDocument(Node& root) {
-    skipMisc();
+    if (!skipMisc()) return false;
     if (peek() != '<') return fail(pos_, "expected an XML element");
     if (!readElement(root, 0)) return false;
-    skipMisc();
+    if (!skipMisc()) return false;
     if (pos_ < text_.size()) return fail(pos_, "unexpected content after the root element");
     return true;
   }

@@ -71,9 +71,9 @@ std::string writeSigml(const SigmlDocument& document);
 
 // A sign as JSON, one of the "signs" of the plugin's documents (signwright.notation.hamnosys/1):
 // {"gloss", "nonManual" (its elements as {"element", "attributes", "children", "text"}, or null
-// without), "manual" (manualToJson)}, and for a gestural sign "form": "gestural", its
-// "compoundPart" when it is part of a compound and its "notes" when there are. Plain HamNoSys is
-// one sign without gloss or non-manual part.
+// without), "manual" (manualToJson)}, and for a gestural sign its "compoundPart" when it is part
+// of a compound and its "notes" when there are (the document's encoding says the form). Plain
+// HamNoSys is one sign without gloss or non-manual part.
 nlohmann::ordered_json signToJson(const SigmlSign& sign, const ManualSign& manual);
 // The signs signToJson could have made, read back (manual symbols from "manual"."symbols" by
 // name); the error names the path of what is wrong ("signs[0].manual.symbols[2]: ..."). A value of
