@@ -265,11 +265,16 @@ int runSeed(CommandContext& ctx) {
         if (auto issues = system.validate(*text); !issues.empty()) {
           return ctx.fail(kExitBadInput, positioned(*text, issues.front()));
         }
-        // A document of several signs (SiGML) seeds each, named by its gloss: one text per sign,
-        // written by the plugin in the document's own encoding.
+        // A SiGML document of several signs seeds each, named by its gloss (SiGML's gloss names a
+        // single sign too): one text per sign, written by the plugin in the document's encoding.
         std::vector<std::pair<std::string, std::string>> texts;  // gloss, text
-        if (auto document = system.parse(*text);
-            document && document->contains("signs") && (*document)["signs"].size() > 1) {
+        auto document = system.parse(*text);
+        const std::string encoding = document ? document->value("encoding", std::string()) : "";
+        const bool signs = (encoding == "sigml" || encoding == "gestural-sigml") &&
+                           document->contains("signs") && !(*document)["signs"].empty();
+        if (signs && (*document)["signs"].size() == 1) {
+          texts.emplace_back((*document)["signs"][0].value("gloss", std::string()), *text);
+        } else if (signs) {
           for (const Json& one : (*document)["signs"]) {
             Json single = *document;
             single["signs"] = Json::array({one});
@@ -569,8 +574,8 @@ const CommandRegistration seed{
          "usage: signwright notation seed --system SYSTEM [--gloss G] [--language L] TEXT|-\n\n") +
          "Hand shapes come from the lexicon's notation codes, orientation through the forearm and\n"
          "wrist, location through arm inverse kinematics, movements as paths. A SiGML text\n"
-         "(H-SiGML or gestural) of several signs seeds each: a JSON array of sign documents,\n"
-         "each named by its gloss unless --gloss is given.\n" +
+         "(H-SiGML or gestural) of several signs seeds each: a JSON array of sign documents.\n"
+         "A SiGML sign is named by its gloss unless --gloss is given.\n" +
          kSystems,
      runSeed}};
 

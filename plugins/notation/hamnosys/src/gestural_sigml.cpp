@@ -295,8 +295,10 @@ class Reader {
 
   // A direction of `prefix` ("hammove", "hamextfinger", "hamcircle"); three letters are the
   // first two hambetween the last two ("uol": hamextfingeruo hambetween hamextfingerol).
+  // With a second direction of its own (`between` false) a three-letter direction is its first
+  // two letters, and the rest is noted.
   bool direction(const xml::Node& at, std::string_view attribute, const std::string& value,
-                 std::string_view prefix) {
+                 std::string_view prefix, bool between = true) {
     if (isDirection(value)) {
       emit(at, std::string(prefix) + value);
       return true;
@@ -304,6 +306,12 @@ class Reader {
     if (value.size() == 3) {
       const std::string first = value[0] == value[1] ? value.substr(0, 1) : value.substr(0, 2);
       const std::string second = value.substr(1, 2);
+      if (!between && isDirection(first)) {
+        emit(at, std::string(prefix) + first);
+        note(at, std::string(attribute) + "=\"" + value + "\" is read as \"" + first +
+                     "\" (HamNoSys writes one direction between two)");
+        return true;
+      }
       if (isDirection(first) && isDirection(second)) {
         emit(at, std::string(prefix) + first);
         emit(at, "hambetween");
@@ -432,7 +440,10 @@ class Reader {
     const Given* finger = find(given, "extfidir");
     const Given* palmGiven = find(given, "palmor");
     if (finger) {
-      if (!direction(*finger->node, "extfidir", finger->value, "hamextfinger")) return false;
+      if (!direction(*finger->node, "extfidir", finger->value, "hamextfinger",
+                     !find(given, "second_extfidir"))) {
+        return false;
+      }
       state.finger = tokens_.back().code;
       if (const Given* g = find(given, "second_extfidir")) {
         emit(*g->node, "hambetween");
@@ -776,8 +787,9 @@ class Reader {
     if (name == "directedmotion") {
       const auto to = attributes.get("direction");
       if (!to) return fail(node, "<directedmotion> needs a direction");
-      if (!direction(node, "direction", *to, "hammove")) return false;
-      if (const auto second = attributes.get("second_direction")) {
+      const auto second = attributes.get("second_direction");
+      if (!direction(node, "direction", *to, "hammove", !second)) return false;
+      if (second) {
         emit(node, "hambetween");
         if (!direction(node, "second_direction", *second, "hammove")) return false;
       }
@@ -808,8 +820,9 @@ class Reader {
     if (name == "circularmotion") {
       const auto axis = attributes.get("axis");
       if (!axis) return fail(node, "<circularmotion> needs an axis");
-      if (!direction(node, "axis", *axis, "hamcircle")) return false;
-      if (const auto second = attributes.get("second_axis")) {
+      const auto second = attributes.get("second_axis");
+      if (!direction(node, "axis", *axis, "hamcircle", !second)) return false;
+      if (second) {
         emit(node, "hambetween");
         if (!direction(node, "second_axis", *second, "hamcircle")) return false;
       }

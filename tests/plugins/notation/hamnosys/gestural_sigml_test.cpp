@@ -52,6 +52,24 @@ constexpr const char* kIndexAtChest =
     "<handconfig handshape=\"finger2\" thumbpos=\"across\"/><handconfig extfidir=\"il\"/>"
     "<handconfig palmor=\"r\"/><location_bodyarm location=\"chest\" contact=\"touch\"/>";
 
+constexpr const char* kIndexAtChestNames =
+    "hamfingertwo,hamthumbacrossmod,hamextfingeril,hampalmr,hamchest,hamtouch,";
+
+// The symbols of the index hand at the chest, then of `rest` (the movements and the end of the
+// manual part).
+std::string moving(const std::string& rest) {
+  return names(sign("<sign_manual>" + std::string(kIndexAtChest) + rest));
+}
+
+// Each text is refused with the reason, at the offset of `where` in it.
+void expectRefused(const std::string& xml, const std::string& where, const std::string& reason) {
+  hns::SigmlDocument document;
+  const auto error = hns::parseSigml(xml, document);
+  ASSERT_TRUE(error) << xml;
+  EXPECT_EQ(error->reason, reason) << xml;
+  EXPECT_EQ(error->offset, xml.find(where)) << xml;
+}
+
 }  // namespace
 
 TEST(GesturalSigml, HandConfigurationsReadAsHandShapesAndOrientations) {
@@ -138,74 +156,61 @@ TEST(GesturalSigml, LocationsOnTheBodyAndTheHandWithSidesAndContact) {
 }
 
 TEST(GesturalSigml, MovementsWithTheirModifiers) {
-  const std::string start = "<sign_manual>" + std::string(kIndexAtChest);
-  const std::string prefix =
-      "hamfingertwo,hamthumbacrossmod,hamextfingeril,hampalmr,hamchest,"
-      "hamtouch,";
-  EXPECT_EQ(names(sign(start + "<directedmotion direction=\"o\" size=\"small\" curve=\"u\" "
-                               "curve_size=\"big\" fast=\"true\"/></sign_manual>")),
+  const std::string prefix = kIndexAtChestNames;
+  EXPECT_EQ(moving("<directedmotion direction=\"o\" size=\"small\" curve=\"u\" "
+                   "curve_size=\"big\" fast=\"true\"/></sign_manual>"),
             prefix + "hammoveo,hamsmallmod,hamarcu,hamlargemod,hamfast");
-  EXPECT_EQ(names(sign(start + "<directedmotion direction=\"do\" second_direction=\"ol\" "
-                               "zigzag_style=\"wavy\" zigzag_size=\"small\" manner=\"slow\"/>"
-                               "</sign_manual>")),
+  EXPECT_EQ(moving("<directedmotion direction=\"do\" second_direction=\"ol\" "
+                   "zigzag_style=\"wavy\" zigzag_size=\"small\" manner=\"slow\"/>"
+                   "</sign_manual>"),
             prefix + "hammovedo,hambetween,hammoveol,hamwavy,hamsmallmod,hamslow");
-  EXPECT_EQ(
-      names(sign(start + "<circularmotion axis=\"l\" start=\"u\" clockplus=\"true\" end=\"d\" "
-                         "size=\"big\" ellipse_direction=\"h\"/></sign_manual>")),
-      prefix + "hamcirclel,hamclocku,hamclockfull,hamclockd,hamlargemod,hamellipseh");
-  EXPECT_EQ(names(sign(start + "<wristmotion motion=\"twisting\" size=\"small\"/></sign_manual>")),
+  EXPECT_EQ(moving("<circularmotion axis=\"l\" start=\"u\" clockplus=\"true\" end=\"d\" "
+                   "size=\"big\" ellipse_direction=\"h\"/></sign_manual>"),
+            prefix + "hamcirclel,hamclocku,hamclockfull,hamclockd,hamlargemod,hamellipseh");
+  EXPECT_EQ(moving("<wristmotion motion=\"twisting\" size=\"small\"/></sign_manual>"),
             prefix + "hamtwisting,hamsmallmod");
-  EXPECT_EQ(names(sign(start + "<fingerplay/></sign_manual>")), prefix + "hamfingerplay");
-  EXPECT_EQ(names(sign(start + "<nomotion/></sign_manual>")), prefix + "hamnomotion");
+  EXPECT_EQ(moving("<fingerplay/></sign_manual>"), prefix + "hamfingerplay");
+  EXPECT_EQ(moving("<nomotion/></sign_manual>"), prefix + "hamnomotion");
   // Where a movement goes; a change of hand shape (the orientation kept where a hand part
   // follows); a new palm alone keeps the finger direction.
-  EXPECT_EQ(
-      names(sign(start + "<tgt_motion><directedmotion direction=\"u\"/>"
-                         "<location_bodyarm location=\"chin\" contact=\"touch\"/></tgt_motion>"
-                         "</sign_manual>")),
-      prefix + "hammoveu,hamchin,hamtouch");
-  EXPECT_EQ(names(sign(start + "<tgt_motion><changeposture/><handconfig palmor=\"u\"/></tgt_motion>"
-                               "</sign_manual>")),
+  EXPECT_EQ(moving("<tgt_motion><directedmotion direction=\"u\"/>"
+                   "<location_bodyarm location=\"chin\" contact=\"touch\"/></tgt_motion>"
+                   "</sign_manual>"),
+            prefix + "hammoveu,hamchin,hamtouch");
+  EXPECT_EQ(moving("<tgt_motion><changeposture/><handconfig palmor=\"u\"/></tgt_motion>"
+                   "</sign_manual>"),
             prefix + "hamreplace,hamextfingeril,hampalmu");
-  EXPECT_EQ(
-      names(sign(start + "<tgt_motion><changeposture/><handconfig handshape=\"fist\"/>"
-                         "<location_bodyarm location=\"chest\"><location_hand location=\"base\" "
-                         "digits=\"2\"/></location_bodyarm></tgt_motion></sign_manual>")),
-      prefix +
-          "hamreplace,hamfist,hamextfingeril,hampalmr,hamindexfinger,hamfingerbase,"
-          "hamchest");
+  EXPECT_EQ(moving("<tgt_motion><changeposture/><handconfig handshape=\"fist\"/>"
+                   "<location_bodyarm location=\"chest\"><location_hand location=\"base\" "
+                   "digits=\"2\"/></location_bodyarm></tgt_motion></sign_manual>"),
+            prefix +
+                "hamreplace,hamfist,hamextfingeril,hampalmr,hamindexfinger,hamfingerbase,"
+                "hamchest");
 }
 
 TEST(GesturalSigml, SimultaneousSequentialSplitAndRepeatedMovements) {
-  const std::string start = "<sign_manual>" + std::string(kIndexAtChest);
-  const std::string prefix =
-      "hamfingertwo,hamthumbacrossmod,hamextfingeril,hampalmr,hamchest,"
-      "hamtouch,";
-  EXPECT_EQ(
-      names(sign(start + "<par_motion><directedmotion direction=\"r\"/><tgt_motion><changeposture/>"
-                         "<handconfig handshape=\"pinchall\"/></tgt_motion></par_motion>"
-                         "</sign_manual>")),
-      prefix + "hamparbegin,hammover,hamreplace,hampinchall,hamparend");
-  EXPECT_EQ(names(sign(start + "<seq_motion><directedmotion direction=\"u\"/><directedmotion "
-                               "direction=\"d\"/></seq_motion><seq_motion fused=\"true\">"
-                               "<directedmotion direction=\"l\"/><wristmotion motion=\"nodding\"/>"
-                               "</seq_motion></sign_manual>")),
+  const std::string prefix = kIndexAtChestNames;
+  EXPECT_EQ(moving("<par_motion><directedmotion direction=\"r\"/><tgt_motion><changeposture/>"
+                   "<handconfig handshape=\"pinchall\"/></tgt_motion></par_motion>"
+                   "</sign_manual>"),
+            prefix + "hamparbegin,hammover,hamreplace,hampinchall,hamparend");
+  EXPECT_EQ(moving("<seq_motion><directedmotion direction=\"u\"/><directedmotion "
+                   "direction=\"d\"/></seq_motion><seq_motion fused=\"true\">"
+                   "<directedmotion direction=\"l\"/><wristmotion motion=\"nodding\"/>"
+                   "</seq_motion></sign_manual>"),
             prefix +
                 "hamseqbegin,hammoveu,hammoved,hamseqend,hamfusionbegin,hammovel,hamnodding,"
                 "hamfusionend");
-  EXPECT_EQ(names(sign(start +
-                       "<split_motion manner=\"fast\"><directedmotion direction=\"u\"/><nomotion/>"
-                       "</split_motion></sign_manual>")),
+  EXPECT_EQ(moving("<split_motion manner=\"fast\"><directedmotion direction=\"u\"/><nomotion/>"
+                   "</split_motion></sign_manual>"),
             prefix + "hamparbegin,hammoveu,hamplus,hamnomotion,hamparend,hamfast");
-  EXPECT_EQ(names(sign(start +
-                       "<rpt_motion repetition=\"fromstart_several\" second_repetition=\"reverse\" "
-                       "repetition_baseshift=\"r\"><directedmotion direction=\"o\" "
-                       "size=\"small\"/></rpt_motion></sign_manual>")),
+  EXPECT_EQ(moving("<rpt_motion repetition=\"fromstart_several\" second_repetition=\"reverse\" "
+                   "repetition_baseshift=\"r\"><directedmotion direction=\"o\" "
+                   "size=\"small\"/></rpt_motion></sign_manual>"),
             prefix + "hammoveo,hamsmallmod,hamrepeatfromstartseveral,hamrepeatreverse,hammover");
-  EXPECT_EQ(
-      names(sign(start + "<rpt_motion repetition=\"continue\"><directedmotion direction=\"u\"/>"
-                         "<directedmotion direction=\"d\"/></rpt_motion></sign_manual>")),
-      prefix + "hamseqbegin,hammoveu,hammoved,hamseqend,hamrepeatcontinue");
+  EXPECT_EQ(moving("<rpt_motion repetition=\"continue\"><directedmotion direction=\"u\"/>"
+                   "<directedmotion direction=\"d\"/></rpt_motion></sign_manual>"),
+            prefix + "hamseqbegin,hammoveu,hammoved,hamseqend,hamrepeatcontinue");
 }
 
 TEST(GesturalSigml, EverySymbolPointsAtItsElement) {
@@ -357,9 +362,7 @@ TEST(GesturalSigml, WhatHamNoSysCannotHoldIsNamedInTheNotes) {
 
 TEST(GesturalSigml, ErrorsPointIntoTheXml) {
   struct Case {
-    std::string xml;
-    std::string where;  // the text the error offset points at
-    std::string reason;
+    std::string xml, where, reason;
   };
   const std::string config =
       "<handconfig handshape=\"flat\"/><handconfig extfidir=\"u\" palmor=\"l\"/>";
@@ -394,13 +397,7 @@ TEST(GesturalSigml, ErrorsPointIntoTheXml) {
       {"<!DOCTYPE sigml [<!ENTITY x SYSTEM \"file:///etc/passwd\">]><sigml>&x;</sigml>",
        "<!DOCTYPE", "SiGML: only a DOCTYPE without an internal subset is supported"},
   };
-  for (const Case& c : cases) {
-    hns::SigmlDocument document;
-    const auto error = hns::parseSigml(c.xml, document);
-    ASSERT_TRUE(error) << c.xml;
-    EXPECT_EQ(error->reason, c.reason) << c.xml;
-    EXPECT_EQ(error->offset, c.xml.find(c.where)) << c.xml;
-  }
+  for (const Case& c : cases) expectRefused(c.xml, c.where, c.reason);
 }
 
 TEST(GesturalSigml, NestingTooDeeplyNamesTheOffset) {
