@@ -9,6 +9,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace signwright::test {
@@ -96,6 +99,21 @@ CommandResult runSignwright(const std::vector<std::string>& args, const std::str
   waitpid(pid, &status, 0);
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+const std::string& defaultLexiconCopy(const std::string& name) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> made;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto found = made.find(name);
+  if (found != made.end()) return found->second;
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string file = (folder / "lexicon.sqlite").string();
+  const CommandResult result = runSignwright({"lexicon", "init", "--db", file});
+  if (result.exitCode != 0) throw std::runtime_error("lexicon init failed: " + result.err);
+  return made.emplace(name, file).first->second;
 }
 
 }  // namespace signwright::test

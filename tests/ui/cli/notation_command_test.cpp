@@ -20,16 +20,7 @@ constexpr const char* kFsw = "M525x535S2e748483x510S10011501x466";
 
 // A lexicon of its own (the default one, made with `lexicon init`), so no user's is touched.
 const std::string& lexicon() {
-  static const std::string path = [] {
-    const fs::path folder =
-        fs::temp_directory_path() / ("sw_notation_cli_" + std::to_string(::getpid()));
-    fs::create_directories(folder);
-    const std::string file = (folder / "lexicon.sqlite").string();
-    const auto made = runSignwright({"lexicon", "init", "--db", file});
-    EXPECT_EQ(made.exitCode, 0) << made.err;
-    return file;
-  }();
-  return path;
+  return defaultLexiconCopy("sw_notation_cli");
 }
 
 TEST(NotationValidate, ExitsZeroForValidTextAndTwoWithThePositionForInvalid) {

@@ -3,8 +3,6 @@
 // and seed, which seeds each sign of a document of several.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,19 +12,8 @@
 namespace signwright::test {
 namespace {
 
-namespace fs = std::filesystem;
-
 const std::string& lexicon() {
-  static const std::string path = [] {
-    const fs::path folder =
-        fs::temp_directory_path() / ("sw_notation_gestural_" + std::to_string(::getpid()));
-    fs::create_directories(folder);
-    const std::string file = (folder / "lexicon.sqlite").string();
-    const auto made = runSignwright({"lexicon", "init", "--db", file});
-    EXPECT_EQ(made.exitCode, 0) << made.err;
-    return file;
-  }();
-  return path;
+  return defaultLexiconCopy("sw_notation_gestural");
 }
 
 // Two signs: I (the index at the chest) and HOUSE (both flat hands, a mouth picture).
