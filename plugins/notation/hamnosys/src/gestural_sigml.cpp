@@ -587,14 +587,17 @@ class Reader {
   // The part of a hand: a left side, the fingers, the part (a palmar or dorsal side where a
   // symbol says it), a right side.
   bool handPart(const xml::Node& at, Attributes& attributes, const char* digitsName,
-                const char* locationName, const char* sideName, bool sideAllowed = true) {
+                const char* locationName, const char* sideName, bool sideAllowed = true,
+                bool placeFollows = false) {
     const auto digits = attributes.get(digitsName);
     auto part = attributes.get(locationName);
     auto side = attributes.get(sideName);
-    if (side && !sideSymbol(*side).empty() && !sideAllowed) {
+    // A location has one side, written before its first place or after its places.
+    if (side && !sideSymbol(*side).empty() &&
+        (!sideAllowed || (placeFollows && !sideBefore(*side)))) {
       note(at, std::string(sideName) + "=\"" + *side +
-                   "\" is left out (HamNoSys writes one side for the hand's part and the body "
-                   "location it is at)");
+                   "\" is left out (HamNoSys writes one side for a location, before its first "
+                   "place or after the last)");
       side.reset();
     }
     std::string_view before, after;
@@ -633,14 +636,17 @@ class Reader {
     return digits || part;
   }
 
-  bool handLocation(const xml::Node& node, bool allowContact, bool sideAllowed = true) {
+  bool handLocation(const xml::Node& node, bool allowContact, bool sideAllowed = true,
+                    bool placeFollows = false) {
     Attributes attributes(node);
-    if (!handPart(node, attributes, "digits", "location", "side", sideAllowed)) {
+    const bool between = attributes.get("second_location") || attributes.get("second_digits");
+    if (!handPart(node, attributes, "digits", "location", "side", sideAllowed,
+                  placeFollows || between)) {
       return fail(node, "<location_hand> needs digits or a location (tip, palm, ...)");
     }
-    if (attributes.get("second_location") || attributes.get("second_digits")) {
+    if (between) {
       emit(node, "hambetween");
-      if (!handPart(node, attributes, "second_digits", "second_location", "second_side")) {
+      if (!handPart(node, attributes, "second_digits", "second_location", "second_side", false)) {
         return false;
       }
     }
@@ -679,7 +685,7 @@ class Reader {
       if (child.element.name != "location_hand") {
         return fail(child, "<location_bodyarm> holds a <location_hand> only");
       }
-      if (!handLocation(child, false, !side)) return false;
+      if (!handLocation(child, false, !side, true)) return false;
     }
     if (place) {
       if (!bodyLocationName(node, "location", *place)) return false;

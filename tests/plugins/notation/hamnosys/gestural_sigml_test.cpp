@@ -140,6 +140,23 @@ TEST(GesturalSigml, LocationsOnTheBodyAndTheHandWithSidesAndContact) {
                        "<location_hand location=\"wristback\" side=\"palmar\" contact=\"touch\"/>"
                        "</sign_manual>")),
             "hamfingertwo,hamextfingeru,hampalml,hamwristpulse,hamtouch");
+  // One side per location: the right side of the hand's part before the body place, and the
+  // second part's side, are left out and noted.
+  const hns::SigmlDocument sided =
+      read(sign("<sign_manual>" + config +
+                "<location_bodyarm location=\"chin\"><location_hand location=\"tip\" "
+                "digits=\"2\" side=\"right_beside\"/></location_bodyarm>"
+                "<tgt_motion><location_hand location=\"base\" digits=\"2\" "
+                "second_location=\"midjoint\" second_side=\"right_beside\"/></tgt_motion>"
+                "</sign_manual>"));
+  ASSERT_EQ(sided.signs.size(), 1u);
+  EXPECT_EQ(hns::formatTokens(sided.signs[0].manual, hns::Encoding::Names),
+            "hamfingertwo,hamextfingeru,hampalml,hamindexfinger,hamfingertip,hamchin,"
+            "hamindexfinger,hamfingerbase,hambetween,hamfingermidjoint");
+  ASSERT_EQ(sided.signs[0].notes.size(), 2u);
+  EXPECT_NE(sided.signs[0].notes[0].find("side=\"right_beside\" is left out"), std::string::npos);
+  EXPECT_NE(sided.signs[0].notes[1].find("second_side=\"right_beside\" is left out"),
+            std::string::npos);
   // Two hands: each its location; or a constellation of their parts, contact and place.
   EXPECT_EQ(names(sign("<sign_manual>" + config +
                        "<split_location><location_hand digits=\"2\" contact=\"touch\"/>"
