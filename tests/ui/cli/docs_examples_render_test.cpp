@@ -37,6 +37,17 @@ constexpr const char* kGesture = R"({"format": "signwright.gesture/1", "name": "
                 {"time": 0.5, "use": {"posture": "right-palm-out", "rHandShape": "5",
                                       "set": {"rHand.wristAA": 15}}}]})";
 
+// A dictionary's gestural SiGML of two signs.
+constexpr const char* kGesturalDictionary = R"(<sigml>
+  <hamgestural_sign gloss="I"><sign_manual>
+    <handconfig handshape="finger2" thumbpos="across"/><handconfig extfidir="il" palmor="r"/>
+    <location_bodyarm location="chest" contact="touch"/></sign_manual></hamgestural_sign>
+  <hamgestural_sign gloss="FLAT"><sign_manual>
+    <handconfig handshape="flat"/><handconfig extfidir="u" palmor="l"/>
+    <directedmotion direction="o"/></sign_manual></hamgestural_sign>
+</sigml>
+)";
+
 // Every example, in no particular order. `prints` come from the comment beside the example or the
 // sentence that introduces it.
 const std::vector<Example>& examples() {
@@ -90,6 +101,12 @@ const std::vector<Example>& examples() {
       {"signwright notation convert --system hamnosys --to sigml "
        "'hamflathand,hamextfingeru,hampalml'",
        {"<hns_sign", "<hamflathand/>"}},
+      {"signwright notation convert --system hamnosys --to gestural-sigml "
+       "'hamflathand,hamextfingeru,hampalml'",
+       {"<hamgestural_sign", "<handconfig handshape=\"flat\"/>"}},
+      {"signwright notation seed --system hamnosys - < dictionary.sigml > signs.json",
+       {},
+       {{"dictionary.sigml", kGesturalDictionary}}},
       {"signwright notation seed --system stokoe --gloss GOOD 'l/Bt/x' > good.sign.json", {}},
       {"signwright notation transcribe --system hamnosys good.sign.json", {"\xee"}},
       {"signwright notation symbols --system hamnosys --group handshape", {"hamflathand"}},
