@@ -1,7 +1,8 @@
-// SiGML: any bytes as an H-SiGML document.
+// SiGML: any bytes as a SiGML document (H-SiGML or gestural SiGML).
 #include <cstdint>
 
 #include "fuzz_check.hpp"
+#include "signwright/notation/hamnosys/gestural_sigml.hpp"
 #include "signwright/notation/hamnosys/sigml.hpp"
 
 namespace hns = signwright::hamnosys;
@@ -20,5 +21,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     signwright::fuzz::failed("written SiGML did not parse", error->reason);
   if (hns::writeSigml(again) != written)
     signwright::fuzz::failed("SiGML round trip changed the document", written);
+  // As gestural SiGML (when it can hold the signs): that text is read again.
+  if (auto gestural = hns::writeGesturalSigml(document)) {
+    hns::SigmlDocument read;
+    if (auto error = hns::parseSigml(*gestural, read))
+      signwright::fuzz::failed("written gestural SiGML did not parse", error->reason);
+  }
   return 0;
 }

@@ -1283,8 +1283,8 @@ class Writer {
   }
 
   // One hand's location: location_bodyarm (with the hand's part inside) or location_hand.
-  XmlElement oneLocation(const Location& l, const std::vector<char32_t>& order) {
-    (void)order;
+  XmlElement oneLocation(const Location& l) {
+    if (l.places.empty()) refuse("a location without a place (a side or a contact alone)");
     std::size_t firstBody = l.places.size();
     for (std::size_t i = 0; i < l.places.size(); ++i) {
       if (!isHandPlace(l.places[i])) {
@@ -1329,7 +1329,7 @@ class Writer {
         following[next].target && !following[next].target->nonDominant &&
         following[next].symbols.empty() && !following[next].target->dominant.places.empty() &&
         !isHandPlace(following[next].target->dominant.places.front())) {
-      constellation.children.push_back(oneLocation(following[next].target->dominant, {}));
+      constellation.children.push_back(oneLocation(following[next].target->dominant));
       ++next;
     }
   }
@@ -1349,7 +1349,7 @@ class Writer {
       bodyAfter(constellation, following, next);
       return constellation;
     }
-    if (!hands.nonDominant) return oneLocation(hands.dominant, {});
+    if (!hands.nonDominant) return oneLocation(hands.dominant);
     const bool handsOnly =
         std::all_of(hands.dominant.places.begin(), hands.dominant.places.end(), isHandPlace) &&
         std::all_of(hands.nonDominant->places.begin(), hands.nonDominant->places.end(),
@@ -1361,15 +1361,15 @@ class Writer {
       XmlElement constellation{"handconstellation", {}, {}, ""};
       set(constellation, "contact",
           std::string(suffix(following[next].target->dominant.contact, "ham")));
-      constellation.children.push_back(oneLocation(hands.dominant, {}));
-      constellation.children.push_back(oneLocation(*hands.nonDominant, {}));
+      constellation.children.push_back(oneLocation(hands.dominant));
+      constellation.children.push_back(oneLocation(*hands.nonDominant));
       ++next;
       bodyAfter(constellation, following, next);
       return constellation;
     }
     XmlElement split{"split_location", {}, {}, ""};
-    split.children.push_back(oneLocation(hands.dominant, {}));
-    split.children.push_back(oneLocation(*hands.nonDominant, {}));
+    split.children.push_back(oneLocation(hands.dominant));
+    split.children.push_back(oneLocation(*hands.nonDominant));
     return split;
   }
 

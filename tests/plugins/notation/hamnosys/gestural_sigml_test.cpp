@@ -442,4 +442,10 @@ TEST(GesturalSigml, WhatGesturalSigmlCannotHoldIsAnError) {
   EXPECT_NE(written.error().message.find("gestural SiGML cannot hold a alternatives action"),
             std::string::npos)
       << written.error().message;
+  // Nor a side with a contact and no place: no location element holds it.
+  written =
+      hns::writeGesturalSigml(fromText("hamflathand,hamextfingeru,hampalml,hamlrat,hamclose"));
+  ASSERT_FALSE(written);
+  EXPECT_NE(written.error().message.find("a location without a place"), std::string::npos)
+      << written.error().message;
 }
