@@ -440,11 +440,12 @@ class Reader {
     const Given* finger = find(given, "extfidir");
     const Given* palmGiven = find(given, "palmor");
     if (finger) {
+      const std::size_t first = tokens_.size();
       if (!direction(*finger->node, "extfidir", finger->value, "hamextfinger",
                      !find(given, "second_extfidir"))) {
         return false;
       }
-      state.finger = tokens_.back().code;
+      state.finger = tokens_[first].code;  // of "a hambetween b", a
       if (const Given* g = find(given, "second_extfidir")) {
         emit(*g->node, "hambetween");
         if (!direction(*g->node, "second_extfidir", g->value, "hamextfinger")) return false;

@@ -205,6 +205,15 @@ TEST(GesturalSigml, MovementsWithTheirModifiers) {
                 "hamchest");
 }
 
+TEST(GesturalSigml, AChangeKeepsTheFirstOfTwoDirectionsItLeavesOut) {
+  // extfidir="uol" is uo hambetween ol; a new palm alone keeps uo.
+  EXPECT_EQ(names(sign("<sign_manual><handconfig handshape=\"flat\"/>"
+                       "<handconfig extfidir=\"uol\" palmor=\"d\"/><tgt_motion><changeposture/>"
+                       "<handconfig palmor=\"l\"/></tgt_motion></sign_manual>")),
+            "hamflathand,hamextfingeruo,hambetween,hamextfingerol,hampalmd,hamreplace,"
+            "hamextfingeruo,hampalml");
+}
+
 TEST(GesturalSigml, SimultaneousSequentialSplitAndRepeatedMovements) {
   const std::string prefix = kIndexAtChestNames;
   EXPECT_EQ(moving("<par_motion><directedmotion direction=\"r\"/><tgt_motion><changeposture/>"
