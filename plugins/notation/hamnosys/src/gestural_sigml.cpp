@@ -417,6 +417,27 @@ class Reader {
       emit(*g->node, byGestural(vocabulary().digits, std::string(1, digit))->symbol);
       emit(*g->node, bend->symbol);
     }
+    // Two fingers in contact by a part of the first (contactpair="12" contactkind="nail": the
+    // thumb's nail on the index): finger, part, finger.
+    const Given* pair = find(given, "contactpair");
+    const Given* kind = find(given, "contactkind");
+    if (pair && kind) {
+      const Value* first = pair->value.size() == 2
+                               ? byGestural(vocabulary().digits, pair->value.substr(0, 1))
+                               : nullptr;
+      const Value* second =
+          first ? byGestural(vocabulary().digits, pair->value.substr(1, 1)) : nullptr;
+      const Value* part = byGestural(vocabulary().handParts, kind->value);
+      if (!second || !part || symbolByName(part->symbol)->group != Group::FingerPart) {
+        return fail(*pair->node, "contactpair=\"" + pair->value + "\" contactkind=\"" +
+                                     kind->value +
+                                     "\": two digits 1..5 and a part of a finger (tip, nail, "
+                                     "pad, midjoint, base, side)");
+      }
+      emit(*pair->node, first->symbol);
+      emit(*kind->node, part->symbol);
+      emit(*pair->node, second->symbol);
+    }
     if (const Given* second = find(given, "second_handshape")) {
       emit(*second->node, "hambetween");
       if (!mapped(*second->node, "second_handshape", second->value, vocabulary().handShapes,
@@ -427,7 +448,8 @@ class Reader {
     for (const Given& g : given) {
       if (isShapeAttribute(g.name) && g.name != "handshape" && g.name != "thumbpos" &&
           g.name != "mainbend" && g.name != "ceeopening" && g.name.rfind("second_", 0) != 0 &&
-          g.name != "specialfingers" && g.name.rfind("bend", 0) != 0) {
+          g.name != "specialfingers" && g.name.rfind("bend", 0) != 0 &&
+          !(pair && kind && (g.name == "contactpair" || g.name == "contactkind"))) {
         note(*g.node, g.name + "=\"" + g.value + "\" is left out (HamNoSys has no symbol for it)");
       }
     }
@@ -814,6 +836,7 @@ class Reader {
         if (!size(node, attributes.get("zigzag_size"), "zigzag_size")) return false;
       }
       if (!ellipse(node, attributes)) return false;
+      if (!sizeChange(node, attributes, "incrdecr")) return false;
       manners(node, attributes);
       attributes.finish(notes_);
       for (const xml::Node& child : node.children) {
@@ -839,6 +862,7 @@ class Reader {
       if (const auto end = attributes.get("end"); end && !clock(node, "end", *end)) return false;
       if (!size(node, attributes.get("size"), "size")) return false;
       if (!ellipse(node, attributes)) return false;
+      if (!sizeChange(node, attributes, "incrdecr")) return false;
       if (const auto wave = attributes.get("zigzag_style")) {
         if (!mapped(node, "zigzag_style", *wave, vocabulary().waves, "a zigzag style"))
           return false;
@@ -907,6 +931,7 @@ class Reader {
         if (!mapped(node, "second_repetition", *second, vocabulary().repetitions, "a repetition"))
           return false;
       }
+      if (!sizeChange(node, attributes, "repetition_incrdecr")) return false;
       manners(node, attributes);
       if (const auto shift = attributes.get("repetition_baseshift")) {
         if (!direction(node, "repetition_baseshift", *shift, "hammove")) return false;
@@ -940,6 +965,17 @@ class Reader {
     emit(at, "hamclock" + value);
     return true;
   }
+  // A growing or shrinking size (hamincreasing, hamdecreasing) and how much.
+  bool sizeChange(const xml::Node& at, Attributes& attributes, const std::string& name) {
+    const auto value = attributes.get(name);
+    if (!value) return true;
+    if (*value != "increasing" && *value != "decreasing") {
+      return fail(at, name + "=\"" + *value + "\" is not increasing or decreasing");
+    }
+    emit(at, "ham" + *value);
+    return size(at, attributes.get(name + "_size"), (name + "_size").c_str());
+  }
+
   bool ellipse(const xml::Node& at, Attributes& attributes) {
     const auto value = attributes.get("ellipse_direction");
     if (!value) return true;
@@ -1200,6 +1236,18 @@ class Writer {
         continue;
       }
       const char32_t next = i + 1 < shape.details.size() ? shape.details[i + 1] : 0;
+      const char32_t after = i + 2 < shape.details.size() ? shape.details[i + 2] : 0;
+      const SymbolInfo* nextInfo = symbolByCode(next);
+      if (nextInfo && nextInfo->group == Group::FingerPart &&
+          gesturalOf(vocabulary().digits, next).empty() &&
+          !gesturalOf(vocabulary().digits, after).empty()) {
+        // finger, part, finger: the two in contact.
+        set(e, "contactpair",
+            std::string(digit) + std::string(gesturalOf(vocabulary().digits, after)));
+        set(e, "contactkind", std::string(gesturalOf(vocabulary().handParts, next)));
+        i += 2;
+        continue;
+      }
       if (next && !gesturalOf(vocabulary().bends, next).empty()) {
         set(e, "bend" + std::string(digit), std::string(gesturalOf(vocabulary().bends, next)));
         ++i;
@@ -1271,6 +1319,11 @@ class Writer {
       const std::string_view part = gesturalOf(vocabulary().handParts, places[i]);
       if (part.empty()) {
         refuse("the hand location " + nameOf(places[i]));
+        continue;
+      }
+      if (std::any_of(e.attributes.begin(), e.attributes.end(),
+                      [&](const auto& a) { return a.first == prefix + "location"; })) {
+        refuse("a hand location of two parts (" + nameOf(places[i]) + ")");
         continue;
       }
       set(e, prefix + "location", std::string(part));
@@ -1408,6 +1461,10 @@ class Writer {
         case Group::Ellipse:
           set(e, "ellipse_direction", std::string(suffix(c, "hamellipse")));
           break;
+        case Group::SizeChange:
+          set(e, "incrdecr", std::string(suffix(c, "ham")));
+          lastKind = "incrdecr";
+          break;
         case Group::Clock:
           if (c == codeOf("hamclockfull")) {
             set(e, "clockplus", "true");
@@ -1538,6 +1595,15 @@ class Writer {
             const SymbolInfo* info = symbolByCode(c);
             if (info && info->group == Group::Manner) {
               set(repeat, std::string(suffix(c, "ham")), "true");
+            } else if (info && info->group == Group::SizeChange) {
+              set(repeat, "repetition_incrdecr", std::string(suffix(c, "ham")));
+            } else if (info && info->group == Group::Size &&
+                       std::any_of(repeat.attributes.begin(), repeat.attributes.end(),
+                                   [](const auto& attribute) {
+                                     return attribute.first == "repetition_incrdecr";
+                                   })) {
+              set(repeat, "repetition_incrdecr_size",
+                  std::string(gesturalOf(vocabulary().sizes, c)));
             } else {
               refuse("the repetition modifier " + nameOf(c));
             }

@@ -90,6 +90,11 @@ TEST(GesturalSigml, HandConfigurationsReadAsHandShapesAndOrientations) {
   EXPECT_EQ(names(sign("<sign_manual><handconfig handshape=\"fist\" specialfingers=\"5\" "
                        "bend2=\"hooked\" extfidir=\"u\" palmor=\"l\"/></sign_manual>")),
             "hamfist,hampinky,hamindexfinger,hamfingerhookmod,hamextfingeru,hampalml");
+  // Two fingers in contact: the thumb's nail on the index.
+  EXPECT_EQ(names(sign("<sign_manual><handconfig handshape=\"finger2345\" contactpair=\"12\" "
+                       "contactkind=\"nail\" extfidir=\"u\" palmor=\"l\"/></sign_manual>")),
+            "hamfingertwothreefourfive,hamthumb,hamfingernail,hamindexfinger,hamextfingeru,"
+            "hampalml");
   // Split hands: each hand its own shape and orientation, in brackets with hamplus.
   EXPECT_EQ(names(sign("<sign_manual><split_handconfig><handconfig handshape=\"flat\"/>"
                        "<handconfig handshape=\"finger2\" thumbpos=\"across\"/></split_handconfig>"
@@ -234,6 +239,10 @@ TEST(GesturalSigml, SimultaneousSequentialSplitAndRepeatedMovements) {
                    "repetition_baseshift=\"r\"><directedmotion direction=\"o\" "
                    "size=\"small\"/></rpt_motion></sign_manual>"),
             prefix + "hammoveo,hamsmallmod,hamrepeatfromstartseveral,hamrepeatreverse,hammover");
+  EXPECT_EQ(moving("<rpt_motion repetition=\"continue\" repetition_incrdecr=\"decreasing\" "
+                   "repetition_incrdecr_size=\"big\"><directedmotion direction=\"u\" "
+                   "incrdecr=\"increasing\"/></rpt_motion></sign_manual>"),
+            prefix + "hammoveu,hamincreasing,hamrepeatcontinue,hamdecreasing,hamlargemod");
   EXPECT_EQ(moving("<rpt_motion repetition=\"continue\"><directedmotion direction=\"u\"/>"
                    "<directedmotion direction=\"d\"/></rpt_motion></sign_manual>"),
             prefix + "hamseqbegin,hammoveu,hammoved,hamseqend,hamrepeatcontinue");
@@ -304,6 +313,10 @@ TEST(GesturalSigml, HamNoSysTextRoundTripsThroughGesturalSigml) {
       "hamfusionend,hamreplace,hamextfingeru,hampalmd",
       "hamfingertwo,hamindexfinger,hamfingerhookmod,hamextfingeril,hamorirelative,hampalmr,"
       "hamnose,hamlrat,hammoveo,hamwavy,hamsmallmod,hamslow,hamchin,hamtouch,hamfingerplay",
+      "hamfingertwothree,hamthumbacrossmod,hamindexfinger,hamfingernail,hammiddlefinger,"
+      "hamextfingerul,hampalmd,hamforehead,hamlrbeside,hamtouch",
+      "hamflathand,hamextfingeru,hampalmd,hamchest,hamcircleo,hamdecreasing,hamsmallmod,"
+      "hamrepeatcontinueseveral,hamincreasing",
   };
   for (const char* text : texts) {
     const hns::SigmlDocument document = fromText(text);
