@@ -30,7 +30,9 @@
 //                      (out, across, opposed = hamthumbopenmod), ceeopening (tight = across,
 //                      slack = opposed), mainbend (bent = hamfingerstraightmod, round =
 //                      hamfingerbendmod, hooked, dblbent, dblhooked), specialfingers and bend1..5
-//                      (finger details), second_* (hambetween), extfidir and palmor (the 18 and 8
+//                      (finger details), contactpair with contactkind (finger, part, finger:
+//                      "12" "nail" is hamthumb hamfingernail hamindexfinger), second_*
+//                      (hambetween), extfidir and palmor (the 18 and 8
 //                      directions; a three-letter direction is the first two hambetween the last
 //                      two), rel_palmor (hamorirelative); split_handconfig gives each hand its own
 //                      values: [ dominant hamplus non-dominant ]
@@ -42,8 +44,9 @@
 //   handconstellation  [ hand location hamplus hand location ] contact [body location]
 //   split_location     [ location hamplus location ]
 //   directedmotion     direction, second_direction, size, curve (hamarc*), curve_size,
-//                      zigzag_style (zigzag, wavy), zigzag_size, ellipse_direction, and the
-//                      manners fast, slow, tense, rest, halt (="true", or manner="fast")
+//                      zigzag_style (zigzag, wavy), zigzag_size, ellipse_direction, incrdecr
+//                      (hamincreasing, hamdecreasing) and incrdecr_size, and the manners fast,
+//                      slow, tense, rest, halt (="true", or manner="fast")
 //   circularmotion     axis (hamcircle*), second_axis, start and end (hamclock*), clockplus
 //                      (hamclockfull), size, ellipse_direction, manners
 //   wristmotion        motion (nodding, swinging, twisting, stircw, stirccw), size, manners
@@ -54,7 +57,8 @@
 //   par_motion         [ .. ];  seq_motion [[ .. ]] (fused: the fusion brackets);
 //   split_motion       [ dominant hamplus non-dominant ];  rpt_motion: its movement, then
 //                      repetition and second_repetition (fromstart, fromstart_several, continue,
-//                      continue_several, reverse) and repetition_baseshift (a straight move)
+//                      continue_several, reverse), repetition_incrdecr(_size) and
+//                      repetition_baseshift (a straight move)
 //
 // What HamNoSys has no symbol for (a speed, holdover, a palmar or dorsal side of most hand parts,
 // oi_symm and ud_symm, ...) is left out and named in the sign's notes. An element or value that
