@@ -1201,7 +1201,14 @@ class Writer {
   }
 
  private:
-  static void set(XmlElement& e, std::string name, std::string value) {
+  // An attribute once per element: a second value (two curves of one movement) is refused.
+  void set(XmlElement& e, std::string name, std::string value) {
+    for (const auto& existing : e.attributes) {
+      if (existing.first == name) {
+        refuse("two values of " + name + " for one <" + e.name + ">");
+        return;
+      }
+    }
     e.attributes.emplace_back(std::move(name), std::move(value));
   }
   void refuse(std::string why) {

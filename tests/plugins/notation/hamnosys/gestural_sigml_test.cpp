@@ -464,6 +464,13 @@ TEST(GesturalSigml, WhatGesturalSigmlCannotHoldIsAnError) {
   EXPECT_NE(written.error().message.find("gestural SiGML cannot hold a alternatives action"),
             std::string::npos)
       << written.error().message;
+  // Nor two curves of one movement: an attribute holds one.
+  written = hns::writeGesturalSigml(
+      fromText("hamflathand,hamextfingeru,hampalml,hammoveu,hamarcu,hamarcl"));
+  ASSERT_FALSE(written);
+  EXPECT_NE(written.error().message.find("two values of curve for one <directedmotion>"),
+            std::string::npos)
+      << written.error().message;
   // Nor a side with a contact and no place: no location element holds it.
   written =
       hns::writeGesturalSigml(fromText("hamflathand,hamextfingeru,hampalml,hamlrat,hamclose"));
