@@ -817,14 +817,10 @@ const CommandRegistration notation{
 const CommandRegistration validate{
     {"notation validate", "check a notation text: exit 0 when valid, 2 with the position when not",
      std::string("usage: signwright notation validate --system SYSTEM [--json] TEXT|-\n\n") +
-         "Prints 'valid' (exit 0) or the first problem with its byte offset (exit 2). What is
-"
-         "unusual but readable is a warning: on stderr, and under \"warnings\" with --json
-"
-         "(beside \"issues\", the errors); warnings leave the text valid. HamNoSys reads
-"
-         "Unicode, symbol names, H-SiGML and gestural SiGML.
-" +
+         "Prints 'valid' (exit 0) or the first problem with its byte offset (exit 2). What is\n"
+         "unusual but readable is a warning: on stderr, and under \"warnings\" with --json\n"
+         "(beside \"issues\", the errors); warnings leave the text valid. HamNoSys reads\n"
+         "Unicode, symbol names, H-SiGML and gestural SiGML.\n" +
          kSystems,
      runValidate}};
 
