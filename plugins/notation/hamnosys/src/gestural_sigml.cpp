@@ -1416,6 +1416,15 @@ class Writer {
         std::all_of(hands.nonDominant->places.begin(), hands.nonDominant->places.end(),
                     isHandPlace) &&
         !hands.dominant.contact && !hands.nonDominant->contact;
+    if (handsOnly && hands.contact) {
+      // [ part hamplus part ] contact, the contact read with the bracket.
+      XmlElement constellation{"handconstellation", {}, {}, ""};
+      set(constellation, "contact", std::string(suffix(hands.contact, "ham")));
+      constellation.children.push_back(oneLocation(hands.dominant));
+      constellation.children.push_back(oneLocation(*hands.nonDominant));
+      bodyAfter(constellation, following, next);
+      return constellation;
+    }
     if (handsOnly && next < following.size() && following[next].kind == ActionKind::Target &&
         following[next].target && following[next].symbols.empty() &&
         contactOnly(*following[next].target)) {
