@@ -29,8 +29,9 @@ void resetState(const plugin::RenderTarget& target) {
   glDisable(GL_SCISSOR_TEST);
 }
 
-// The shaded styles' state for drawing into the bound framebuffer, cleared if `clear`.
-void prepareShaded(const plugin::RenderTarget& target, const ViewSetup& setup, bool clear) {
+// The shaded styles' state for drawing into the bound framebuffer; its colour cleared to the
+// background unless `keepColour`, its depth always.
+void prepareShaded(const plugin::RenderTarget& target, const ViewSetup& setup, bool keepColour) {
   glViewport(0, 0, target.width, target.height);
   glDisable(GL_SCISSOR_TEST);
   glEnable(GL_CULL_FACE);
@@ -38,10 +39,8 @@ void prepareShaded(const plugin::RenderTarget& target, const ViewSetup& setup, b
   glFrontFace(GL_CCW);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
-  if (clear) {
-    glClearColor(setup.background.x, setup.background.y, setup.background.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  }
+  glClearColor(setup.background.x, setup.background.y, setup.background.z, 1.0f);
+  glClear(keepColour ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
 }
@@ -338,7 +337,7 @@ Result<bool> GlRenderer::Impl::reuseBackground(ContextResources& gl, const plugi
       return made.error();
     }
     glBindFramebuffer(GL_FRAMEBUFFER, gl.background.framebuffer);
-    prepareShaded(target, setup, true);
+    prepareShaded(target, setup, false);
     if (lifelike) {
       drawLifelikeBox(gl, scene, setup);
     } else {
@@ -346,12 +345,14 @@ Result<bool> GlRenderer::Impl::reuseBackground(ContextResources& gl, const plugi
     }
     gl.backgroundReady = true;
   }
-  // Equal sizes and sample counts: llvmpipe copies the samples as they are.
+  // Equal sizes and sample counts: llvmpipe copies the samples as they are. The colour only: the
+  // box is convex and only its far faces are drawn, so it is behind everything inside it and its
+  // depth decides nothing (the depth is cleared instead, in the rasterizer's threads).
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.background.framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl.multisampled.framebuffer);
   glBlitFramebuffer(0, 0, target.width, target.height, 0, 0, target.width, target.height,
-                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
   return true;
 }
 
@@ -376,7 +377,7 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
   if (!reused.ok()) return reused.error();
   const bool boxDrawn = *reused;
   glBindFramebuffer(GL_FRAMEBUFFER, gl.multisampled.framebuffer);
-  prepareShaded(target, setup, !boxDrawn);
+  prepareShaded(target, setup, boxDrawn);
   if (lifelike) {
     drawLifelike(gl, scene, entry, setup, boxDrawn);
   } else {

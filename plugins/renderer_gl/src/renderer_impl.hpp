@@ -84,7 +84,7 @@ struct GlRenderer::Impl {
   void drawLifelikeBox(ContextResources& gl, const plugin::Scene& scene, const ViewSetup& setup);
   void drawWireframeBox(ContextResources& gl, const plugin::Scene& scene, const ViewSetup& setup);
   // A view that repeats the last one (a clip's frames from one camera) has its environment box
-  // drawn once into `gl.background` and copied, colour and depth, into the multisampled
+  // drawn once into `gl.background` and its colour copied into the multisampled
   // framebuffer for every frame after: whether it was copied. The first draw of a view draws
   // the box itself (no copy is worth it for a view drawn once).
   Result<bool> reuseBackground(ContextResources& gl, const plugin::Scene& scene,
