@@ -101,8 +101,9 @@ struct ContextResources {
   MeshBuffers floorPatch;  // the floor under the signer, drawn again with its shadow
   std::map<std::uint64_t, MeshBuffers> meshes;  // per posed id
   Framebuffer multisampled, outline, readback;
-  // The environment box of the last view drawn, kept (colour and depth) while views repeat.
-  Framebuffer background;
+  // The environment box of the last view drawn, kept while views repeat; and a second
+  // multisampled framebuffer that repeated views draw into in turn with `multisampled`.
+  Framebuffer background, multisampledSpare;
   BackgroundKey lastBackground;
   bool backgroundReady = false;
   int maxSamples = 1;
@@ -128,6 +129,7 @@ struct ContextResources {
     destroy(outline, true);
     destroy(readback, false);
     destroy(background, false);
+    destroy(multisampledSpare, false);
     backgroundReady = false;
     if (sentinel) glDeleteBuffers(1, &sentinel);
     sentinel = 0;

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -344,6 +345,14 @@ Result<bool> GlRenderer::Impl::reuseBackground(ContextResources& gl, const plugi
       drawWireframeBox(gl, scene, setup);
     }
     gl.backgroundReady = true;
+  }
+  // Into the other multisampled framebuffer than the last frame's: llvmpipe waits for every
+  // queued draw before it copies into a framebuffer that a queued draw still writes, and would
+  // sit idle (the frame before being drawn) instead of drawing while the copy is made.
+  std::swap(gl.multisampled, gl.multisampledSpare);
+  if (Status made = ensureMultisampled(gl.multisampled, target.width, target.height, samples);
+      !made) {
+    return made.error();
   }
   // Equal sizes and sample counts: llvmpipe copies the samples as they are. The colour only: the
   // box is convex and only its far faces are drawn, so it is behind everything inside it and its

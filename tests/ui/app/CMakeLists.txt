@@ -22,9 +22,16 @@ endforeach()
 
 # The export flow of drawn kinds: a headless OpenGL context for the zoo's dots renderer (label
 # render, left out of the sanitizer run like the other tests that make GL contexts).
-signwright_add_test(app_render_tests SOURCES export_drawn_test.cpp
+# The frames of a clip drawn one ahead (render_frames_test.cpp) with the OpenGL renderer too.
+signwright_add_test(app_render_tests SOURCES export_drawn_test.cpp render_frames_test.cpp
                     LIBS Signwright::app LABELS render)
 target_include_directories(app_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(app_render_tests PRIVATE
+  SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}"
   SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo")
 add_dependencies(app_render_tests signwright_plugin_zoo)
+foreach(needed sw_avatar_generated sw_renderer_gl)
+  if(TARGET ${needed})
+    add_dependencies(app_render_tests ${needed})
+  endif()
+endforeach()

@@ -358,26 +358,37 @@ Result<ExportResult> runExport(std::unique_ptr<plugin::PluginRegistry> registry,
     auto sink = (*exporter)->openFrames(clip, plan.kind.file.id, temporary);
     if (!sink) return fail(sink.error());
     progress.progress(0, count);
+    // Drawn one frame ahead: frame f is handed to the exporter while f + 1 is being drawn.
+    std::size_t added = 0;
+    auto hand = [&](Result<std::optional<RgbaImage>> image, std::size_t f) -> Status {
+      if (!image) return Error{"frame " + std::to_string(f) + ": " + image.error().message};
+      if (!*image) return {};
+      plugin::Image frame;
+      frame.width = (*image)->width;
+      frame.height = (*image)->height;
+      frame.rgba = std::move((*image)->rgba);
+      if (Status taken = (*sink)->add(std::move(frame)); !taken) {
+        return Error{"frame " + std::to_string(added) + ": " + taken.error().message};
+      }
+      progress.progress(++added, count);
+      return {};
+    };
     for (std::size_t f = 0; f < count; ++f) {
       if (progress.cancelled()) {
         sink->reset();
         return fail(Error{"cancelled"});
       }
-      auto image =
-          session->render(clip.postures[f], look, settings.camera, settings.width, settings.height);
-      if (!image) {
+      if (Status handed = hand(session->renderNext(clip.postures[f], look, settings.camera,
+                                                   settings.width, settings.height),
+                               f);
+          !handed) {
         sink->reset();
-        return fail(Error{"frame " + std::to_string(f) + ": " + image.error().message});
+        return fail(handed.error());
       }
-      plugin::Image frame;
-      frame.width = image->width;
-      frame.height = image->height;
-      frame.rgba = std::move(image->rgba);
-      if (Status added = (*sink)->add(std::move(frame)); !added) {
-        sink->reset();
-        return fail(Error{"frame " + std::to_string(f) + ": " + added.error().message});
-      }
-      progress.progress(f + 1, count);
+    }
+    if (Status handed = hand(session->finishFrames(), count - 1); !handed) {
+      sink->reset();
+      return fail(handed.error());
     }
     if (progress.cancelled()) {
       sink->reset();

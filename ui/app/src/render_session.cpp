@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#include <epoxy/gl.h>
 
 #include "signwright/app/label_font.hpp"
 #include "signwright/kernel/arm_ik.hpp"
@@ -67,6 +70,7 @@ Result<std::unique_ptr<RenderSession>> RenderSession::open(
 
 RenderSession::~RenderSession() {
   // GL objects go with the context they were made in, while it is current.
+  if (context_ && context_->makeCurrent()) releaseFrameBuffers();
   if (renderer_ && context_ && context_->makeCurrent()) renderer_->releaseGraphicsResources();
   renderer_.reset();
   context_.reset();
@@ -85,6 +89,109 @@ Result<RgbaImage> RenderSession::render(const Posture& input, const SceneLook& l
   out.height = image->height;
   out.rgba = std::move(image->rgba);
   return out;
+}
+
+Status RenderSession::ensureFrameBuffer(FrameBuffer& buffer, int width, int height) {
+  if (buffer.framebuffer && buffer.width == width && buffer.height == height) return {};
+  if (buffer.framebuffer) {
+    glDeleteFramebuffers(1, &buffer.framebuffer);
+    glDeleteRenderbuffers(1, &buffer.colour);
+  }
+  buffer = FrameBuffer{};
+  glGenFramebuffers(1, &buffer.framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, buffer.framebuffer);
+  glGenRenderbuffers(1, &buffer.colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, buffer.colour);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffer.colour);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) return Error{"the frame's framebuffer is incomplete"};
+  buffer.width = width;
+  buffer.height = height;
+  return {};
+}
+
+RgbaImage RenderSession::readBack(FrameBuffer& buffer) {
+  RgbaImage image;
+  image.width = buffer.width;
+  image.height = buffer.height;
+  const std::size_t row = static_cast<std::size_t>(buffer.width) * 4;
+  image.rgba.resize(row * static_cast<std::size_t>(buffer.height));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, buffer.framebuffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, buffer.width, buffer.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  // GL rows run from the bottom; images from the top.
+  std::vector<std::uint8_t> swap(row);
+  for (int y = 0; y < buffer.height / 2; ++y) {
+    std::uint8_t* a = image.rgba.data() + static_cast<std::size_t>(y) * row;
+    std::uint8_t* b = image.rgba.data() + static_cast<std::size_t>(buffer.height - 1 - y) * row;
+    std::memcpy(swap.data(), a, row);
+    std::memcpy(a, b, row);
+    std::memcpy(b, swap.data(), row);
+  }
+  buffer.pending = false;
+  return image;
+}
+
+void RenderSession::releaseFrameBuffers() {
+  for (FrameBuffer& buffer : frames_) {
+    if (buffer.framebuffer) {
+      glDeleteFramebuffers(1, &buffer.framebuffer);
+      glDeleteRenderbuffers(1, &buffer.colour);
+    }
+    buffer = FrameBuffer{};
+  }
+}
+
+Result<std::optional<RgbaImage>> RenderSession::renderNext(const Posture& input,
+                                                           const SceneLook& look,
+                                                           render::CameraPreset camera, int width,
+                                                           int height) {
+  if (width < 1 || height < 1 || width > plugin::kMaxImageSize || height > plugin::kMaxImageSize) {
+    return Error{"the image size must be 1 to " + std::to_string(plugin::kMaxImageSize) +
+                 " pixels a side"};
+  }
+  FrameBuffer& buffer = frames_[nextFrame_];
+  FrameBuffer& previous = frames_[1 - nextFrame_];
+  if (Status made = ensureFrameBuffer(buffer, width, height); !made) return made.error();
+  Posture posture = input;
+  fillComputedFields(posture);
+  const plugin::Scene scene =
+      composeScene(bodyModel_.get(), posture, render::presetCamera(camera, posture), look);
+  plugin::RenderTarget target;
+  target.framebuffer = buffer.framebuffer;
+  target.width = width;
+  target.height = height;
+  if (frameMode_ != FrameMode::Offscreen) {
+    Status drawn = renderer_->draw(scene, target);
+    if (!drawn && frameMode_ == FrameMode::Pipelined) return drawn.error();
+    // A renderer that draws offscreen only (drawImage) refuses the first draw: each frame is
+    // then drawn and given back at once.
+    frameMode_ = drawn ? FrameMode::Pipelined : FrameMode::Offscreen;
+  }
+  if (frameMode_ == FrameMode::Offscreen) {
+    auto image = renderer_->drawImage(scene, width, height);
+    if (!image) return image.error();
+    RgbaImage out;
+    out.width = image->width;
+    out.height = image->height;
+    out.rgba = std::move(image->rgba);
+    return std::optional<RgbaImage>(std::move(out));
+  }
+  // Handed to the rasterizer now; the frame before is read back while this one is drawn.
+  glFlush();
+  buffer.pending = true;
+  nextFrame_ = 1 - nextFrame_;
+  if (!previous.pending) return std::optional<RgbaImage>();
+  return std::optional<RgbaImage>(readBack(previous));
+}
+
+Result<std::optional<RgbaImage>> RenderSession::finishFrames() {
+  FrameBuffer& last = frames_[1 - nextFrame_];
+  if (!last.pending) return std::optional<RgbaImage>();
+  return std::optional<RgbaImage>(readBack(last));
 }
 
 namespace {

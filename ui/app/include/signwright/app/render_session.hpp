@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -70,8 +71,32 @@ class RenderSession {
   Result<RgbaImage> render(const Posture& posture, const SceneLook& look,
                            render::CameraPreset camera, int width, int height);
 
+  // Frames of a clip, drawn as render() draws them but one behind: each call queues the drawing
+  // of `posture` and gives back the image of the frame queued by the call before (none after the
+  // first call); finishFrames() gives the last one. While the renderer's threads draw one frame
+  // (llvmpipe rasterizes on threads of its own), the caller poses and queues the next. With a
+  // renderer that draws offscreen only (its draw() refuses the first frame), each call gives
+  // back its own frame and finishFrames() none.
+  Result<std::optional<RgbaImage>> renderNext(const Posture& posture, const SceneLook& look,
+                                              render::CameraPreset camera, int width, int height);
+  Result<std::optional<RgbaImage>> finishFrames();
+
  private:
   RenderSession() = default;
+  // The two framebuffers renderNext() draws into in turn (colour only: the renderer draws into
+  // its own multisampled one and resolves into these).
+  struct FrameBuffer {
+    std::uint32_t framebuffer = 0, colour = 0;
+    int width = 0, height = 0;
+    bool pending = false;  // holds a frame not yet read back
+  };
+  Status ensureFrameBuffer(FrameBuffer& buffer, int width, int height);
+  RgbaImage readBack(FrameBuffer& buffer);
+  void releaseFrameBuffers();
+  FrameBuffer frames_[2];
+  int nextFrame_ = 0;
+  enum class FrameMode { Unknown, Pipelined, Offscreen };
+  FrameMode frameMode_ = FrameMode::Unknown;
 
   std::unique_ptr<plugin::PluginRegistry> registry_;
   plugin::PluginPtr<plugin::BodyModel> bodyModel_;
