@@ -12,4 +12,6 @@ target_include_directories(signwright_notation_bridge PUBLIC ${CMAKE_CURRENT_SOU
 target_link_libraries(signwright_notation_bridge PUBLIC Signwright::kernel Signwright::lexicon)
 signwright_notation_data(signwright_notation_bridge ${CMAKE_CURRENT_SOURCE_DIR}/data/body_locations.json
                          signwright::notation::detail bodyLocationsJsonText)
+signwright_notation_data(signwright_notation_bridge ${CMAKE_CURRENT_SOURCE_DIR}/data/non_manual.json
+                         signwright::notation::detail nonManualJsonText)
 signwright_warnings(signwright_notation_bridge)

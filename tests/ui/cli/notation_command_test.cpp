@@ -118,5 +118,40 @@ TEST(NotationSeed, SeedsEverySignWritingHandSymbol) {
       << table.out;
 }
 
+// The sign `notation seed` prints for a SignWriting text, with the printed text beside it.
+struct SeededSign {
+  nlohmann::json sign;
+  std::string out;
+};
+SeededSign seedSignWriting(const std::string& fsw) {
+  auto seeded =
+      runSignwright({"notation", "seed", "--system", "signwriting", "--db", lexicon(), fsw});
+  EXPECT_EQ(seeded.exitCode, 0) << fsw << ": " << seeded.err;
+  return {nlohmann::json::parse(seeded.out, nullptr, false), seeded.out};
+}
+
+// Raised brows (S30a00) seed the lexicon's facial signal surprise on every key, which the lexicon
+// resolves when the sign is transcribed; puffed cheeks (S32a00) have none and the note names them.
+TEST(NotationSeed, SeedsTheFacialSignalOfRaisedBrows) {
+  const auto brows = seedSignWriting("M540x560S2ff00482x483S30a00482x483S14720488x509");
+  ASSERT_TRUE(brows.sign.is_object()) << brows.out;
+  ASSERT_TRUE(brows.sign["parts"][0].contains("use")) << brows.out;
+  EXPECT_EQ(brows.sign["parts"][0]["use"]["facial"], "surprise") << brows.out;
+  EXPECT_NE(brows.sign.value("note", "")
+                .find("browsRaised (S30a00) seeded as the facial signal surprise"),
+            std::string::npos)
+      << brows.out;
+  auto transcribed = runSignwright(
+      {"notation", "transcribe", "--system", "signwriting", "--db", lexicon(), "-"}, brows.out);
+  EXPECT_EQ(transcribed.exitCode, 0) << transcribed.err;
+
+  const auto cheeks = seedSignWriting("M540x560S2ff00482x483S32a00482x483S14720488x509");
+  ASSERT_TRUE(cheeks.sign.is_object()) << cheeks.out;
+  EXPECT_TRUE(cheeks.sign["parts"][0].contains("posture")) << cheeks.out;
+  EXPECT_NE(cheeks.sign.value("note", "").find("cheeksPuffed (S32a00): no facial signal"),
+            std::string::npos)
+      << cheeks.out;
+}
+
 }  // namespace
 }  // namespace signwright::test

@@ -134,5 +134,28 @@ TEST(NotationGesturalSigml, SeedsEachSignOfADocument) {
   EXPECT_EQ(sign["gloss"], "I");
 }
 
+// A gestural sign with an eye_brows tier (RB: both raised) seeds the lexicon's facial signal
+// surprise on every key; the lexicon resolves it when the sign is transcribed.
+TEST(NotationGesturalSigml, AnEyeBrowsTierSeedsTheFacialSignal) {
+  const std::string what =
+      "<sigml><hamgestural_sign gloss=\"WHAT\"><sign_nonmanual><facialexpr_tier>"
+      "<eye_brows movement=\"RB\"/></facialexpr_tier></sign_nonmanual><sign_manual>"
+      "<handconfig handshape=\"flat\"/><handconfig extfidir=\"u\" palmor=\"l\"/>"
+      "<location_bodyarm location=\"chest\"/></sign_manual></hamgestural_sign></sigml>";
+  auto seeded =
+      runSignwright({"notation", "seed", "--system", "hamnosys", "--db", lexicon(), "-"}, what);
+  ASSERT_EQ(seeded.exitCode, 0) << seeded.err;
+  const auto sign = nlohmann::json::parse(seeded.out, nullptr, false);
+  ASSERT_FALSE(sign.is_discarded()) << seeded.out;
+  EXPECT_EQ(sign["gloss"], "WHAT");
+  ASSERT_TRUE(sign["parts"][0].contains("use")) << seeded.out;
+  EXPECT_EQ(sign["parts"][0]["use"]["facial"], "surprise") << seeded.out;
+  EXPECT_EQ(sign.value("note", "").find("the non-manual part is not seeded"), std::string::npos)
+      << seeded.out;
+  auto transcribed = runSignwright(
+      {"notation", "transcribe", "--system", "hamnosys", "--db", lexicon(), "-"}, seeded.out);
+  EXPECT_EQ(transcribed.exitCode, 0) << transcribed.err;
+}
+
 }  // namespace
 }  // namespace signwright::test

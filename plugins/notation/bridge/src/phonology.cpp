@@ -18,7 +18,8 @@
 namespace signwright::notation {
 namespace detail {
 std::string_view bodyLocationsJsonText();  // generated from data/body_locations.json
-}
+std::string_view nonManualJsonText();      // generated from data/non_manual.json
+}  // namespace detail
 
 namespace {
 
@@ -101,6 +102,46 @@ Json postureJson(const Posture& posture) {
   options.includeComputed = false;
   options.onlyNonDefault = true;
   return postureToJson(posture, options);
+}
+
+// The non-manual features (data/non_manual.json), part of the program like the locations.
+struct NonManualRow {
+  std::string feature;
+  std::string facialSignal;  // "" for none
+  std::vector<int> signWritingBases;
+  std::vector<std::pair<std::string, std::string>> sigmlTags;  // element, tag ("*": any)
+};
+
+std::vector<NonManualRow> readNonManual() {
+  std::vector<NonManualRow> rows;
+  const auto document = nlohmann::json::parse(detail::nonManualJsonText());
+  for (const auto& entry : document.at("features")) {
+    NonManualRow row;
+    row.feature = entry.at("feature").get<std::string>();
+    if (!entry.at("facialSignal").is_null()) {
+      row.facialSignal = entry.at("facialSignal").get<std::string>();
+    }
+    for (const auto& base : entry.at("signwriting")) {
+      row.signWritingBases.push_back(std::stoi(base.get<std::string>(), nullptr, 16));
+    }
+    for (const auto& [element, tags] : entry.at("sigml").items()) {
+      for (const auto& tag : tags) row.sigmlTags.emplace_back(element, tag.get<std::string>());
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+const std::vector<NonManualRow>& nonManualRows() {
+  static const std::vector<NonManualRow> rows = readNonManual();
+  return rows;
+}
+
+const NonManualRow* nonManualRow(std::string_view feature) {
+  for (const NonManualRow& row : nonManualRows()) {
+    if (row.feature == feature) return &row;
+  }
+  return nullptr;
 }
 
 struct HandPose {
@@ -272,6 +313,84 @@ const lexicon::HandConfigurationEntry* HandShapeCatalog::nearest(const HandConfi
   return best;
 }
 
+bool isNonManualFeature(std::string_view feature) {
+  return nonManualRow(feature) != nullptr;
+}
+
+std::string_view facialSignalFor(std::string_view feature) {
+  const NonManualRow* row = nonManualRow(feature);
+  return row ? std::string_view(row->facialSignal) : std::string_view();
+}
+
+std::string_view nonManualOfSignWriting(int base) {
+  for (const NonManualRow& row : nonManualRows()) {
+    if (std::find(row.signWritingBases.begin(), row.signWritingBases.end(), base) !=
+        row.signWritingBases.end()) {
+      return row.feature;
+    }
+  }
+  return {};
+}
+
+std::string_view nonManualOfSigml(std::string_view element, std::string_view tag) {
+  for (const NonManualRow& row : nonManualRows()) {
+    for (const auto& [e, t] : row.sigmlTags) {
+      if (e == element && (t == "*" || t == tag)) return row.feature;
+    }
+  }
+  return {};
+}
+
+namespace {
+// The facial signal a sign is seeded with: the first feature's that has one. The others are named
+// in `notes`: without a facial signal, or with another one than the sign's.
+std::string seededFacialSignal(const std::vector<NonManualFeature>& features,
+                               std::vector<std::string>& notes) {
+  std::string facial;
+  for (const NonManualFeature& f : features) {
+    const std::string_view signal = facialSignalFor(f.feature);
+    const std::string what = "non-manual " + f.feature + " (" + f.from + ")";
+    if (signal.empty()) {
+      notes.push_back(what + ": no facial signal of the lexicon, not seeded");
+    } else if (facial.empty()) {
+      facial = std::string(signal);
+      notes.push_back(what + " seeded as the facial signal " + facial);
+    } else if (signal != facial) {
+      notes.push_back(what + ": its facial signal " + std::string(signal) +
+                      " is not seeded, the sign has " + facial);
+    }
+  }
+  return facial;
+}
+
+// A key's posture as the sign document writes it: inline, or with a facial signal by names (the
+// facial signal, the hand shapes, then every other DOF and field the posture sets).
+void putPosture(Json& key, const Posture& posture, const std::string& facial,
+                const lexicon::HandConfigurationEntry* rightShape,
+                const lexicon::HandConfigurationEntry* leftShape) {
+  if (facial.empty()) {
+    key["posture"] = postureJson(posture);
+    return;
+  }
+  const Posture neutral = Posture::neutral();
+  PostureOverrides set;
+  for (std::size_t d = 0; d < kDofCount; ++d) {
+    const Dof dof = static_cast<Dof>(d);
+    if (posture[dof] != neutral[dof]) set.dofs.emplace_back(dof, posture[dof]);
+  }
+  for (std::size_t f = 0; f < kFieldCount; ++f) {
+    const Field field = static_cast<Field>(f);
+    if (posture[field] != neutral[field]) set.fields.emplace_back(field, posture[field]);
+  }
+  Json use = Json::object();
+  if (rightShape) use["rHandShape"] = rightShape->name;
+  if (leftShape) use["lHandShape"] = leftShape->name;
+  use["facial"] = facial;
+  if (!set.empty()) use["set"] = overridesToJson(set);
+  key["use"] = std::move(use);
+}
+}  // namespace
+
 Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
                                         const HandShapeCatalog& catalog, std::string_view gloss) {
   std::vector<std::string> notes = description.notes;
@@ -307,6 +426,21 @@ Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
     if (!shape) return shape.error();
     otherShape = *shape;
   }
+
+  // A shape of the notation's own has no name in the lexicon, so a key that uses a facial signal
+  // by name could not name it: such a sign keeps its postures inline, without the facial signal.
+  std::string facial = seededFacialSignal(description.nonManual, notes);
+  const bool ownRight = *dominantShape && description.dominant.ownShape &&
+                        *dominantShape == &*description.dominant.ownShape;
+  const bool ownLeft = otherShape && other && other->ownShape && otherShape == &*other->ownShape;
+  if (!facial.empty() && (ownRight || ownLeft)) {
+    notes.push_back("the facial signal " + facial +
+                    " is not seeded: a hand shape of the notation's own has no lexicon name");
+    facial.clear();
+  }
+  auto put = [&](Json& key, const Posture& posture) {
+    putPosture(key, posture, facial, *dominantShape, otherShape);
+  };
 
   const HandPose right = handPose(description.dominant, Side::Right, *dominantShape);
   std::optional<HandPose> left;
@@ -358,8 +492,8 @@ Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
   const Posture start = build(rightStart, leftStart, 0.0f, "start");
   parts.push_back({{"kind", "hold"},
                    {"label", std::string(locationName(description.dominant.location))},
-                   {"duration", 0.3},
-                   {"posture", postureJson(start)}});
+                   {"duration", 0.3}});
+  put(parts.back(), start);
   glm::vec3 rightAt = rightStart;
   glm::vec3 leftAt = leftStart;
   Posture previous = start;
@@ -382,7 +516,8 @@ Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
       Posture posture = build(rightTarget, leftTarget, twist, "movement", turn);
       if (samePosture(posture, previous)) return;  // nothing would move
       time += duration;
-      keyframes.push_back({{"time", time}, {"posture", postureJson(posture)}});
+      keyframes.push_back({{"time", time}});
+      put(keyframes.back(), posture);
       previous = posture;
     };
     for (int r = 0; r < std::max(1, movement.repetitions); ++r) {
@@ -432,10 +567,8 @@ Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
     }
   }
   if (parts.size() > 1) {
-    parts.push_back({{"kind", "hold"},
-                     {"label", "end"},
-                     {"duration", 0.2},
-                     {"posture", postureJson(previous)}});
+    parts.push_back({{"kind", "hold"}, {"label", "end"}, {"duration", 0.2}});
+    put(parts.back(), previous);
   }
   // A sign needs a gloss; a seed without one is "UNTITLED" until the user names it.
   const std::string name = gloss.empty() ? std::string("UNTITLED") : std::string(gloss);
@@ -532,12 +665,17 @@ nlohmann::ordered_json descriptionToJson(const SignDescription& description) {
                          {"size", std::round(m.size * 1000.0) / 1000.0},
                          {"repetitions", m.repetitions}});
   }
+  Json nonManual = Json::array();
+  for (const NonManualFeature& f : description.nonManual) {
+    nonManual.push_back({{"feature", f.feature}, {"from", f.from}});
+  }
   return {
       {"system", description.system},
       {"dominant", handJson(description.dominant)},
       {"nonDominant", description.nonDominant ? handJson(*description.nonDominant) : Json(nullptr)},
       {"symmetric", description.symmetric},
       {"movements", std::move(movements)},
+      {"nonManual", std::move(nonManual)},
       {"notes", description.notes}};
 }
 

@@ -252,6 +252,7 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
   std::vector<Token> tokens;
   std::size_t size = text.size();
   std::vector<std::string> notes;
+  std::vector<NonManualFeature> nonManual;
   if (looksLikeXml(text)) {
     SigmlDocument document;
     if (auto error = parseSigml(text, document)) {
@@ -262,16 +263,28 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
     // What the description cannot hold is said: gestural SiGML left out of HamNoSys, and the
     // non-manual part (the SiGML text keeps it).
     notes.insert(notes.end(), first.notes.begin(), first.notes.end());
-    if (!first.nonManual.empty()) {
-      std::string nonManual = "the non-manual part is not seeded:";
-      for (const XmlElement& element : first.nonManual) {
-        nonManual += " " + element.name;
-        for (const auto& [name, value] : element.attributes) nonManual += " " + name + "=" + value;
-        if (!element.children.empty()) nonManual += " (...)";
-        nonManual += ";";
+    // The elements the bridge's non-manual table lists (hnm_eyebrows tag="RB", ...; gestural
+    // tiers arrive as them) fill the non-manual part; the others are named.
+    std::string unread;
+    for (const XmlElement& element : first.nonManual) {
+      const std::string* tag = nullptr;
+      for (const auto& [name, value] : element.attributes) {
+        if (name == "tag") tag = &value;
       }
-      nonManual.pop_back();
-      notes.push_back(nonManual);
+      const std::string_view feature =
+          tag && element.children.empty() ? nonManualOfSigml(element.name, *tag) : "";
+      if (!feature.empty()) {
+        nonManual.push_back({std::string(feature), element.name + " tag=" + *tag});
+        continue;
+      }
+      unread += " " + element.name;
+      for (const auto& [name, value] : element.attributes) unread += " " + name + "=" + value;
+      if (!element.children.empty()) unread += " (...)";
+      unread += ";";
+    }
+    if (!unread.empty()) {
+      unread.pop_back();
+      notes.push_back("the non-manual part is not seeded:" + unread);
     }
     // A document of several signs (a compound, a phrase) seeds its first.
     if (document.signs.size() > 1) {
@@ -289,6 +302,7 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
   description.system = "hamnosys";
   description.text = std::string(text);
   description.notes = std::move(notes);
+  description.nonManual = std::move(nonManual);
   std::optional<Location> dominantLocation;
   if (sign.location) dominantLocation = sign.location->dominant;
   description.dominant = readHand(sign.handShape.dominant, sign.orientation.dominant,

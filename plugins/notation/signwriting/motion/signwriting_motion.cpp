@@ -348,7 +348,13 @@ Result<SignDescription> describe(std::string_view text, const notation::HandShap
     } else if (categoryOf(key) == SymbolCategory::Movement) {
       unread(unreadMovements, key);
     } else if (categoryOf(key) == SymbolCategory::Head && key.base != kHead.base) {
-      unread(unreadFaces, key);
+      // Head and face symbols the bridge's non-manual table lists fill the non-manual part.
+      const std::string_view feature = nonManualOfSignWriting(key.base);
+      if (feature.empty()) {
+        unread(unreadFaces, key);
+      } else {
+        description.nonManual.push_back({std::string(feature), keyText(key)});
+      }
     }
   }
   if (!unreadMovements.empty()) {

@@ -91,9 +91,14 @@ TEST(SignWritingMovement, WhatIsNotSeededIsNamedInTheNote) {
   EXPECT_TRUE(noted(curve, "movement symbols not seeded: S28800"));
   const auto flick = describeWith("S21b00");
   EXPECT_TRUE(noted(flick, "movement symbols not seeded: S21b00"));
-  // Eyebrows and the like: the head circle places the hand, a face symbol goes into the note.
-  const auto face = describeWith("S30a00");
-  EXPECT_TRUE(noted(face, "head and face symbols not seeded: S30a00"));
+  // A face symbol the bridge's non-manual table does not list (mouth closed neutral) goes into the
+  // note; raised eyebrows fill the non-manual part instead.
+  const auto face = describeWith("S33b00");
+  EXPECT_TRUE(noted(face, "head and face symbols not seeded: S33b00"));
+  const auto brows = describeWith("S30a00");
+  EXPECT_FALSE(noted(brows, "head and face"));
+  ASSERT_EQ(brows.nonManual.size(), 1u);
+  EXPECT_EQ(brows.nonManual[0].feature, "browsRaised");
   EXPECT_FALSE(noted(describeWith("S20500"), "head and face"));
 }
 

@@ -94,6 +94,26 @@ struct Movement {
   int repetitions = 1;
 };
 
+// A non-manual feature the notation systems share (data/non_manual.json names them and maps each
+// onto a facial signal of the default lexicon, or onto none): "browsRaised", "browsFurrowed",
+// "eyesWide", "eyesSquint", "eyesClosed", "blink", "gaze", "mouthOpen", "mouthPursed", "tongue",
+// "cheeksPuffed", "headNod", "headShake", "headTilt".
+struct NonManualFeature {
+  std::string feature;  // one of the names above
+  std::string from;     // the notation's symbol or tier it was read from ("S30a", "eye_brows RB")
+};
+// Whether `feature` is one of the shared non-manual features.
+bool isNonManualFeature(std::string_view feature);
+// The lexicon's facial signal that realises a feature ("surprise" for "browsRaised"), or "" when
+// no facial signal of the lexicon does (head movements, gaze, tongue, ...).
+std::string_view facialSignalFor(std::string_view feature);
+// The feature a SignWriting head or face symbol writes, by its ISWA 2010 base (0x30a:
+// "browsRaised"), or "" for a symbol the table does not list.
+std::string_view nonManualOfSignWriting(int base);
+// The feature an H-SiGML non-manual element writes with its tag ("hnm_eyebrows", "RB":
+// "browsRaised"), or "" for one the table does not list.
+std::string_view nonManualOfSigml(std::string_view element, std::string_view tag);
+
 struct SignDescription {
   std::string system;  // "hamnosys", "stokoe", "signwriting"
   std::string text;    // the notation it was read from
@@ -101,7 +121,8 @@ struct SignDescription {
   std::optional<HandDescription> nonDominant;
   bool symmetric = false;  // the non-dominant hand mirrors the dominant one
   std::vector<Movement> movements;
-  std::vector<std::string> notes;  // what the notation said that the seed left out
+  std::vector<NonManualFeature> nonManual;  // in the order the notation wrote them
+  std::vector<std::string> notes;           // what the notation said that the seed left out
 };
 
 // Hand configurations with their codes in the notation systems, from a lexicon.
@@ -133,7 +154,10 @@ class HandShapeCatalog {
 // over the movements: the keys of movement m of M take the orientation m+1 M-ths of the way (a
 // sign without movements gets one move in place to the end orientation). Postures are inline; hand
 // shapes come from the catalog (the error names a code the catalog does not know), arms from
-// inverse kinematics.
+// inverse kinematics. Non-manual features with a facial signal (facialSignalFor) give every key the
+// first one's facial signal: the keys then use {"facial": NAME, "set": {...}}, the hand shapes by
+// their lexicon names; a feature without a facial signal, or with another one than the sign already
+// has, is named in the sign's note.
 Result<nlohmann::ordered_json> seedSign(const SignDescription& description,
                                         const HandShapeCatalog& catalog,
                                         std::string_view gloss = "");
