@@ -1193,7 +1193,7 @@ class Writer {
         if (m == codeOf("hamnonipsi")) set(out, "nonipsi", "true");
       }
     }
-    configuration(out.children, &sign.handShape, &sign.orientation);
+    configuration(out.children, &sign.handShape, &sign.orientation, false);
     std::size_t next = 0;
     if (sign.location) out.children.push_back(placeOf(*sign.location, sign.actions, next));
     actions(out.children, sign.actions, next);
@@ -1269,13 +1269,19 @@ class Writer {
     shapeAttributes(e, value.shape, "");
     if (value.between) shapeAttributes(e, *value.between, "second_");
   }
-  void orientationValue(XmlElement& e, const Orientation& o) {
-    set(e, "extfidir", std::string(suffix(o.extendedFinger, "hamextfinger")));
+  // A change may leave the finger direction or the palm out (the reader keeps the current one);
+  // a sign's first handconfig needs both.
+  void orientationValue(XmlElement& e, const Orientation& o, bool change) {
+    if (!change && !o.extendedFinger) refuse("an orientation without an extended finger direction");
+    if (!change && !o.palm) {
+      refuse("an orientation with the palm left out (the first handconfig needs palmor)");
+    }
+    if (o.extendedFinger) set(e, "extfidir", std::string(suffix(o.extendedFinger, "hamextfinger")));
     if (o.extendedFingerBetween) {
       set(e, "second_extfidir", std::string(suffix(o.extendedFingerBetween, "hamextfinger")));
     }
     if (o.relative) set(e, "rel_palmor", "true");
-    set(e, "palmor", std::string(suffix(o.palm, "hampalm")));
+    if (o.palm) set(e, "palmor", std::string(suffix(o.palm, "hampalm")));
     if (o.palmBetween) set(e, "second_palmor", std::string(suffix(o.palmBetween, "hampalm")));
   }
 
@@ -1296,13 +1302,14 @@ class Writer {
     out.push_back(std::move(split));
   }
   void configuration(std::vector<XmlElement>& out, const Hands<HandShapeValue>* shape,
-                     const Hands<Orientation>* orientation) {
+                     const Hands<Orientation>* orientation, bool change) {
     if (shape) {
       handconfig(out, *shape, [this](XmlElement& e, const HandShapeValue& v) { shapeValue(e, v); });
     }
     if (orientation) {
-      handconfig(out, *orientation,
-                 [this](XmlElement& e, const Orientation& o) { orientationValue(e, o); });
+      handconfig(out, *orientation, [this, change](XmlElement& e, const Orientation& o) {
+        orientationValue(e, o, change);
+      });
     }
   }
 
@@ -1550,7 +1557,7 @@ class Writer {
         XmlElement target{"tgt_motion", {}, {}, ""};
         target.children.push_back({"changeposture", {}, {}, ""});
         configuration(target.children, a.handShape ? &*a.handShape : nullptr,
-                      a.orientation ? &*a.orientation : nullptr);
+                      a.orientation ? &*a.orientation : nullptr, true);
         modifiers(target, a.symbols, 1, "ham");
         return target;
       }

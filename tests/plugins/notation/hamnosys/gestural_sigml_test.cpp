@@ -478,3 +478,20 @@ TEST(GesturalSigml, WhatGesturalSigmlCannotHoldIsAnError) {
   EXPECT_NE(written.error().message.find("a location without a place"), std::string::npos)
       << written.error().message;
 }
+
+// HamNoSys lets the palm follow the finger direction; a sign's first handconfig cannot leave it
+// out (the reader needs palmor there), but a change may: what it leaves out stays as it was.
+TEST(GesturalSigml, APalmLeftOutIsRefusedFirstAndWrittenOutInAChange) {
+  auto written =
+      hns::writeGesturalSigml(fromText("hamsymmpar,hamflathand,hamextfingeruo,hammoveo"));
+  ASSERT_FALSE(written);
+  EXPECT_NE(written.error().message.find("the palm left out"), std::string::npos)
+      << written.error().message;
+  const std::string text = "hamflathand,hamextfingeru,hampalml,hamchest,hamreplace,hamextfingeruo";
+  const std::string xml = gestural(fromText(text));
+  EXPECT_EQ(xml.find("palmor=\"\""), std::string::npos) << xml;
+  EXPECT_EQ(names(xml),
+            "hamflathand,hamextfingeru,hampalml,hamchest,hamreplace,hamextfingeruo,"
+            "hampalml")
+      << xml;
+}
