@@ -58,6 +58,9 @@ inline Group groupOf(char32_t code) {
   return code < 0x80 ? kGroups.ascii[code] : Group::Meta;
 }
 
+// The deepest nesting of movement brackets read (a limit, not a figure of any dictionary).
+constexpr int kMaxBracketDepth = 64;
+
 class Parser {
  public:
   Parser(const std::vector<Token>& tokens, std::size_t textSize)
@@ -558,6 +561,13 @@ class Parser {
 
   bool readBracket(std::vector<Action>& actions, int depth, ActionKind kind, char32_t close) {
     const std::size_t open = i_;
+    // Dictionaries nest a few brackets deep; a bound keeps the reader's recursion off the stack's
+    // end for any text.
+    if (depth >= kMaxBracketDepth) {
+      return failAt(open, "brackets nested too deeply at offset " +
+                              std::to_string(tokens_[open].offset) + " (more than " +
+                              std::to_string(kMaxBracketDepth) + " levels)");
+    }
     Action action;
     action.kind = kind;
     ++i_;

@@ -309,3 +309,33 @@ TEST(Sigml, ErrorsPointIntoTheXml) {
     EXPECT_EQ(error->offset, c.xml.find(c.where)) << c.xml;
   }
 }
+
+namespace {
+
+// Movement brackets nested n deep around one movement, as symbol names.
+std::string nested(int n) {
+  std::string text = "hamflathand,hamextfingeru,hampalml";
+  for (int i = 0; i < n; ++i) text += ",hamparbegin";
+  text += ",hammoveu";
+  for (int i = 0; i < n; ++i) text += ",hamparend";
+  return text;
+}
+
+}  // namespace
+
+// The reader's recursion is bounded: 64 levels read, deeper is an error at the bracket that
+// goes too deep (found by fuzz_hamnosys as a stack overflow at a few thousand levels).
+TEST(Nesting, DeepBracketsAreRefusedAtTheBracketThatGoesTooDeep) {
+  hns::ManualSign sign;
+  EXPECT_FALSE(hns::parseManual(nested(64), sign));
+  for (const int depth : {65, 6000}) {
+    const auto error = hns::parseManual(nested(depth), sign);
+    ASSERT_TRUE(error) << depth;
+    EXPECT_NE(error->reason.find("nested too deeply at offset " + std::to_string(error->offset)),
+              std::string::npos)
+        << error->reason;
+    // The 65th hamparbegin: after the three symbols of the hand and 64 brackets.
+    EXPECT_EQ(error->offset, std::string("hamflathand,hamextfingeru,hampalml").size() + 1 +
+                                 64 * std::string("hamparbegin,").size());
+  }
+}
