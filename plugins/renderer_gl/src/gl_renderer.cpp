@@ -337,6 +337,7 @@ Result<bool> GlRenderer::Impl::reuseBackground(ContextResources& gl, const plugi
         !made) {
       return made.error();
     }
+    makeBox(gl.box, scene.environment);
     glBindFramebuffer(GL_FRAMEBUFFER, gl.background.framebuffer);
     prepareShaded(target, setup, false);
     if (lifelike) {
@@ -372,7 +373,6 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
   auto posedEntry = poseAndUpload(gl, scene, *level);
   if (!posedEntry.ok()) return posedEntry.error();
   const PosedEntry& entry = **posedEntry;
-  if (scene.environment.visible) makeBox(gl.box, scene.environment);
   const ViewSetup setup = viewFor(scene, target.width, target.height);
   const std::string& style = scene.style.empty() ? kLifelikeStyle : scene.style;
 
@@ -385,6 +385,8 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
   auto reused = reuseBackground(gl, scene, setup, target, samples, lifelike);
   if (!reused.ok()) return reused.error();
   const bool boxDrawn = *reused;
+  // The box's buffers are made when it is drawn here, not for a copied one.
+  if (scene.environment.visible && !boxDrawn) makeBox(gl.box, scene.environment);
   glBindFramebuffer(GL_FRAMEBUFFER, gl.multisampled.framebuffer);
   prepareShaded(target, setup, boxDrawn);
   if (lifelike) {

@@ -21,14 +21,19 @@ inline constexpr const char* kZooExporter = "org.signwright.zoo.csv-exporter";
 inline constexpr const char* kStickFigure = "org.signwright.zoo.stick-figure";
 inline constexpr const char* kDots = "org.signwright.zoo.dots";
 
-inline std::unique_ptr<plugin::PluginRegistry> zooRegistry() {
+// The plugins of one folder, loaded.
+inline std::unique_ptr<plugin::PluginRegistry> registryIn(const char* folder) {
   plugin::SearchPathInputs inputs;
-  inputs.options = {SIGNWRIGHT_PLUGIN_ZOO_DIR};
+  inputs.options = {folder};
   inputs.includeInstallPrefix = false;
   auto registry = std::make_unique<plugin::PluginRegistry>(plugin::pluginSearchPath(inputs));
   registry->discover();
   registry->loadAll();
   return registry;
+}
+
+inline std::unique_ptr<plugin::PluginRegistry> zooRegistry() {
+  return registryIn(SIGNWRIGHT_PLUGIN_ZOO_DIR);
 }
 
 inline std::string contentsOf(const fs::path& file) {

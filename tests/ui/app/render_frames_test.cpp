@@ -10,16 +10,6 @@
 namespace signwright::app::test_export {
 namespace {
 
-std::unique_ptr<plugin::PluginRegistry> realRegistry() {
-  plugin::SearchPathInputs inputs;
-  inputs.options = {SIGNWRIGHT_PLUGIN_DIR};
-  inputs.includeInstallPrefix = false;
-  auto registry = std::make_unique<plugin::PluginRegistry>(plugin::pluginSearchPath(inputs));
-  registry->discover();
-  registry->loadAll();
-  return registry;
-}
-
 // The right elbow bending a little more each frame.
 std::vector<Posture> bending(std::size_t count) {
   std::vector<Posture> frames;
@@ -66,8 +56,9 @@ void expectSameFrames(RenderSession& session, bool oneBehind, int width, int hei
 }
 
 TEST(RenderFrames, TheOpenGlRendererGivesEachFrameOneBehindAsRenderDrawsIt) {
-  auto session = RenderSession::open(realRegistry(), "org.signwright.avatar.generated",
-                                     "org.signwright.renderer.gl");
+  auto session =
+      RenderSession::open(registryIn(SIGNWRIGHT_PLUGIN_DIR), "org.signwright.avatar.generated",
+                          "org.signwright.renderer.gl");
   ASSERT_TRUE(session) << session.error().message;
   expectSameFrames(**session, true, 160, 120);
   // Another clip of another size, after the first.

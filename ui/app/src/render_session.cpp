@@ -153,6 +153,14 @@ Result<std::optional<RgbaImage>> RenderSession::renderNext(const Posture& input,
     return Error{"the image size must be 1 to " + std::to_string(plugin::kMaxImageSize) +
                  " pixels a side"};
   }
+  // A renderer that draws offscreen only (drawImage) refuses the first draw: each frame is then
+  // drawn by render() and given back at once.
+  auto atOnce = [&]() -> Result<std::optional<RgbaImage>> {
+    auto image = render(input, look, camera, width, height);
+    if (!image) return image.error();
+    return std::optional<RgbaImage>(std::move(image).value());
+  };
+  if (frameMode_ == FrameMode::Offscreen) return atOnce();
   FrameBuffer& buffer = frames_[nextFrame_];
   FrameBuffer& previous = frames_[1 - nextFrame_];
   if (Status made = ensureFrameBuffer(buffer, width, height); !made) return made.error();
@@ -164,22 +172,12 @@ Result<std::optional<RgbaImage>> RenderSession::renderNext(const Posture& input,
   target.framebuffer = buffer.framebuffer;
   target.width = width;
   target.height = height;
-  if (frameMode_ != FrameMode::Offscreen) {
-    Status drawn = renderer_->draw(scene, target);
-    if (!drawn && frameMode_ == FrameMode::Pipelined) return drawn.error();
-    // A renderer that draws offscreen only (drawImage) refuses the first draw: each frame is
-    // then drawn and given back at once.
-    frameMode_ = drawn ? FrameMode::Pipelined : FrameMode::Offscreen;
+  if (Status drawn = renderer_->draw(scene, target); !drawn) {
+    if (frameMode_ == FrameMode::Pipelined) return drawn.error();
+    frameMode_ = FrameMode::Offscreen;
+    return atOnce();
   }
-  if (frameMode_ == FrameMode::Offscreen) {
-    auto image = renderer_->drawImage(scene, width, height);
-    if (!image) return image.error();
-    RgbaImage out;
-    out.width = image->width;
-    out.height = image->height;
-    out.rgba = std::move(image->rgba);
-    return std::optional<RgbaImage>(std::move(out));
-  }
+  frameMode_ = FrameMode::Pipelined;
   // Handed to the rasterizer now; the frame before is read back while this one is drawn.
   glFlush();
   buffer.pending = true;

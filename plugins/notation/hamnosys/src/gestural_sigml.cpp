@@ -810,17 +810,25 @@ class Reader {
     return true;
   }
 
+  // A direction, and the second one it lies between when that is given ("a hambetween b").
+  bool directions(const xml::Node& node, Attributes& attributes, const std::string& value,
+                  std::string_view attribute, std::string_view secondAttribute,
+                  std::string_view prefix) {
+    const auto second = attributes.get(secondAttribute);
+    if (!direction(node, attribute, value, prefix, !second)) return false;
+    if (!second) return true;
+    emit(node, "hambetween");
+    return direction(node, secondAttribute, *second, prefix);
+  }
+
   bool movement(const xml::Node& node) {
     const std::string& name = node.element.name;
     Attributes attributes(node);
     if (name == "directedmotion") {
       const auto to = attributes.get("direction");
       if (!to) return fail(node, "<directedmotion> needs a direction");
-      const auto second = attributes.get("second_direction");
-      if (!direction(node, "direction", *to, "hammove", !second)) return false;
-      if (second) {
-        emit(node, "hambetween");
-        if (!direction(node, "second_direction", *second, "hammove")) return false;
+      if (!directions(node, attributes, *to, "direction", "second_direction", "hammove")) {
+        return false;
       }
       if (!size(node, attributes.get("size"), "size")) return false;
       if (const auto curve = attributes.get("curve")) {
@@ -850,12 +858,7 @@ class Reader {
     if (name == "circularmotion") {
       const auto axis = attributes.get("axis");
       if (!axis) return fail(node, "<circularmotion> needs an axis");
-      const auto second = attributes.get("second_axis");
-      if (!direction(node, "axis", *axis, "hamcircle", !second)) return false;
-      if (second) {
-        emit(node, "hambetween");
-        if (!direction(node, "second_axis", *second, "hamcircle")) return false;
-      }
+      if (!directions(node, attributes, *axis, "axis", "second_axis", "hamcircle")) return false;
       if (const auto start = attributes.get("start"); start && !clock(node, "start", *start))
         return false;
       if (attributes.flag("clockplus")) emit(node, "hamclockfull");
