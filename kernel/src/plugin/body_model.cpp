@@ -151,6 +151,9 @@ Status validateLevelOfDetail(const LevelOfDetail& level, std::size_t jointCount,
                      std::to_string(n) + " positions");
       }
     };
+    if (!std::isfinite(mesh.deviation) || mesh.deviation < 0.0f) {
+      problems.add(where + ".deviation: must be a finite number of metres, 0 or more");
+    }
     sameSize(mesh.normals.size(), "normals", false);
     sameSize(mesh.uvs.size(), "uvs", true);
     sameSize(mesh.colours.size(), "colours", true);

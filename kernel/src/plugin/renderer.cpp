@@ -128,22 +128,60 @@ float levelOfDetailSpacing(const LevelOfDetail& level) {
   return *middle;
 }
 
-Result<std::span<const float>> LevelOfDetailSpacings::of(const BodyModel& model) {
+std::vector<std::size_t> chooseMeshLevels(std::span<const std::vector<float>> deviations,
+                                          std::size_t level, float pixelsPerMetre,
+                                          float maxPixels) {
+  if (deviations.empty()) return {};
+  std::vector<std::size_t> chosen(deviations.front().size(), level);
+  for (std::size_t m = 0; m < chosen.size(); ++m) {
+    for (std::size_t coarser = level + 1; coarser < deviations.size(); ++coarser) {
+      const float deviation = m < deviations[coarser].size() ? deviations[coarser][m] : 0.0f;
+      if (deviation > 0.0f && deviation * pixelsPerMetre <= maxPixels) chosen[m] = coarser;
+    }
+  }
+  return chosen;
+}
+
+Result<const LevelOfDetailSpacings::Measured*> LevelOfDetailSpacings::measure(
+    const BodyModel& model) {
   const std::string variant = model.selectedVariant();
   auto known = std::find_if(measured_.begin(), measured_.end(), [&](const Measured& m) {
     return m.model == &model && m.variant == variant;
   });
-  if (known == measured_.end()) {
-    Measured made{&model, variant, {}};
-    for (std::size_t level = 0; level < model.levelOfDetailCount(); ++level) {
-      auto lod = model.levelOfDetail(level);
-      if (!lod.ok()) return lod.error();
-      made.perLevel.push_back(levelOfDetailSpacing(*lod));
+  if (known != measured_.end()) return &*known;
+  Measured made{&model, variant, {}, {}};
+  bool sameMeshes = true;
+  std::vector<std::string> names;
+  for (std::size_t level = 0; level < model.levelOfDetailCount(); ++level) {
+    auto lod = model.levelOfDetail(level);
+    if (!lod.ok()) return lod.error();
+    made.perLevel.push_back(levelOfDetailSpacing(*lod));
+    std::vector<std::string> these;
+    std::vector<float> deviations;
+    for (const SkinnedMesh& mesh : lod->meshes) {
+      these.push_back(mesh.name);
+      deviations.push_back(mesh.deviation);
     }
-    measured_.push_back(std::move(made));
-    known = measured_.end() - 1;
+    if (level == 0) names = these;
+    sameMeshes = sameMeshes && these == names;
+    made.deviations.push_back(std::move(deviations));
   }
-  return std::span<const float>(known->perLevel);
+  if (!sameMeshes) made.deviations.clear();
+  measured_.push_back(std::move(made));
+  return &measured_.back();
+}
+
+Result<std::span<const float>> LevelOfDetailSpacings::of(const BodyModel& model) {
+  auto measured = measure(model);
+  if (!measured.ok()) return measured.error();
+  return std::span<const float>((*measured)->perLevel);
+}
+
+Result<std::span<const std::vector<float>>> LevelOfDetailSpacings::deviationsOf(
+    const BodyModel& model) {
+  auto measured = measure(model);
+  if (!measured.ok()) return measured.error();
+  return std::span<const std::vector<float>>((*measured)->deviations);
 }
 
 namespace {

@@ -50,6 +50,7 @@ plugin::SkinnedMesh toSkinnedMesh(AvatarMesh&& mesh) {
   out.joints = std::move(mesh.joints);
   out.weights = std::move(mesh.weights);
   out.indices = std::move(mesh.indices);
+  out.deviation = mesh.deviation;
   return out;
 }
 
@@ -111,6 +112,9 @@ struct GeneratedAvatar::State {
       projectToSurface(projected, domain.domain,
                        2.0f * (level.*budget).error + domain.domain.cellSize);
       out.push_back(attributeMesh(projected, domain, plan.blends, palette));
+      // Measured on the coarser levels (the finest is the surface they are measured against);
+      // the renderer draws a mesh from a coarser level where this is below a pixel.
+      if (&level != &kBudgets[0]) out.back().deviation = surfaceDeviation(projected, domain.domain);
     }
     return out;
   }

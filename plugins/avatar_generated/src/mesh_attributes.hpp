@@ -27,6 +27,7 @@ struct AvatarMesh {
   std::vector<std::array<std::uint16_t, 4>> joints;
   std::vector<glm::vec4> weights;
   std::vector<std::uint32_t> indices;
+  float deviation = 0.0f;  // metres from the finest level's surface (plugin::SkinnedMesh)
 };
 
 // The colour a region takes for a character.

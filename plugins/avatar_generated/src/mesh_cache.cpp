@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr char kMagic[8] = {'S', 'W', 'A', 'V', 'M', 'E', 'S', 'H'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;
 constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
 constexpr std::uint64_t kFnvPrime = 1099511628211ull;
 // No array in a generated avatar comes near this; a larger count is a damaged file.
@@ -126,6 +126,7 @@ void writeLevels(Writer& w, const std::vector<plugin::LevelOfDetail>& levels) {
       w.array(mesh.joints);
       w.array(mesh.weights);
       w.array(mesh.indices);
+      w.value(mesh.deviation);
     }
     w.value<std::uint64_t>(level.morphTargets.size());
     for (const plugin::MorphTarget& target : level.morphTargets) {
@@ -149,7 +150,8 @@ bool readLevels(Reader& r, std::vector<plugin::LevelOfDetail>& levels) {
     for (plugin::SkinnedMesh& mesh : level.meshes) {
       if (!r.text(mesh.name) || !r.text(mesh.material) || !r.array(mesh.positions) ||
           !r.array(mesh.normals) || !r.array(mesh.uvs) || !r.array(mesh.colours) ||
-          !r.array(mesh.joints) || !r.array(mesh.weights) || !r.array(mesh.indices)) {
+          !r.array(mesh.joints) || !r.array(mesh.weights) || !r.array(mesh.indices) ||
+          !r.value(mesh.deviation)) {
         return false;
       }
       const std::size_t n = mesh.positions.size();

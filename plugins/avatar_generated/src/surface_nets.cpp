@@ -324,4 +324,24 @@ void projectToSurface(SurfaceMesh& mesh, const MeshDomain& domain, float maxStep
   }
 }
 
+float surfaceDeviation(const SurfaceMesh& mesh, const MeshDomain& domain) {
+  const PrimitiveBlocks blocks(domain, kBlockPoints, 3.0f * domain.cellSize);
+  const std::span<const Primitive> primitives = domain.primitives;
+  const float step = 0.25f * domain.cellSize;
+  float largest = 0.0f;
+  const auto distance = [&](glm::vec3 p) {
+    const std::span<const std::uint16_t> list = blocks.near(p);
+    const float g = glm::length(fieldGradient(primitives, list, p, step));
+    return g > 1e-6f ? std::fabs(evaluateField(primitives, list, p)) / g : 0.0f;
+  };
+  for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+    const glm::vec3 a = mesh.positions[mesh.indices[i]], b = mesh.positions[mesh.indices[i + 1]],
+                    c = mesh.positions[mesh.indices[i + 2]];
+    for (const glm::vec3 p : {(a + b + c) / 3.0f, 0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a)}) {
+      largest = std::max(largest, distance(p));
+    }
+  }
+  return largest;
+}
+
 }  // namespace signwright::avatar

@@ -58,6 +58,11 @@ SurfaceMesh meshSurface(const MeshDomain& domain, float keepFraction = 0.02f);
 // `maxStep` metres) and takes its normal from the gradient there.
 void projectToSurface(SurfaceMesh& mesh, const MeshDomain& domain, float maxStep);
 
+// How far the triangles of `mesh` lie from the domain's surface at most, metres: the field's
+// distance to first order, |f| / |grad f|, at each triangle's centre and edge midpoints (its
+// corners lie on the surface after projectToSurface).
+float surfaceDeviation(const SurfaceMesh& mesh, const MeshDomain& domain);
+
 // The field's gradient at p by central differences (not normalised).
 glm::vec3 fieldGradient(std::span<const Primitive> primitives,
                         std::span<const std::uint16_t> active, glm::vec3 p, float step);

@@ -90,6 +90,24 @@ struct BackgroundKey {
   bool operator==(const BackgroundKey&) const = default;
 };
 
+// A rectangle of a target's pixels from its lower left corner; empty when either side is 0.
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+  bool operator==(const PixelRect&) const = default;
+};
+// The smallest rectangle holding both (an empty one adds nothing).
+PixelRect unite(const PixelRect& a, const PixelRect& b);
+
+// What a target that keeps its pixels (RenderTarget::keepsLastDraw) holds after a draw whose
+// box was copied in: the box of view `key` everywhere outside `changed`.
+struct KeptTarget {
+  GLuint framebuffer = 0;
+  int x = 0, y = 0, width = 0, height = 0;
+  BackgroundKey key;
+  PixelRect changed;
+};
+
 struct ContextResources {
   void* key = nullptr;
   GLuint sentinel = 0;  // a buffer that exists while these objects do
@@ -106,6 +124,7 @@ struct ContextResources {
   Framebuffer background, multisampledSpare;
   BackgroundKey lastBackground;
   bool backgroundReady = false;
+  std::vector<KeptTarget> keptTargets;  // the most recently drawn last; a few
   int maxSamples = 1;
 
   void release() {

@@ -1,6 +1,7 @@
 #include "signwright/renderer_gl/gl_renderer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <span>
 #include <string>
@@ -95,16 +96,43 @@ bool outsideView(const glm::mat4& viewProjection, glm::vec3 minimum, glm::vec3 m
   return false;
 }
 
-PosedEntry& GlRenderer::Impl::posedFor(const plugin::BodyModel* model, std::size_t level) {
+PixelRect screenRect(const glm::mat4& viewProjection, const Bounds& bounds, int width, int height,
+                     int pad) {
+  const PixelRect whole{0, 0, width, height};
+  if (bounds.empty()) return {};
+  if (outsideView(viewProjection, bounds.minimum, bounds.maximum)) return {};
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p((i & 1) ? bounds.maximum.x : bounds.minimum.x,
+                      (i & 2) ? bounds.maximum.y : bounds.minimum.y,
+                      (i & 4) ? bounds.maximum.z : bounds.minimum.z);
+    const glm::vec4 clip = viewProjection * glm::vec4(p, 1.0f);
+    if (clip.w <= 1e-6f) return whole;
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  const auto toPixel = [](float ndc, int size) {
+    return (std::clamp(ndc, -1.0f, 1.0f) * 0.5f + 0.5f) * static_cast<float>(size);
+  };
+  const int x0 = std::max(0, static_cast<int>(std::floor(toPixel(lo.x, width))) - pad);
+  const int y0 = std::max(0, static_cast<int>(std::floor(toPixel(lo.y, height))) - pad);
+  const int x1 = std::min(width, static_cast<int>(std::ceil(toPixel(hi.x, width))) + pad);
+  const int y1 = std::min(height, static_cast<int>(std::ceil(toPixel(hi.y, height))) + pad);
+  if (x1 <= x0 || y1 <= y0) return {};
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+PosedEntry& GlRenderer::Impl::posedFor(const plugin::BodyModel* model, const MeshLevels& levels) {
   for (std::size_t i = 0; i < posed.size(); ++i) {
-    if (posed[i].model == model && posed[i].level == level) {
+    if (posed[i].model == model && posed[i].levels == levels) {
       std::rotate(posed.begin(), posed.begin() + static_cast<std::ptrdiff_t>(i),
                   posed.begin() + static_cast<std::ptrdiff_t>(i) + 1);
       return posed.front();
     }
   }
   if (posed.size() == kPosedCacheSize) posed.pop_back();
-  PosedEntry entry{model, level, nextPosedId++, std::make_unique<PosedBody>(), {}, 0};
+  PosedEntry entry{model, levels, nextPosedId++, std::make_unique<PosedBody>(), {}, 0};
   posed.insert(posed.begin(), std::move(entry));
   return posed.front();
 }
@@ -199,18 +227,26 @@ void GlRenderer::Impl::drawSurfaces(ContextResources& gl, Program& program, cons
   }
 }
 
-Result<std::size_t> GlRenderer::Impl::levelFor(const plugin::Scene& scene, int pixelHeight) {
-  if (scene.levelOfDetail != plugin::kAutomaticLevelOfDetail) return scene.levelOfDetail;
+Result<MeshLevels> GlRenderer::Impl::levelFor(const plugin::Scene& scene, int pixelHeight) {
+  if (scene.levelOfDetail != plugin::kAutomaticLevelOfDetail)
+    return MeshLevels{scene.levelOfDetail};
   auto spacings = spacings_.of(*scene.bodyModel);
   if (!spacings.ok()) return spacings.error();
-  return plugin::chooseLevelOfDetail(*spacings, plugin::pixelsPerMetre(scene.camera, pixelHeight));
+  const float pixelsPerMetre = plugin::pixelsPerMetre(scene.camera, pixelHeight);
+  const std::size_t level = plugin::chooseLevelOfDetail(*spacings, pixelsPerMetre);
+  auto deviations = spacings_.deviationsOf(*scene.bodyModel);
+  if (!deviations.ok()) return deviations.error();
+  MeshLevels perMesh = plugin::chooseMeshLevels(*deviations, level, pixelsPerMetre);
+  if (perMesh.empty()) return MeshLevels{level};
+  return perMesh;
 }
 
 Result<PosedEntry*> GlRenderer::Impl::poseAndUpload(ContextResources& gl,
-                                                    const plugin::Scene& scene, std::size_t level,
+                                                    const plugin::Scene& scene,
+                                                    const MeshLevels& levels,
                                                     const SampleGrid* grid) {
-  PosedEntry& entry = posedFor(scene.bodyModel, level);
-  if (Status posedOk = entry.posed->pose(*scene.bodyModel, level, *scene.posture); !posedOk) {
+  PosedEntry& entry = posedFor(scene.bodyModel, levels);
+  if (Status posedOk = entry.posed->pose(*scene.bodyModel, levels, *scene.posture); !posedOk) {
     return posedOk.error();
   }
   MeshBuffers& buffers = gl.meshes[entry.id];
@@ -293,6 +329,8 @@ Status GlRenderer::Impl::drawMany(std::span<const plugin::Scene> scenes,
     if (style == kOutlineStyle) {
       std::size_t end = i + 1;
       while (end < scenes.size() && scenes[end].style == kOutlineStyle) ++end;
+      // These targets no longer hold a shaded draw's pixels.
+      for (std::size_t t = i; t < end; ++t) resolveRect(gl, targets[t], false, {});
       status = drawOutlines(gl, scenes.subspan(i, end - i), targets.subspan(i, end - i));
       i = end;
     } else {
@@ -366,6 +404,28 @@ Result<bool> GlRenderer::Impl::reuseBackground(ContextResources& gl, const plugi
   return true;
 }
 
+PixelRect GlRenderer::Impl::resolveRect(ContextResources& gl, const plugin::RenderTarget& target,
+                                        bool boxCopied, const PixelRect& changed) {
+  const PixelRect whole{0, 0, target.width, target.height};
+  auto kept = std::find_if(gl.keptTargets.begin(), gl.keptTargets.end(), [&](const KeptTarget& k) {
+    return k.framebuffer == target.framebuffer && k.x == target.x && k.y == target.y &&
+           k.width == target.width && k.height == target.height;
+  });
+  PixelRect resolve = whole;
+  if (boxCopied && target.keepsLastDraw && kept != gl.keptTargets.end() &&
+      kept->key == gl.lastBackground) {
+    resolve = unite(changed, kept->changed);
+  }
+  if (kept != gl.keptTargets.end()) gl.keptTargets.erase(kept);
+  if (boxCopied) {
+    constexpr std::size_t kKeptTargets = 4;
+    if (gl.keptTargets.size() == kKeptTargets) gl.keptTargets.erase(gl.keptTargets.begin());
+    gl.keptTargets.push_back({target.framebuffer, target.x, target.y, target.width, target.height,
+                              gl.lastBackground, changed});
+  }
+  return resolve;
+}
+
 Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& scene,
                                     const plugin::RenderTarget& target) {
   auto level = levelFor(scene, target.height);
@@ -389,15 +449,26 @@ Status GlRenderer::Impl::drawShaded(ContextResources& gl, const plugin::Scene& s
   if (scene.environment.visible && !boxDrawn) makeBox(gl.box, scene.environment);
   glBindFramebuffer(GL_FRAMEBUFFER, gl.multisampled.framebuffer);
   prepareShaded(target, setup, boxDrawn);
+  Bounds drawn;
+  drawn.add(entry.posed->minimum(), entry.posed->maximum());
   if (lifelike) {
-    drawLifelike(gl, scene, entry, setup, boxDrawn);
+    drawLifelike(gl, scene, entry, setup, boxDrawn, drawn);
   } else {
     drawWireframe(gl, scene, entry, setup, boxDrawn);
   }
+  // Resolving the samples into the target costs about a fifth of a frame at 640x480: a target
+  // that keeps its pixels gets only what changed over the copied box. Two pixels of margin hold
+  // the edges' antialiasing and the wireframe's lines.
+  const PixelRect changed =
+      boxDrawn ? screenRect(setup.viewProjection, drawn, target.width, target.height, 2)
+               : PixelRect{};
+  const PixelRect r = resolveRect(gl, target, boxDrawn, changed);
+  if (r.empty()) return {};
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.multisampled.framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
-  glBlitFramebuffer(0, 0, target.width, target.height, target.x, target.y, target.x + target.width,
-                    target.y + target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, target.x + r.x, target.y + r.y,
+                    target.x + r.x + r.width, target.y + r.y + r.height, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
   return {};
 }
 
@@ -433,11 +504,15 @@ Result<plugin::Image> GlRenderer::doDrawImage(const plugin::Scene& scene, int wi
     GLint previousDraw = 0, previousRead = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousDraw);
     glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
+    const bool sameReadback =
+        gl.readback.framebuffer && gl.readback.width == width && gl.readback.height == height;
     if (Status made = ensureReadback(gl.readback, width, height); !made) return made.error();
     plugin::RenderTarget target;
     target.framebuffer = gl.readback.framebuffer;
     target.width = width;
     target.height = height;
+    // Only drawImage draws into the readback framebuffer: it keeps its pixels unless it is new.
+    target.keepsLastDraw = sameReadback;
     if (Status drawn = impl_->draw(scene, target); !drawn) return drawn.error();
     plugin::Image image;
     image.width = width;

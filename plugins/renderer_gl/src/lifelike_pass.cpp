@@ -27,8 +27,8 @@ void setShadow(Program& program, const plugin::Scene& scene) {
 }  // namespace
 
 void GlRenderer::Impl::drawLifelike(ContextResources& gl, const plugin::Scene& scene,
-                                    const PosedEntry& entry, const ViewSetup& setup,
-                                    bool boxDrawn) {
+                                    const PosedEntry& entry, const ViewSetup& setup, bool boxDrawn,
+                                    Bounds& drawn) {
   Program& program = gl.lifelike;
   setBoxUniforms(program, scene, setup);
   setShadow(program, scene);
@@ -49,6 +49,7 @@ void GlRenderer::Impl::drawLifelike(ContextResources& gl, const plugin::Scene& s
       outsideView(setup.viewProjection, minimum, maximum)) {
     return;
   }
+  drawn.add(minimum, maximum);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(-1.0f, -1.0f);
   glDepthFunc(GL_LEQUAL);

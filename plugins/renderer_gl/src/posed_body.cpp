@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -37,11 +38,37 @@ int PosedBody::findJoint(std::string_view name) const {
   return -1;
 }
 
-Status PosedBody::fetch(const plugin::BodyModel& model, std::size_t levelIndex) {
+Status PosedBody::fetch(const plugin::BodyModel& model, std::span<const std::size_t> levels) {
   auto skeleton = model.skeleton();
   if (!skeleton.ok()) return skeleton.error();
-  auto level = model.levelOfDetail(levelIndex);
+  auto level = model.levelOfDetail(levels.front());
   if (!level.ok()) return level.error();
+  if (levels.size() > 1) {
+    if (levels.size() != level->meshes.size()) {
+      return Error{std::to_string(levels.size()) + " levels of detail for " +
+                   std::to_string(level->meshes.size()) + " meshes"};
+    }
+    // Each mesh from its level, with that level's morph targets for it.
+    std::vector<plugin::MorphTarget> targets;
+    for (plugin::MorphTarget& target : level->morphTargets) {
+      if (levels[target.mesh] == levels.front()) targets.push_back(std::move(target));
+    }
+    for (std::size_t m = 1; m < levels.size(); ++m) {
+      if (levels[m] == levels.front()) continue;
+      auto other = model.levelOfDetail(levels[m]);
+      if (!other.ok()) return other.error();
+      if (other->meshes.size() != level->meshes.size() ||
+          other->meshes[m].name != level->meshes[m].name) {
+        return Error{"levels of detail " + std::to_string(levels.front()) + " and " +
+                     std::to_string(levels[m]) + " do not have the same meshes"};
+      }
+      level->meshes[m] = std::move(other->meshes[m]);
+      for (plugin::MorphTarget& target : other->morphTargets) {
+        if (target.mesh == m) targets.push_back(std::move(target));
+      }
+    }
+    level->morphTargets = std::move(targets);
+  }
   const std::size_t joints = skeleton->joints.size();
   parents_.resize(joints);
   jointNames_.resize(joints);
@@ -64,17 +91,29 @@ Status PosedBody::fetch(const plugin::BodyModel& model, std::size_t levelIndex) 
   }
   model_ = &model;
   variant_ = model.selectedVariant();
-  levelIndex_ = levelIndex;
+  levels_.assign(levels.begin(), levels.end());
   ++generation_;
   return {};
 }
 
 Status PosedBody::pose(const plugin::BodyModel& model, std::size_t levelIndex,
                        const Posture& posture) {
-  if (model_ != &model || levelIndex_ != levelIndex || !level_ ||
-      variant_ != model.selectedVariant() || local_.size() != model.jointCount()) {
+  return pose(model, std::span<const std::size_t>(&levelIndex, 1), posture);
+}
+
+Status PosedBody::pose(const plugin::BodyModel& model, std::span<const std::size_t> meshLevels,
+                       const Posture& posture) {
+  if (meshLevels.empty()) return Error{"no level of detail to pose"};
+  // One level for all meshes is one level, however it is given.
+  if (std::all_of(meshLevels.begin(), meshLevels.end(),
+                  [&](std::size_t l) { return l == meshLevels.front(); })) {
+    meshLevels = meshLevels.first(1);
+  }
+  if (model_ != &model ||
+      !std::equal(levels_.begin(), levels_.end(), meshLevels.begin(), meshLevels.end()) ||
+      !level_ || variant_ != model.selectedVariant() || local_.size() != model.jointCount()) {
     posed_ = false;
-    if (Status fetched = fetch(model, levelIndex); !fetched) return fetched;
+    if (Status fetched = fetch(model, meshLevels); !fetched) return fetched;
   }
   if (posed_ && last_.sameValues(posture)) return {};
   posed_ = false;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -27,10 +28,28 @@ struct ViewSetup {
   glm::vec3 background{1.0f};  // sRGB
 };
 
-// A posed body per (model, level), the most recently used first; a few are kept.
+// World-space bounds that grow by what is added; empty while nothing is.
+struct Bounds {
+  glm::vec3 minimum{1e30f}, maximum{-1e30f};
+  void add(glm::vec3 lo, glm::vec3 hi) {
+    minimum = glm::min(minimum, lo);
+    maximum = glm::max(maximum, hi);
+  }
+  bool empty() const { return minimum.x > maximum.x; }
+};
+
+// The pixels of a `width` x `height` target that `bounds` can cover in view, `pad` pixels more on
+// every side: the whole target when part of the bounds is at or behind the camera's plane.
+PixelRect screenRect(const glm::mat4& viewProjection, const Bounds& bounds, int width, int height,
+                     int pad);
+
+// The level of detail of each mesh of a body (one entry: the same level for all).
+using MeshLevels = std::vector<std::size_t>;
+
+// A posed body per (model, levels), the most recently used first; a few are kept.
 struct PosedEntry {
   const plugin::BodyModel* model = nullptr;
-  std::size_t level = 0;
+  MeshLevels levels;
   std::uint64_t id = 0;
   std::unique_ptr<PosedBody> posed;
   // The outline's connectivity of each mesh, for the level of detail of `contourGeneration`.
@@ -48,9 +67,9 @@ struct GlRenderer::Impl {
   std::uint64_t nextPosedId = 1;
   std::vector<std::unique_ptr<ContextResources>> contexts;
 
-  // The posed body of (model, level), made the most recently used (a new one in place of the
+  // The posed body of (model, levels), made the most recently used (a new one in place of the
   // least recently used when the cache is full).
-  PosedEntry& posedFor(const plugin::BodyModel* model, std::size_t level);
+  PosedEntry& posedFor(const plugin::BodyModel* model, const MeshLevels& levels);
   // The current context's GL objects, made (programs compiled) on first use.
   Result<ContextResources*> resources();
 
@@ -64,10 +83,10 @@ struct GlRenderer::Impl {
   // overwrite the buffers right after drawing. With a `grid` (a single-sampled view), triangles
   // that cover none of its samples are left out of the index buffer too.
   Result<PosedEntry*> poseAndUpload(ContextResources& gl, const plugin::Scene& scene,
-                                    std::size_t level, const SampleGrid* grid = nullptr);
+                                    const MeshLevels& levels, const SampleGrid* grid = nullptr);
   // The scene's level of detail; an automatic one from the body's size in a framebuffer
-  // `pixelHeight` pixels tall.
-  Result<std::size_t> levelFor(const plugin::Scene& scene, int pixelHeight);
+  // `pixelHeight` pixels tall, each mesh coarser where that moves no pixel (chooseMeshLevels).
+  Result<MeshLevels> levelFor(const plugin::Scene& scene, int pixelHeight);
   // Frees the buffers of posed bodies that left the cache.
   void forgetStale(ContextResources& gl);
   Status drawOutlines(ContextResources& gl, std::span<const plugin::Scene> scenes,
@@ -77,8 +96,10 @@ struct GlRenderer::Impl {
   // The shaded styles' draws into the bound multisampled framebuffer (lifelike_pass.cpp,
   // wireframe_pass.cpp): the body, and the environment box unless `boxDrawn` (copied in from
   // ContextResources::background, drawn there by the style's ...Box()).
+  // With a copied box the life-like style draws the floor under the body again (its shadow):
+  // `drawn` grows by that patch.
   void drawLifelike(ContextResources& gl, const plugin::Scene& scene, const PosedEntry& entry,
-                    const ViewSetup& setup, bool boxDrawn);
+                    const ViewSetup& setup, bool boxDrawn, Bounds& drawn);
   void drawWireframe(ContextResources& gl, const plugin::Scene& scene, const PosedEntry& entry,
                      const ViewSetup& setup, bool boxDrawn);
   void drawLifelikeBox(ContextResources& gl, const plugin::Scene& scene, const ViewSetup& setup);
@@ -90,6 +111,11 @@ struct GlRenderer::Impl {
   Result<bool> reuseBackground(ContextResources& gl, const plugin::Scene& scene,
                                const ViewSetup& setup, const plugin::RenderTarget& target,
                                int samples, bool lifelike);
+  // The part of `target` a shaded draw must resolve into it, and what the target holds after.
+  // With the box copied in, only `changed` differs from the box: a target that keeps its pixels
+  // and held this view's box outside its last `changed` needs both rectangles, no more.
+  PixelRect resolveRect(ContextResources& gl, const plugin::RenderTarget& target, bool boxCopied,
+                        const PixelRect& changed);
   // The outline style's steps for one batch of scenes (outline_pass.cpp): every scene's fills in
   // its cell, gathering its contours; then every scene's lines.
   Status drawOutlineFills(ContextResources& gl, std::span<const plugin::Scene> scenes,

@@ -36,10 +36,13 @@ TEST(PluginKinds, NamesAndInterfaceIdsRoundTrip) {
     const auto parts = splitInterfaceId(interfaceId(kind));
     ASSERT_TRUE(parts.has_value()) << interfaceId(kind);
     EXPECT_EQ(parts->name.rfind("org.signwright.", 0), 0u);
-    // Every interface is at version 1 but the renderer's (2 added drawMany()) and the exporter's
-    // (2 exports clips of postures and drawn frames instead of a document's bytes).
-    const bool second = kind == PluginKind::Renderer || kind == PluginKind::Exporter;
-    EXPECT_EQ(parts->version, second ? "2" : "1");
+    // Every interface is at version 1 but the body model's (2 added a mesh's deviation), the
+    // renderer's (2 added drawMany(), 3 a target's keepsLastDraw) and the exporter's (2 exports
+    // clips of postures and drawn frames instead of a document's bytes).
+    const char* version = kind == PluginKind::Renderer                                    ? "3"
+                          : kind == PluginKind::BodyModel || kind == PluginKind::Exporter ? "2"
+                                                                                          : "1";
+    EXPECT_EQ(parts->version, version);
   }
   EXPECT_EQ(interfaceId(PluginKind::NotationSystem), "org.signwright.NotationSystem/1");
   EXPECT_FALSE(kindFromName("avatar").has_value());
@@ -439,6 +442,43 @@ TEST(LevelOfDetailChoice, SpacingsAreMeasuredOncePerBodyModel) {
   other.levelAnswer.meshes[0].indices.push_back(9);
   EXPECT_FALSE(spacings.of(other).ok());
   EXPECT_EQ(other.levelCalls, 1);
+}
+
+TEST(LevelOfDetail, AMeshTakesACoarserLevelWhereItsStatedDeviationStaysWithinAPixel) {
+  // [level][mesh]: a body and a hand; the finest level states nothing (it is the reference).
+  const std::vector<std::vector<float>> deviations{
+      {0.0f, 0.0f}, {0.016f, 0.0014f}, {0.012f, 0.0020f}};
+  // 416 px/m (640x480, front camera): the body keeps the body's level, the hand takes the
+  // coarsest one within a pixel (2 mm: 0.83 px), even past a level that would do as well.
+  EXPECT_EQ(chooseMeshLevels(deviations, 1, 416.0f), (std::vector<std::size_t>{1, 2}));
+  // 833 px/m: 1.4 mm is 1.17 px, more than a pixel: the hand stays at the body's level.
+  EXPECT_EQ(chooseMeshLevels(deviations, 0, 833.0f), (std::vector<std::size_t>{0, 0}));
+  // 600 px/m from level 0: the hand's level 1 (0.84 px) but not 2 (1.2 px).
+  EXPECT_EQ(chooseMeshLevels(deviations, 0, 600.0f), (std::vector<std::size_t>{0, 1}));
+  // Never finer than the body's level; a level that states no deviation is not taken.
+  EXPECT_EQ(chooseMeshLevels(deviations, 2, 5000.0f), (std::vector<std::size_t>{2, 2}));
+  const std::vector<std::vector<float>> unstated{{0.0f}, {0.0f}};
+  EXPECT_EQ(chooseMeshLevels(unstated, 0, 1.0f), (std::vector<std::size_t>{0}));
+  EXPECT_TRUE(chooseMeshLevels({}, 0, 100.0f).empty());
+}
+
+TEST(LevelOfDetailChoice, DeviationsAreReadWithTheSpacingsAndMustBeFiniteMetres) {
+  FakeBody body;
+  body.levelAnswer.meshes[0].deviation = 0.002f;
+  LevelOfDetailSpacings spacings;
+  auto deviations = spacings.deviationsOf(body);
+  ASSERT_TRUE(deviations.ok()) << deviations.error().message;
+  ASSERT_EQ(deviations->size(), 1u);
+  EXPECT_EQ((*deviations)[0], std::vector<float>{0.002f});
+  ASSERT_TRUE(spacings.of(body).ok());
+  EXPECT_EQ(body.levelCalls, 1) << "measured again";
+  // A negative or non-finite deviation is not a level a body model may give.
+  body.levelAnswer.meshes[0].deviation = -0.001f;
+  auto bad = body.levelOfDetail(0);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("meshes[0].deviation: must be a finite number of metres"),
+            std::string::npos)
+      << bad.error().message;
 }
 
 TEST(RendererChecks, AnAutomaticLevelOfDetailIsAlwaysValid) {

@@ -67,7 +67,7 @@ void expectZooStates(const json& document, const std::string& origin) {
   EXPECT_EQ((*old)["state"], "wrong-interface-version");
   EXPECT_EQ(
       (*old)["reason"],
-      "implements org.signwright.Renderer/0; this Signwright expects org.signwright.Renderer/2");
+      "implements org.signwright.Renderer/0; this Signwright expects org.signwright.Renderer/3");
   const json* twin = pluginNamed(document, "sw_zoo_twin_b");
   ASSERT_NE(twin, nullptr);
   EXPECT_EQ((*twin)["state"], "duplicate-id");

@@ -37,10 +37,10 @@ std::vector<Expected> expectedStates() {
        "built for plugin ABI version " + nextAbi + "; this Signwright loads plugin ABI version " +
            abi},
       {"sw_zoo_wrong_interface_version", PluginState::WrongInterfaceVersion,
-       "implements org.signwright.Renderer/0; this Signwright expects org.signwright.Renderer/2"},
+       "implements org.signwright.Renderer/0; this Signwright expects org.signwright.Renderer/3"},
       {"sw_zoo_kind_mismatch", PluginState::WrongInterface,
-       "implements org.signwright.BodyModel/1, but its metadata says kind 'renderer', which is "
-       "org.signwright.Renderer/2"},
+       "implements org.signwright.BodyModel/2, but its metadata says kind 'renderer', which is "
+       "org.signwright.Renderer/3"},
       {"sw_zoo_no_factory", PluginState::NotAPlugin,
        "exports no factory (signwright_plugin_factory)"},
       {"sw_zoo_factory_fails", PluginState::FactoryFailed,
@@ -126,7 +126,7 @@ TEST(ZooPlugins, TheHandshakeIsRecordedOnceRead) {
   const auto renderer = registry->find("org.signwright.zoo.dots");
   ASSERT_TRUE(renderer.has_value());
   EXPECT_EQ(renderer->abiVersion, kPluginAbiVersion);
-  EXPECT_EQ(renderer->interfaceId, "org.signwright.Renderer/2");
+  EXPECT_EQ(renderer->interfaceId, "org.signwright.Renderer/3");
   const auto old = registry->find("sw_zoo_wrong_interface_version");
   ASSERT_TRUE(old.has_value());
   EXPECT_EQ(old->interfaceId, "org.signwright.Renderer/0");

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -161,6 +162,111 @@ TEST(GeneratedAvatar, EveryLevelOfDetailPassesTheInterfaceChecksAndEachIsCoarser
     for (const auto& target : level->morphTargets) names.push_back(target.name);
     EXPECT_EQ(names, model.morphTargetNames());
   }
+}
+
+// The point of triangle (a, b, c) nearest p (Ericson, "Real-Time Collision Detection", 5.1.5).
+glm::vec3 nearestOnTriangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const glm::vec3 bp = p - b;
+  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const glm::vec3 cp = p - c;
+  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  }
+  const float denominator = 1.0f / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+// The largest distance from the centres and edge midpoints of `coarse`'s triangles to the
+// surface of `fine` (its triangles binned in a grid of `cell` metres; points farther than `cell`
+// from every triangle count as `cell`).
+float largestDistance(const plugin::SkinnedMesh& coarse, const plugin::SkinnedMesh& fine,
+                      float cell) {
+  std::map<std::array<int, 3>, std::vector<std::size_t>> bins;
+  const auto key = [&](glm::vec3 p) {
+    return std::array<int, 3>{int(std::floor(p.x / cell)), int(std::floor(p.y / cell)),
+                              int(std::floor(p.z / cell))};
+  };
+  for (std::size_t t = 0; t + 2 < fine.indices.size(); t += 3) {
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (int k = 0; k < 3; ++k) {
+      lo = glm::min(lo, fine.positions[fine.indices[t + k]]);
+      hi = glm::max(hi, fine.positions[fine.indices[t + k]]);
+    }
+    const auto a = key(lo), b = key(hi);
+    for (int x = a[0]; x <= b[0]; ++x) {
+      for (int y = a[1]; y <= b[1]; ++y) {
+        for (int z = a[2]; z <= b[2]; ++z) bins[{x, y, z}].push_back(t);
+      }
+    }
+  }
+  float largest = 0.0f;
+  for (std::size_t t = 0; t + 2 < coarse.indices.size(); t += 3) {
+    const glm::vec3 a = coarse.positions[coarse.indices[t]];
+    const glm::vec3 b = coarse.positions[coarse.indices[t + 1]];
+    const glm::vec3 c = coarse.positions[coarse.indices[t + 2]];
+    for (const glm::vec3 p : {(a + b + c) / 3.0f, 0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a)}) {
+      float nearest = cell;
+      const auto k = key(p);
+      for (int x = k[0] - 1; x <= k[0] + 1; ++x) {
+        for (int y = k[1] - 1; y <= k[1] + 1; ++y) {
+          for (int z = k[2] - 1; z <= k[2] + 1; ++z) {
+            const auto bin = bins.find({x, y, z});
+            if (bin == bins.end()) continue;
+            for (std::size_t f : bin->second) {
+              const glm::vec3 q = nearestOnTriangle(p, fine.positions[fine.indices[f]],
+                                                    fine.positions[fine.indices[f + 1]],
+                                                    fine.positions[fine.indices[f + 2]]);
+              nearest = std::min(nearest, glm::length(p - q));
+            }
+          }
+        }
+      }
+      largest = std::max(largest, nearest);
+    }
+  }
+  return largest;
+}
+
+// The coarser levels say how far each surface lies from the finest level's (the renderer draws
+// a mesh from a coarser level where that is under a pixel). For the hands the figure holds when
+// measured against the fine mesh itself, to within the fine mesh's own distance from the surface
+// it approximates; the eyes, spheres painted with the iris, say nothing and keep the body's level.
+TEST(GeneratedAvatar, CoarserLevelsStateHowFarTheirSurfacesLieFromTheFinest) {
+  const plugin::BodyModel& model = generatedAvatar();
+  auto fine = model.levelOfDetail(avatar::kFineLevel);
+  auto light = model.levelOfDetail(avatar::kLightLevel);
+  auto thumbnail = model.levelOfDetail(avatar::kThumbnailLevel);
+  ASSERT_TRUE(fine.ok() && light.ok() && thumbnail.ok());
+  for (const plugin::SkinnedMesh& mesh : fine->meshes) EXPECT_EQ(mesh.deviation, 0.0f) << mesh.name;
+  for (const auto* level : {&*light, &*thumbnail}) {
+    for (const char* name : {"body", "head", "rightHand", "leftHand"}) {
+      EXPECT_GT(level->meshes[meshIndex(*level, name)].deviation, 0.0f) << name;
+    }
+    for (const char* name : {"rightEye", "leftEye"}) {
+      EXPECT_EQ(level->meshes[meshIndex(*level, name)].deviation, 0.0f) << name;
+    }
+  }
+  const std::size_t hand = meshIndex(*fine, "rightHand");
+  const float lightHand = light->meshes[hand].deviation;
+  const float thumbnailHand = thumbnail->meshes[hand].deviation;
+  EXPECT_LT(lightHand, thumbnailHand);
+  EXPECT_LT(thumbnailHand, 0.004f);  // millimetres, not centimetres: a pixel at 250+ px/m
+  constexpr float kFineOwnDeviation = 0.0005f;
+  EXPECT_LE(largestDistance(light->meshes[hand], fine->meshes[hand], 0.01f),
+            lightHand + kFineOwnDeviation);
+  EXPECT_LE(largestDistance(thumbnail->meshes[hand], fine->meshes[hand], 0.01f),
+            thumbnailHand + kFineOwnDeviation);
 }
 
 TEST(GeneratedAvatar, EachHandIsSixteenPartsOnItsOwnJoints) {

@@ -269,6 +269,40 @@ TEST_F(RendererTest, EachHandCameraKeepsItsHandInFrame) {
   }
 }
 
+// Posing with a level per mesh: each mesh is its level's, and a coarser head still takes the
+// facial morph targets of its own level.
+TEST_F(RendererTest, APosedBodyTakesEachMeshFromItsOwnLevel) {
+  const plugin::BodyModel& model = test::generatedAvatar();
+  auto light = model.levelOfDetail(avatar::kLightLevel);
+  auto thumbnail = model.levelOfDetail(avatar::kThumbnailLevel);
+  ASSERT_TRUE(light.ok() && thumbnail.ok());
+  const std::size_t head = test::meshIndex(*light, "head");
+  const std::size_t hand = test::meshIndex(*light, "rightHand");
+  std::vector<std::size_t> levels(light->meshes.size(), avatar::kLightLevel);
+  levels[head] = avatar::kThumbnailLevel;
+  levels[hand] = avatar::kThumbnailLevel;
+  Posture neutral = Posture::neutral(), surprised = neutral;
+  surprised[Field::head_facialID] = 4;
+  surprised[Dof::head_facialDegree] = 1.0f;
+  render::PosedBody posed, still;
+  ASSERT_TRUE(posed.pose(model, levels, surprised).ok());
+  ASSERT_TRUE(still.pose(model, levels, neutral).ok());
+  for (std::size_t m = 0; m < levels.size(); ++m) {
+    const auto& source = levels[m] == avatar::kThumbnailLevel ? *thumbnail : *light;
+    EXPECT_EQ(posed.level().meshes[m].positions.size(), source.meshes[m].positions.size()) << m;
+    EXPECT_EQ(posed.meshes()[m].positions.size(), source.meshes[m].positions.size()) << m;
+  }
+  float moved = 0.0f;
+  for (std::size_t v = 0; v < posed.meshes()[head].positions.size(); ++v) {
+    moved = std::max(
+        moved, glm::length(posed.meshes()[head].positions[v] - still.meshes()[head].positions[v]));
+  }
+  EXPECT_GT(moved, 0.002f) << "the face did not move";
+  // One level per mesh, no more and no fewer.
+  levels.pop_back();
+  EXPECT_FALSE(posed.pose(model, levels, neutral).ok());
+}
+
 double meanDifference(const plugin::Image& a, const plugin::Image& b) {
   double sum = 0;
   for (std::size_t i = 0; i < a.rgba.size(); ++i) sum += std::abs(a.rgba[i] - b.rgba[i]);
@@ -452,6 +486,53 @@ struct TestFramebuffer {
   }
 };
 
+// A clip's frames from one camera go into framebuffers that keep their pixels, and only what
+// changed over the copied box is resolved into them. Each frame must be what a draw into a
+// target that keeps nothing gives, bit for bit, also where the hand was the frame before (it
+// sweeps from one side to the other and back), with the shadow moving, in a viewport of the
+// framebuffer that is the only part touched.
+TEST_F(RendererTest, ATargetThatKeepsItsPixelsGetsWhatAFullResolveGives) {
+  std::vector<Posture> sweep = {
+      test::armAt({-0.42f, 0.30f, 0.25f}, {0, 0, 1}, {0, 1, 0}),
+      test::armAt({0.18f, 0.45f, 0.30f}, {0, 0, 1}, {0, 1, 0}),
+      test::armAt({-0.15f, 0.02f, 0.35f}, {0, -1, 0}, {0, 0, 1}),
+      test::armAt({-0.42f, 0.30f, 0.25f}, {0, 0, 1}, {0, 1, 0}),
+  };
+  sweep[2].setCenter({0.25f, 0.0f, 0.1f});
+  sweep.push_back(sweep.back());  // a frame like the one before: nothing to resolve
+  render::GlRenderer reference;
+  for (const char* style : {"lifelike", "wireframe"}) {
+    TestFramebuffer kept(400, 240), full(320, 240);
+    plugin::RenderTarget keptTarget{kept.framebuffer, 40, 0, 320, 240, false};
+    const plugin::RenderTarget fullTarget{full.framebuffer, 0, 0, 320, 240, false};
+    for (std::size_t f = 0; f < sweep.size(); ++f) {
+      plugin::Scene s = scene(sweep[f], CameraPreset::Front, style);
+      s.camera = render::presetCamera(CameraPreset::Front, Posture::neutral());  // fixed
+      ASSERT_TRUE(renderer.draw(s, keptTarget).ok());
+      keptTarget.keepsLastDraw = true;
+      // Twice, so that the box is copied in as it is for the kept target.
+      ASSERT_TRUE(reference.draw(s, fullTarget).ok());
+      ASSERT_TRUE(reference.draw(s, fullTarget).ok());
+      const std::vector<std::uint8_t> got = kept.read(), want = full.read();
+      int wrong = 0, touched = 0;
+      for (int y = 0; y < 240; ++y) {
+        for (int x = 0; x < 400; ++x) {
+          const std::uint8_t* p = &got[(static_cast<std::size_t>(y) * 400 + x) * 4];
+          if (x < 40 || x >= 360) {
+            touched += p[0] == 255 && p[1] == 0 && p[2] == 0 ? 0 : 1;
+            continue;
+          }
+          const std::uint8_t* q = &want[(static_cast<std::size_t>(y) * 320 + (x - 40)) * 4];
+          wrong += std::equal(p, p + 4, q) ? 0 : 1;
+        }
+      }
+      EXPECT_EQ(wrong, 0) << style << ", frame " << f;
+      EXPECT_EQ(touched, 0) << style << ", frame " << f;
+    }
+  }
+  reference.releaseGraphicsResources();
+}
+
 // A sign picker draws its thumbnails with one drawMany(): the outline style then draws every
 // scene into one framebuffer before any is copied to its target. The pictures must be the ones
 // draw() makes one at a time, in any style.
@@ -564,25 +645,76 @@ TEST_F(RendererTest, DrawManyNamesTheSceneThatCannotBeDrawn) {
             "scenes[1]: scene.levelOfDetail: 9 does not exist (the body model has 3)");
 }
 
+// Where the posed hands of `posture` can be in an image of `camera` (their bounds projected, two
+// pixels more), rows from the top.
+struct ImageRect {
+  int x0, y0, x1, y1;
+  bool holds(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+};
+std::vector<ImageRect> handRects(const Posture& posture, const plugin::Camera& camera, int width,
+                                 int height) {
+  render::PosedBody posed;
+  EXPECT_TRUE(posed.pose(test::generatedAvatar(), avatar::kLightLevel, posture).ok());
+  std::vector<ImageRect> rects;
+  for (std::size_t m = 0; m < posed.meshes().size(); ++m) {
+    const std::string& name = posed.level().meshes[m].name;
+    if (name != "rightHand" && name != "leftHand") continue;
+    const glm::vec3 lo = posed.meshes()[m].minimum, hi = posed.meshes()[m].maximum;
+    glm::vec2 a(1e9f), b(-1e9f);
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec2 p =
+          project(camera, {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z},
+                  width, height);
+      a = glm::min(a, p);
+      b = glm::max(b, p);
+    }
+    rects.push_back({int(std::floor(a.x)) - 2, int(std::floor(a.y)) - 2, int(std::ceil(b.x)) + 2,
+                     int(std::ceil(b.y)) + 2});
+  }
+  return rects;
+}
+
 // Automatic level of detail: a small whole-body picture takes the thumbnail mesh, a hand
-// close-up the fine one; each image is the one drawn with that level chosen by hand.
+// close-up the fine one; each image is the one drawn with that level chosen by hand but for the
+// hands, which may come from a coarser level where they stay within a pixel of the finest
+// surface: in a whole-body view at 640x480 they do (the thumbnail level's, the rest the light
+// one's).
 TEST_F(RendererTest, AnAutomaticLevelOfDetailFollowsTheSizeOnScreen) {
   const Posture posture = Posture::neutral();
   struct Case {
     CameraPreset camera;
     int size;
     std::size_t expected;
-  } cases[] = {{CameraPreset::Front, 128, avatar::kThumbnailLevel},
-               {CameraPreset::Front, 480, avatar::kLightLevel},
-               {CameraPreset::RightHand, 480, avatar::kFineLevel}};
+    bool coarserHands;
+  } cases[] = {{CameraPreset::Front, 128, avatar::kThumbnailLevel, false},
+               {CameraPreset::Front, 480, avatar::kLightLevel, true},
+               {CameraPreset::RightHand, 480, avatar::kFineLevel, false}};
   for (const Case& c : cases) {
     plugin::Scene automatic = scene(posture, c.camera);
     ASSERT_EQ(automatic.levelOfDetail, plugin::kAutomaticLevelOfDetail);
     plugin::Scene chosen = automatic;
     chosen.levelOfDetail = c.expected;
-    const plugin::Image picked = draw(automatic, c.size * 4 / 3, c.size);
-    const plugin::Image byHand = draw(chosen, c.size * 4 / 3, c.size);
-    EXPECT_EQ(picked.rgba, byHand.rgba) << "level " << c.expected << " at " << c.size;
+    const int width = c.size * 4 / 3;
+    const plugin::Image picked = draw(automatic, width, c.size);
+    const plugin::Image byHand = draw(chosen, width, c.size);
+    {
+      const std::vector<ImageRect> hands = handRects(posture, automatic.camera, width, c.size);
+      ASSERT_EQ(hands.size(), 2u);
+      int inside = 0, outside = 0;
+      for (int y = 0; y < c.size; ++y) {
+        for (int x = 0; x < width; ++x) {
+          const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4;
+          if (std::equal(&picked.rgba[i], &picked.rgba[i] + 4, &byHand.rgba[i])) continue;
+          const bool onAHand = hands[0].holds(x, y) || hands[1].holds(x, y);
+          (onAHand ? inside : outside) += 1;
+        }
+      }
+      if (c.coarserHands) {
+        EXPECT_GT(inside, 0) << "the hands are level " << c.expected << "'s";
+      }
+      EXPECT_EQ(outside, 0) << "pixels off the hands differ from level " << c.expected << "'s at "
+                            << c.size;
+    }
     // And not the image of the next finer level (the levels really differ there).
     if (c.expected > 0) {
       chosen.levelOfDetail = c.expected - 1;

@@ -172,12 +172,15 @@ Result<std::optional<RgbaImage>> RenderSession::renderNext(const Posture& input,
   target.framebuffer = buffer.framebuffer;
   target.width = width;
   target.height = height;
+  // Only this session draws into its frame buffers: one drawn before keeps that draw's pixels.
+  target.keepsLastDraw = buffer.drawn;
   if (Status drawn = renderer_->draw(scene, target); !drawn) {
     if (frameMode_ == FrameMode::Pipelined) return drawn.error();
     frameMode_ = FrameMode::Offscreen;
     return atOnce();
   }
   frameMode_ = FrameMode::Pipelined;
+  buffer.drawn = true;
   // Handed to the rasterizer now; the frame before is read back while this one is drawn.
   glFlush();
   buffer.pending = true;

@@ -43,7 +43,7 @@ inline constexpr std::array<PluginKind, 6> kPluginKinds{
 // "body-model", "renderer", "notation-system", "input-device", "exporter", "importer".
 std::string_view kindName(PluginKind kind);
 std::optional<PluginKind> kindFromName(std::string_view name);
-// The interface id this build of Signwright expects for `kind`, "org.signwright.BodyModel/1".
+// The interface id this build of Signwright expects for `kind`, "org.signwright.BodyModel/2".
 std::string_view interfaceId(PluginKind kind);
 
 // An interface id split at its last '/': {"org.signwright.BodyModel", "1"}. nullopt when either

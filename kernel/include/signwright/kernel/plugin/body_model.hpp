@@ -22,7 +22,7 @@
 #include "signwright/kernel/posture.hpp"
 #include "signwright/kernel/result.hpp"
 
-#define SIGNWRIGHT_BODY_MODEL_INTERFACE_ID "org.signwright.BodyModel/1"
+#define SIGNWRIGHT_BODY_MODEL_INTERFACE_ID "org.signwright.BodyModel/2"
 
 namespace signwright::plugin {
 
@@ -70,6 +70,10 @@ struct SkinnedMesh {
   std::vector<std::array<std::uint16_t, kMaxJointInfluences>> joints;  // indices into the skeleton
   std::vector<glm::vec4> weights;      // per vertex, each in [0, 1], summing to 1 (+-1e-3)
   std::vector<std::uint32_t> indices;  // three per triangle, each < positions.size()
+  // Metres: how far this mesh's surface lies at most from the same mesh of the finest level
+  // (0 on the finest level, and where the body model does not say). A renderer may draw a mesh
+  // from a coarser level than the rest of the body where this is below a pixel.
+  float deviation = 0.0f;
 };
 
 // A facial (or other) blend shape: sparse offsets added to one mesh of a level of detail.
@@ -82,7 +86,9 @@ struct MorphTarget {
 };
 
 struct LevelOfDetail {
-  std::vector<SkinnedMesh> meshes;  // at least one
+  // At least one. Levels that have the same meshes (by name, in the same order) may be mixed:
+  // each mesh drawn from its own level, with the morph targets of that level for it.
+  std::vector<SkinnedMesh> meshes;
   std::vector<MorphTarget> morphTargets;
 };
 

@@ -23,7 +23,7 @@
 #include "signwright/kernel/posture.hpp"
 #include "signwright/kernel/result.hpp"
 
-#define SIGNWRIGHT_RENDERER_INTERFACE_ID "org.signwright.Renderer/2"
+#define SIGNWRIGHT_RENDERER_INTERFACE_ID "org.signwright.Renderer/3"
 
 namespace signwright::plugin {
 
@@ -74,6 +74,11 @@ struct RenderTarget {
   int y = 0;
   int width = 0;  // pixels, in [1, kMaxImageSize]
   int height = 0;
+  // The caller's promise that the framebuffer's pixels in this rectangle are still the ones this
+  // renderer drew at the last draw into this target (the same framebuffer, place and size):
+  // nothing else drew there since. A renderer may then redraw only what changed (a clip's frames
+  // from one camera). False is always safe.
+  bool keepsLastDraw = false;
 };
 
 inline constexpr int kMaxImageSize = 16384;
@@ -134,6 +139,17 @@ std::size_t chooseLevelOfDetail(std::span<const float> spacings, float pixelsPer
 // The typical spacing of a level: the median length of its triangles' edges, metres.
 float levelOfDetailSpacing(const LevelOfDetail& level);
 
+// Each mesh's level under the automatic choice: `level` (the body's, from chooseLevelOfDetail),
+// or the coarsest level after it whose mesh states a deviation (SkinnedMesh::deviation, indexed
+// [level][mesh]) of at most `maxPixels` at `pixelsPerMetre`. A whole-body view needs the body's
+// and the face's triangles where the hands' are below a pixel: at 640x480 (416 px/m) the
+// generated avatar's hands draw from its thumbnail level (adult-female-medium: 2.0 mm from the
+// finest surface, 0.85 px), the rest from the light one; a third fewer triangles to draw.
+inline constexpr float kDeviationPixels = 1.0f;
+std::vector<std::size_t> chooseMeshLevels(std::span<const std::vector<float>> deviations,
+                                          std::size_t level, float pixelsPerMetre,
+                                          float maxPixels = kDeviationPixels);
+
 // Each level's spacing per body model and variant, measured once (measuring fetches every level,
 // which may generate it), for chooseLevelOfDetail.
 class LevelOfDetailSpacings {
@@ -141,13 +157,18 @@ class LevelOfDetailSpacings {
   // The spacings of `model`'s levels (finest first) for its selected variant; valid until the
   // next call.
   Result<std::span<const float>> of(const BodyModel& model);
+  // The deviations of `model`'s meshes, [level][mesh], for chooseMeshLevels; none (an empty
+  // span) when its levels do not have the same meshes. Valid until the next call.
+  Result<std::span<const std::vector<float>>> deviationsOf(const BodyModel& model);
 
  private:
   struct Measured {
     const BodyModel* model = nullptr;
     std::string variant;
     std::vector<float> perLevel;
+    std::vector<std::vector<float>> deviations;
   };
+  Result<const Measured*> measure(const BodyModel& model);
   std::vector<Measured> measured_;
 };
 

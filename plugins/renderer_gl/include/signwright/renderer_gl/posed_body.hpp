@@ -36,6 +36,10 @@ class PosedBody {
   // Poses `model` at `level` for `posture`. The first call for a model, variant or level fetches
   // and checks the level of detail (which may take the model a while to generate).
   Status pose(const plugin::BodyModel& model, std::size_t level, const Posture& posture);
+  // The same with each mesh from its own level (`meshLevels`: one per mesh of the model's
+  // levels, which must have the same meshes), with that level's morph targets for it.
+  Status pose(const plugin::BodyModel& model, std::span<const std::size_t> meshLevels,
+              const Posture& posture);
 
   // The level of detail last posed (meshes in the model's order, with colours and indices).
   const plugin::LevelOfDetail& level() const { return *level_; }
@@ -50,11 +54,12 @@ class PosedBody {
   glm::vec3 maximum() const { return maximum_; }
 
  private:
-  Status fetch(const plugin::BodyModel& model, std::size_t levelIndex);
+  // `levels`: one level for every mesh, or one per mesh.
+  Status fetch(const plugin::BodyModel& model, std::span<const std::size_t> levels);
 
   const plugin::BodyModel* model_ = nullptr;
   std::string variant_;
-  std::size_t levelIndex_ = 0;
+  std::vector<std::size_t> levels_;  // as fetch() took them
   std::uint64_t generation_ = 0;
   std::shared_ptr<const plugin::LevelOfDetail> level_;
   std::vector<int> parents_;

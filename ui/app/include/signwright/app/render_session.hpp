@@ -89,6 +89,7 @@ class RenderSession {
     std::uint32_t framebuffer = 0, colour = 0;
     int width = 0, height = 0;
     bool pending = false;  // holds a frame not yet read back
+    bool drawn = false;    // the renderer has drawn into it (since it was made)
   };
   Status ensureFrameBuffer(FrameBuffer& buffer, int width, int height);
   RgbaImage readBack(FrameBuffer& buffer);
