@@ -56,7 +56,8 @@ function(signwright_add_test_folders under)
 endfunction()
 
 # Readers Signwright did not write, for reading exported files back (support/readers: the Khronos
-# glTF validator, Apache-2.0, and the pose-format reader, MIT), pinned by package-lock.json and
+# glTF validator, Apache-2.0; the pose-format reader, MIT; three.js and @pixiv/three-vrm, both
+# MIT, for VRM files), pinned by package-lock.json and
 # installed with `npm ci` into the build tree. Tests that use them get
 # SIGNWRIGHT_TEST_READERS_DIR (the node_modules folder) and SIGNWRIGHT_NODE (the node command);
 # without npm they are skipped with the reason.
@@ -72,7 +73,7 @@ if(SIGNWRIGHT_NPM_EXECUTABLE AND SIGNWRIGHT_NODE_EXECUTABLE)
     COMMAND ${CMAKE_COMMAND} -E touch ${readers_stamp}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/readers/package.json
             ${CMAKE_CURRENT_SOURCE_DIR}/support/readers/package-lock.json
-    COMMENT "npm ci: the test readers (gltf-validator, pose-format)"
+    COMMENT "npm ci: the test readers (gltf-validator, pose-format, three, @pixiv/three-vrm)"
     VERBATIM)
   add_custom_target(signwright_test_readers ALL DEPENDS ${readers_stamp})
   set(SIGNWRIGHT_TEST_READERS_DIR ${readers_dir}/node_modules CACHE INTERNAL "node_modules of the test readers")

@@ -18,6 +18,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gltf_builder.hpp"
+#include "gltf_rig.hpp"
 #include "signwright/export/export_common.hpp"
 #include "signwright/kernel/plugin/export.hpp"
 
@@ -31,10 +32,37 @@ using ordered_json = nlohmann::ordered_json;
 namespace gltf = exporting::gltf;
 
 constexpr const char* kLevelOption = "levelOfDetail";
+constexpr const char* kBoneNamesOption = "boneNames";
+constexpr const char* kRestPoseOption = "restPose";
+constexpr const char* kArmLengthOption = "armLength";
 constexpr int kDefaultLevel = 1;  // the generated avatar's "light" level, ~20,000 triangles
+
+ExportOption choiceOption(const char* name, std::string description,
+                          std::vector<std::string> values, std::string value) {
+  ExportOption option;
+  option.name = name;
+  option.description = std::move(description);
+  option.rule.type = SettingType::String;
+  option.rule.values = std::move(values);
+  option.value = std::move(value);
+  return option;
+}
+
+ExportOption rangeOption(const char* name, std::string description, SettingType type, double min,
+                         double max, nlohmann::ordered_json value) {
+  ExportOption option;
+  option.name = name;
+  option.description = std::move(description);
+  option.rule.type = type;
+  option.rule.min = min;
+  option.rule.max = max;
+  option.value = std::move(value);
+  return option;
+}
 
 ExportKind gltfKind(std::string id, std::string name, std::string extension,
                     std::string mediaType) {
+  const bool vrm = id == "vrm";
   ExportKind kind;
   kind.file.id = std::move(id);
   kind.file.name = std::move(name);
@@ -44,16 +72,26 @@ ExportKind gltfKind(std::string id, std::string name, std::string extension,
                                "signwright.text/1"};
   kind.input = ExportInput::Motion;
   kind.destination = ExportDestination::File;
-  ExportOption level;
-  level.name = kLevelOption;
-  level.description =
+  kind.options.push_back(rangeOption(
+      kLevelOption,
       "the avatar's level of detail written as the mesh: 0 the finest; a level the avatar does not "
-      "have takes its coarsest";
-  level.rule.type = SettingType::Integer;
-  level.rule.min = 0;
-  level.rule.max = 15;
-  level.value = kDefaultLevel;
-  kind.options.push_back(std::move(level));
+      "have takes its coarsest",
+      SettingType::Integer, 0, 15, kDefaultLevel));
+  kind.options.push_back(
+      choiceOption(kBoneNamesOption,
+                   "the joints' names: signwright (the body model's) or mixamo (mixamorig:Hips, "
+                   "mixamorig:LeftForeArm, ...)",
+                   {"signwright", "mixamo"}, "signwright"));
+  kind.options.push_back(choiceOption(
+      kRestPoseOption,
+      "the rest (bind) pose written: bind (the body model's), t-pose (arms level) or a-pose (arms "
+      "45 degrees down), the meshes bound again to it",
+      {"bind", "t-pose", "a-pose"}, vrm ? "t-pose" : "bind"));
+  kind.options.push_back(rangeOption(
+      kArmLengthOption,
+      "the arms below the shoulders (upper arm, forearm, hand) scaled by this factor, the meshes "
+      "bound again; 1 keeps the body model's proportions",
+      SettingType::Number, 0.5, 2.0, 1.0));
   return kind;
 }
 
@@ -65,8 +103,9 @@ struct Motion {
   std::vector<float> weights;         // [frame * morph names + name]
 };
 
-Status sampleMotion(const ExportClip& clip, PosedSkeleton& posed, std::size_t morphCount,
-                    ExportMonitor& monitor, std::size_t totalSteps, Motion& motion) {
+Status sampleMotion(const ExportClip& clip, PosedSkeleton& posed, const gltf::Rig& rig,
+                    std::size_t morphCount, ExportMonitor& monitor, std::size_t totalSteps,
+                    Motion& motion) {
   const std::size_t joints = posed.skeleton().joints.size();
   motion.frames = clip.postures.size();
   motion.times.resize(motion.frames);
@@ -82,7 +121,8 @@ Status sampleMotion(const ExportClip& clip, PosedSkeleton& posed, std::size_t mo
     if (Status poseStatus = posed.pose(clip.postures[f]); !poseStatus.ok()) {
       return Error{"frame " + std::to_string(f) + ": " + poseStatus.error().message};
     }
-    std::copy(posed.local().begin(), posed.local().end(), motion.local.begin() + f * joints);
+    for (std::size_t j = 0; j < joints; ++j)
+      motion.local[f * joints + j] = rig.local(j, posed.local()[j]);
     if (morphCount > 0) {
       std::span<float> weights(motion.weights.data() + f * morphCount, morphCount);
       if (Status weighed = clip.bodyModel->morphWeights(clip.postures[f], weights); !weighed.ok()) {
@@ -376,11 +416,55 @@ ordered_json animationJson(GltfBuilder& builder, const ExportClip& clip,
           {"samplers", std::move(samplers)}};
 }
 
+// VRM 1.0 (VRMC_vrm): the humanoid bone map, and a "spine" node (identity, no length) between the
+// hips and the neck and collars, which VRM requires and the Signwright body does not have. The
+// avatar is Signwright's own, made by code: the licence is the project's (meta).
+void addVrmExtension(ordered_json& doc, const BodySkeleton& skeleton, ordered_json bones,
+                     const std::string& title) {
+  ordered_json& nodes = doc["nodes"];
+  const std::size_t hips = bones["hips"]["node"].get<std::size_t>();
+  const int spine = static_cast<int>(nodes.size());
+  ordered_json moved = ordered_json::array();
+  ordered_json kept = ordered_json::array();
+  for (const auto& child : nodes[hips].value("children", ordered_json::array())) {
+    const std::string& name = skeleton.joints[child.get<std::size_t>()].name;
+    const bool limb = name.find("Collar") != std::string::npos ||
+                      name.find("Shoulder") != std::string::npos || child == bones["neck"]["node"];
+    (limb ? moved : kept).push_back(child);
+  }
+  kept.push_back(spine);
+  nodes[hips]["children"] = std::move(kept);
+  nodes.push_back({{"name", "spine"}, {"children", std::move(moved)}});
+  bones["spine"] = {{"node", spine}};
+  doc["extensionsUsed"] = ordered_json::array({"VRMC_vrm"});
+  doc["extensions"] = {
+      {"VRMC_vrm",
+       {{"specVersion", "1.0"},
+        {"meta",
+         {{"name", title.empty() ? std::string("Signwright signer") : title},
+          {"version", "1"},
+          {"authors", ordered_json::array({"Signwright"})},
+          {"copyrightInformation", "Generated by Signwright from its own body model"},
+          {"licenseUrl", "https://vrm.dev/licenses/1.0/"},
+          {"avatarPermission", "everyone"},
+          {"allowExcessivelyViolentUsage", false},
+          {"allowExcessivelySexualUsage", false},
+          {"commercialUsage", "corporation"},
+          {"allowPoliticalOrReligiousUsage", true},
+          {"allowAntisocialOrHateUsage", false},
+          {"creditNotation", "unnecessary"},
+          {"allowRedistribution", true},
+          {"modification", "allowModificationRedistribution"}}},
+        {"humanoid", {{"humanBones", std::move(bones)}}}}}};
+}
+
 class GltfExporter final : public Exporter {
  private:
   std::vector<ExportKind> doKinds() const noexcept override {
     return {gltfKind("glb", "glTF 2.0 binary (GLB)", ".glb", "model/gltf-binary"),
-            gltfKind("gltf", "glTF 2.0 (JSON, buffer embedded)", ".gltf", "model/gltf+json")};
+            gltfKind("gltf", "glTF 2.0 (JSON, buffer embedded)", ".gltf", "model/gltf+json"),
+            gltfKind("vrm", "VRM 1.0 humanoid (binary glTF with VRMC_vrm)", ".vrm",
+                     "model/gltf-binary")};
   }
 
   Status doWriteMotion(const ExportClip& clip, const ExportKind& kind,
@@ -390,21 +474,48 @@ class GltfExporter final : public Exporter {
       const BodyModel& model = *clip.bodyModel;
       auto posed = PosedSkeleton::of(model);
       if (!posed.ok()) return posed.error();
-      const BodySkeleton& skeleton = posed->skeleton();
+      gltf::RigOptions rigOptions;
+      rigOptions.names = clip.options.at(kBoneNamesOption).get<std::string>();
+      rigOptions.restPose = clip.options.at(kRestPoseOption).get<std::string>();
+      rigOptions.armLength = clip.options.at(kArmLengthOption).get<float>();
+      auto rig = gltf::makeRig(model, posed->skeleton(), rigOptions);
+      if (!rig.ok()) return rig.error();
+      const BodySkeleton& skeleton = rig->skeleton;
       if (skeleton.joints.size() > 65536) return Error{"more joints than glTF's JOINTS_0 holds"};
+      const bool vrm = kind.file.id == "vrm";
+      ordered_json vrmBones = ordered_json::object();
+      if (vrm) {
+        for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+          const std::string bone = gltf::vrmBoneName(rig->sourceNames[j]);
+          if (!bone.empty()) vrmBones[bone] = {{"node", j}};
+        }
+        for (const char* required :
+             {"hips", "head", "leftUpperArm", "leftLowerArm", "leftHand", "rightUpperArm",
+              "rightLowerArm", "rightHand", "leftUpperLeg", "leftLowerLeg", "leftFoot",
+              "rightUpperLeg", "rightLowerLeg", "rightFoot", "neck"}) {
+          if (!vrmBones.contains(required)) {
+            return Error{std::string("VRM: the body model has no joint for the humanoid bone '") +
+                         required + "' (the canonical joint names are needed)"};
+          }
+        }
+      }
 
       const std::size_t levels = model.levelOfDetailCount();
       if (levels == 0) return Error{"the body model has no level of detail"};
       const std::size_t level =
           std::min(clip.options.at(kLevelOption).get<std::size_t>(), levels - 1);
-      auto detail = model.levelOfDetail(level);
-      if (!detail.ok()) return detail.error();
+      auto lod = model.levelOfDetail(level);
+      if (!lod.ok()) return lod.error();
+      LevelOfDetail boundAgain = std::move(lod).value();
+      rig->bindAgain(boundAgain);
+      const LevelOfDetail* detail = &boundAgain;
       const std::vector<std::string> morphNames = model.morphTargetNames();
 
       // Steps: one per frame, then the file.
       const std::size_t steps = clip.postures.size() + 1;
       Motion motion;
-      if (Status sampled = sampleMotion(clip, *posed, morphNames.size(), monitor, steps, motion);
+      if (Status sampled =
+              sampleMotion(clip, *posed, *rig, morphNames.size(), monitor, steps, motion);
           !sampled.ok()) {
         return sampled;
       }
@@ -458,9 +569,10 @@ class GltfExporter final : public Exporter {
       }
       doc["animations"] = ordered_json::array(
           {animationJson(builder, clip, skeleton, motion, morphNames.size(), morphed)});
+      if (vrm) addVrmExtension(doc, skeleton, std::move(vrmBones), clip.title);
       if (monitor.cancelled()) return Error{"cancelled"};
 
-      const std::string bytes = kind.file.id == "glb" ? builder.glb() : builder.embedded();
+      const std::string bytes = kind.file.id == "gltf" ? builder.embedded() : builder.glb();
       if (Status written = exporting::writeWholeFile(path, bytes); !written.ok()) return written;
       monitor.progress(steps, steps);
       return {};

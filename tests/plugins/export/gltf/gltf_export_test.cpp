@@ -30,6 +30,7 @@
 #include "signwright/kernel/plugin/body_model.hpp"
 #include "signwright/kernel/plugin/exporter.hpp"
 #include "signwright/plugin_host/plugin_registry.hpp"
+#include "test_avatars.hpp"
 
 namespace signwright {
 namespace {
@@ -41,27 +42,9 @@ using plugin::Exporter;
 
 constexpr double kFps = 30.0;
 
-struct Plugins {
-  std::unique_ptr<plugin::PluginRegistry> registry;
-  std::shared_ptr<Exporter> exporter;
-  std::shared_ptr<BodyModel> avatar;
-};
-
 // The real plugins from the build's plugin folder, loaded once for the program.
-Plugins& plugins() {
-  static Plugins loaded = [] {
-    Plugins p;
-    p.registry = std::make_unique<plugin::PluginRegistry>(std::vector<plugin::SearchDirectory>{
-        {SIGNWRIGHT_PLUGIN_DIR, plugin::SearchOrigin::Option, true}});
-    p.registry->discover();
-    p.registry->loadAll();
-    auto exporter = p.registry->instance<Exporter>("org.signwright.export.gltf");
-    auto avatar = p.registry->instance<BodyModel>("org.signwright.avatar.generated");
-    if (exporter.ok()) p.exporter = *exporter;
-    if (avatar.ok()) p.avatar = *avatar;
-    return p;
-  }();
-  return loaded;
+test::ExportPlugins& plugins() {
+  return test::exportPlugins(SIGNWRIGHT_PLUGIN_DIR);
 }
 
 // A gesture of both arms, the fingers, the face fields, the head and the body centre and turn.
@@ -170,9 +153,7 @@ class RecordingMonitor : public plugin::ExportMonitor {
 };
 
 fs::path makeTempDir() {
-  std::string pattern = (fs::temp_directory_path() / "signwright-gltf-XXXXXX").string();
-  if (!mkdtemp(pattern.data())) return {};
-  return pattern;
+  return test::makeTempDir("signwright-gltf");
 }
 
 struct Exported {
@@ -224,19 +205,21 @@ std::string shellQuoted(const std::string& text) {
   return out + "'";
 }
 
-// The validator's report, or a reason to skip.
-std::optional<json> validatorReport(const fs::path& file, std::string& skipReason) {
+// What a node script of the test readers printed as JSON, or a reason to skip: `reader` is the
+// npm package it needs.
+std::optional<json> nodeReport(const char* script, const std::string& reader, const fs::path& file,
+                               std::string& skipReason) {
   const std::string node = SIGNWRIGHT_NODE;
   const std::string readers = SIGNWRIGHT_TEST_READERS_DIR;
   if (node.empty()) {
-    skipReason = "no node (the glTF validator runs on node)";
+    skipReason = "no node (the readers run on node)";
     return std::nullopt;
   }
-  if (readers.empty() || !fs::exists(fs::path(readers) / "gltf-validator")) {
-    skipReason = "the npm test readers (gltf-validator) are not installed";
+  if (readers.empty() || !fs::exists(fs::path(readers) / reader)) {
+    skipReason = "the npm test readers (" + reader + ") are not installed";
     return std::nullopt;
   }
-  const std::string command = shellQuoted(node) + " " + shellQuoted(GLTF_VALIDATE_SCRIPT) + " " +
+  const std::string command = shellQuoted(node) + " " + shellQuoted(script) + " " +
                               shellQuoted(readers) + " " + shellQuoted(file.string());
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return std::nullopt;
@@ -246,6 +229,11 @@ std::optional<json> validatorReport(const fs::path& file, std::string& skipReaso
   const int status = pclose(pipe);
   EXPECT_EQ(status, 0) << command;
   return json::parse(out, nullptr, false);
+}
+
+// The validator's report, or a reason to skip.
+std::optional<json> validatorReport(const fs::path& file, std::string& skipReason) {
+  return nodeReport(GLTF_VALIDATE_SCRIPT, "gltf-validator", file, skipReason);
 }
 
 std::size_t levelVertexCount(const plugin::LevelOfDetail& level) {
@@ -286,6 +274,49 @@ TEST_F(GltfExport, TheKhronosValidatorFindsNoErrorInTheGlb) {
 
 TEST_F(GltfExport, TheKhronosValidatorFindsNoErrorInTheGltf) {
   expectValid(exported().gltf);
+}
+
+// ---- Test avatars: Mixamo names with other proportions and an A pose, and VRM 1.0 -------------
+
+TEST_F(GltfExport, TheKhronosValidatorFindsNoErrorInTheMixamoAvatar) {
+  expectValid(test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).mixamo);
+}
+
+TEST_F(GltfExport, TheKhronosValidatorFindsNoErrorInTheVrmAvatar) {
+  expectValid(test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).vrm);
+}
+
+glm::vec3 vec3Of(const json& array) {
+  return {array[0].get<float>(), array[1].get<float>(), array[2].get<float>()};
+}
+
+TEST_F(GltfExport, ThreeVrmReadsTheVrmAvatarsHumanoidInATPose) {
+  std::string skip;
+  auto report = nodeReport(READ_VRM_SCRIPT, "@pixiv/three-vrm",
+                           test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).vrm, skip);
+  if (!report && !skip.empty()) GTEST_SKIP() << skip;
+  ASSERT_TRUE(report && report->is_object());
+  EXPECT_EQ((*report)["metaVersion"], "1");
+  EXPECT_EQ((*report)["licenseUrl"], "https://vrm.dev/licenses/1.0/");
+  const json& bones = (*report)["bones"];
+  for (const char* bone : {"hips", "spine", "neck", "head", "leftUpperArm", "leftLowerArm",
+                           "leftHand", "rightHand", "leftThumbMetacarpal", "leftIndexDistal",
+                           "rightLittleDistal", "leftUpperLeg", "rightFoot", "leftEye", "jaw"}) {
+    EXPECT_TRUE(bones.contains(bone)) << bone;
+  }
+  EXPECT_EQ(bones["leftLowerArm"]["node"], "lElbow");
+  // A T pose (arms level, the left toward +X, the front +Z) with arms 1.1 as long.
+  const glm::vec3 shoulder = vec3Of(bones["leftUpperArm"]["position"]);
+  const glm::vec3 elbow = vec3Of(bones["leftLowerArm"]["position"]);
+  const glm::vec3 wrist = vec3Of(bones["leftHand"]["position"]);
+  EXPECT_NEAR(elbow.y, shoulder.y, 0.005f);
+  EXPECT_NEAR(wrist.y, shoulder.y, 0.005f);
+  EXPECT_GT(wrist.x, elbow.x);
+  EXPECT_GT(elbow.x, shoulder.x);
+  EXPECT_LT(vec3Of(bones["rightHand"]["position"]).x, 0.0f);
+  const CanonicalLandmarks body = canonicalLandmarks();
+  EXPECT_NEAR(glm::length(elbow - shoulder), 1.1f * body.upperArmLength, 0.002f);
+  EXPECT_NEAR(glm::length(wrist - elbow), 1.1f * body.forearmLength, 0.002f);
 }
 
 // ---- The file read back with tinygltf -------------------------------------------------------
@@ -773,24 +804,64 @@ TEST_F(GltfExport, RefusesAnOptionThatBreaksItsRuleOrThatItDoesNotHaveAndWritesN
   fs::remove_all(dir);
 }
 
-TEST_F(GltfExport, OffersGlbAndGltfMotionKindsWithTheLevelOfDetailOption) {
+TEST_F(GltfExport, OffersGlbGltfAndVrmMotionKindsWithTheirOptions) {
   const auto kinds = plugins().exporter->kinds();
-  ASSERT_EQ(kinds.size(), 2u);
+  ASSERT_EQ(kinds.size(), 3u);
   EXPECT_EQ(kinds[0].file.id, "glb");
   EXPECT_EQ(kinds[0].file.extensions, std::vector<std::string>{".glb"});
   EXPECT_EQ(kinds[0].file.mediaType, "model/gltf-binary");
   EXPECT_EQ(kinds[1].file.id, "gltf");
   EXPECT_EQ(kinds[1].file.extensions, std::vector<std::string>{".gltf"});
   EXPECT_EQ(kinds[1].file.mediaType, "model/gltf+json");
+  EXPECT_EQ(kinds[2].file.id, "vrm");
+  EXPECT_EQ(kinds[2].file.extensions, std::vector<std::string>{".vrm"});
   for (const auto& kind : kinds) {
     EXPECT_EQ(kind.input, plugin::ExportInput::Motion);
-    ASSERT_EQ(kind.options.size(), 1u);
+    ASSERT_EQ(kind.options.size(), 4u);
     EXPECT_EQ(kind.options[0].name, "levelOfDetail");
     EXPECT_EQ(kind.options[0].value, 1);
+    EXPECT_EQ(kind.options[1].name, "boneNames");
+    EXPECT_EQ(kind.options[1].value, "signwright");
+    EXPECT_EQ(kind.options[2].name, "restPose");
+    EXPECT_EQ(kind.options[2].value, kind.file.id == "vrm" ? "t-pose" : "bind");
+    EXPECT_EQ(kind.options[3].name, "armLength");
+    EXPECT_EQ(kind.options[3].value, 1.0);
   }
   EXPECT_TRUE(plugin::validateExportKinds(kinds).ok());
   auto refused = plugin::completeExportOptions(kinds[0], {{"levelOfDetail", -1}});
   EXPECT_FALSE(refused.ok());
+  EXPECT_FALSE(plugin::completeExportOptions(kinds[0], {{"restPose", "x-pose"}}).ok());
+  EXPECT_FALSE(plugin::completeExportOptions(kinds[0], {{"armLength", 3}}).ok());
+}
+
+TEST_F(GltfExport, TheMixamoAvatarHasMixamoNamesAndA45DegreeAPose) {
+  const tinygltf::Model model = load(test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).mixamo);
+  std::set<std::string> names;
+  for (const auto& node : model.nodes) names.insert(node.name);
+  for (const char* name : {"mixamorig:Hips", "mixamorig:LeftArm", "mixamorig:LeftForeArm",
+                           "mixamorig:LeftHand", "mixamorig:LeftHandThumb1",
+                           "mixamorig:RightHandPinky3", "mixamorig:RightUpLeg", "mixamorig:Head"}) {
+    EXPECT_TRUE(names.count(name)) << name;
+  }
+  EXPECT_FALSE(names.count("lElbow"));
+  // The rest pose from the inverse bind matrices: the upper arm 45 degrees below level, 0.85 as
+  // long as the body model's.
+  ASSERT_EQ(model.skins.size(), 1u);
+  const std::vector<float> matrices = readFloats(model, model.skins[0].inverseBindMatrices);
+  auto restPosition = [&](const std::string& name) {
+    const int node = nodeNamed(model, name);
+    const auto& joints = model.skins[0].joints;
+    const auto k =
+        static_cast<std::size_t>(std::find(joints.begin(), joints.end(), node) - joints.begin());
+    EXPECT_LT(k, joints.size()) << name;
+    glm::mat4 inverseBind(1.0f);
+    if (k < joints.size())
+      std::memcpy(glm::value_ptr(inverseBind), matrices.data() + 16 * k, sizeof(float) * 16);
+    return glm::vec3(glm::inverse(inverseBind)[3]);
+  };
+  const glm::vec3 arm = restPosition("mixamorig:LeftForeArm") - restPosition("mixamorig:LeftArm");
+  EXPECT_NEAR(std::atan2(-arm.y, arm.x) * 57.29578f, 45.0f, 0.5f);
+  EXPECT_NEAR(glm::length(arm), 0.85f * canonicalLandmarks().upperArmLength, 0.002f);
 }
 
 }  // namespace

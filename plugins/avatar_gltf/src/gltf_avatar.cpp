@@ -1,0 +1,226 @@
+#include "signwright/avatar_gltf/gltf_avatar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "gltf_scene.hpp"
+#include "humanoid_map.hpp"
+#include "retarget.hpp"
+#include "signwright/kernel/plugin/plugin_interface.hpp"
+
+namespace signwright::avatar {
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+glm::vec3 position(const glm::mat4& m) {
+  return glm::vec3(m[3]);
+}
+
+// The turn that stands the avatar up (+Y) and faces it forward (+Z, its left toward +X), in
+// quarter turns, from its hips, head and shoulders at rest.
+glm::quat uprightFacing(const std::vector<glm::mat4>& world, const HumanoidMap& map) {
+  auto at = [&](CanonicalJoint j) {
+    return position(world[static_cast<std::size_t>(map.joint[index(j)])]);
+  };
+  auto snap = [](glm::vec3 v) {
+    const glm::vec3 a = glm::abs(v);
+    if (a.x >= a.y && a.x >= a.z) return glm::vec3(v.x > 0 ? 1 : -1, 0, 0);
+    if (a.y >= a.z) return glm::vec3(0, v.y > 0 ? 1 : -1, 0);
+    return glm::vec3(0, 0, v.z > 0 ? 1 : -1);
+  };
+  const glm::vec3 up = snap(at(CanonicalJoint::head) - at(CanonicalJoint::torso));
+  glm::vec3 left = at(CanonicalJoint::lShoulder) - at(CanonicalJoint::rShoulder);
+  left = snap(left - glm::dot(left, up) * up);
+  if (glm::abs(glm::dot(left, up)) > 0.5f) return glm::quat(1, 0, 0, 0);
+  const glm::vec3 forward = glm::cross(left, up);  // +X left, +Y up: forward is +Z
+  // The rotation taking (left, up, forward) onto (+X, +Y, +Z).
+  const glm::mat3 from(left, up, forward);
+  return glm::normalize(glm::quat_cast(glm::transpose(from)));
+}
+
+std::string formatName(BoneMapSource source) {
+  switch (source) {
+    case BoneMapSource::Vrm0:
+      return "VRM 0.x";
+    case BoneMapSource::Vrm1:
+      return "VRM 1.0";
+    case BoneMapSource::Names:
+      return "glTF";
+  }
+  return "glTF";
+}
+
+std::string metaName(const nlohmann::json& doc) {
+  if (!doc.contains("extensions") || !doc["extensions"].is_object()) return "";
+  const nlohmann::json& e = doc["extensions"];
+  for (auto [extension, key] : {std::pair{"VRMC_vrm", "name"}, std::pair{"VRM", "title"}}) {
+    if (e.contains(extension) && e[extension].is_object() && e[extension].contains("meta") &&
+        e[extension]["meta"].is_object() && e[extension]["meta"].contains(key) &&
+        e[extension]["meta"][key].is_string()) {
+      return e[extension]["meta"][key].get<std::string>();
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+struct GltfAvatar::State {
+  GltfScene scene;
+  HumanoidMap map;
+  std::vector<std::string> missing;
+  std::unique_ptr<Retarget> retarget;
+  plugin::CharacterVariant variant;
+};
+
+Result<std::unique_ptr<GltfAvatar>> GltfAvatar::create(const GltfAvatarOptions& options) {
+  return plugin::guarded("avatar file", [&]() -> Result<std::unique_ptr<GltfAvatar>> {
+    if (options.file.empty()) return Error{"no avatar file given (the configuration's 'file')"};
+    const std::filesystem::path file(options.file);
+    auto fail = [&](const std::string& why) { return Error{file.string() + ": " + why}; };
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return fail("no such file");
+    auto scene = readGltfScene(file);
+    if (!scene.ok()) return fail(scene.error().message);
+    auto state = std::make_unique<State>();
+    state->scene = std::move(scene).value();
+    GltfScene& s = state->scene;
+    if (s.meshes.empty()) return fail("it has no triangle mesh to draw");
+    if (s.skeleton.joints.size() > std::numeric_limits<std::uint16_t>::max())
+      return fail("it has more nodes than a body model's joints take");
+    auto map = findHumanoid(s);
+    if (!map.ok()) return fail(map.error().message);
+    state->map = std::move(map).value();
+
+    // Placed in the body frame: upright, facing +Z, the hips above the origin, the feet on the
+    // floor.
+    std::vector<glm::mat4> world = restWorld(s.skeleton);
+    const glm::quat turn = uprightFacing(world, state->map);
+    float lowest = std::numeric_limits<float>::max();
+    for (const plugin::SkinnedMesh& mesh : s.meshes) {
+      for (const glm::vec3& p : mesh.positions) lowest = std::min(lowest, (turn * p).y);
+    }
+    const glm::vec3 hips =
+        turn *
+        position(world[static_cast<std::size_t>(state->map.joint[index(CanonicalJoint::torso)])]);
+    const glm::vec3 shift(-hips.x, canonicalLandmarks().groundY - lowest, -hips.z);
+    for (plugin::BodyJoint& joint : s.skeleton.joints) {
+      if (joint.parent >= 0) continue;
+      joint.rest.translation = turn * joint.rest.translation + shift;
+      joint.rest.rotation = glm::normalize(turn * joint.rest.rotation);
+    }
+    for (plugin::SkinnedMesh& mesh : s.meshes) {
+      for (glm::vec3& p : mesh.positions) p = turn * p + shift;
+      for (glm::vec3& n : mesh.normals) n = turn * n;
+    }
+    for (plugin::MorphTarget& target : s.morphTargets) {
+      for (glm::vec3& d : target.positionDeltas) d = turn * d;
+    }
+    world = restWorld(s.skeleton);
+    for (std::size_t j = 0; j < world.size(); ++j)
+      s.skeleton.joints[j].inverseBind = glm::inverse(world[j]);
+    if (Status valid = plugin::validateSkeleton(s.skeleton); !valid.ok())
+      return fail(valid.error().message);
+
+    state->missing = lackingParts(state->map);
+    state->retarget = std::make_unique<Retarget>(s.skeleton, state->map);
+    const std::string stem = file.stem().string();
+    state->variant.id = stem.empty() ? "avatar" : stem;
+    const std::string meta = metaName(s.document);
+    state->variant.name = meta.empty() ? state->variant.id : meta;
+    std::string description = formatName(state->map.source) + " humanoid from " +
+                              file.filename().string() + ", " + std::to_string(s.triangles) +
+                              " triangles, " + std::to_string(s.skeleton.joints.size()) + " joints";
+    if (!state->missing.empty()) {
+      description += "; lacks: ";
+      for (std::size_t m = 0; m < state->missing.size(); ++m)
+        description += (m ? ", " : "") + state->missing[m];
+    }
+    state->variant.description = std::move(description);
+    return std::unique_ptr<GltfAvatar>(new GltfAvatar(std::move(state)));
+  });
+}
+
+GltfAvatar::GltfAvatar(std::unique_ptr<State> state) : state_(std::move(state)) {}
+GltfAvatar::~GltfAvatar() = default;
+
+BoneMapSource GltfAvatar::boneMapSource() const {
+  return state_->map.source;
+}
+
+int GltfAvatar::jointFor(CanonicalJoint canonical) const {
+  return state_->map.joint[index(canonical)];
+}
+
+const std::vector<std::string>& GltfAvatar::missingParts() const {
+  return state_->missing;
+}
+
+float GltfAvatar::armScale(Side side) const {
+  return state_->retarget->armScale(side);
+}
+
+glm::vec3 GltfAvatar::palmCentre(Side side, std::span<const glm::mat4> world) const {
+  return state_->retarget->palmCentre(side, world);
+}
+
+std::vector<plugin::CharacterVariant> GltfAvatar::doVariants() const noexcept {
+  return {state_->variant};
+}
+
+std::string GltfAvatar::doSelectedVariant() const noexcept {
+  return state_->variant.id;
+}
+
+Status GltfAvatar::doSelectVariant(std::string_view id) noexcept {
+  if (id == state_->variant.id) return {};
+  return Error{"variant '" + std::string(id) + "' is not this avatar file's ('" +
+               state_->variant.id + "')"};
+}
+
+Result<plugin::BodySkeleton> GltfAvatar::doSkeleton() const noexcept {
+  return plugin::guarded("skeleton",
+                         [&]() -> Result<plugin::BodySkeleton> { return state_->scene.skeleton; });
+}
+
+std::size_t GltfAvatar::doJointCount() const noexcept {
+  return state_->scene.skeleton.joints.size();
+}
+
+Status GltfAvatar::doPose(const Posture& posture,
+                          std::span<plugin::JointTransform> local) const noexcept {
+  return plugin::guarded("pose", [&]() -> Status {
+    state_->retarget->pose(posture, local);
+    return {};
+  });
+}
+
+std::size_t GltfAvatar::doLevelOfDetailCount() const noexcept {
+  return 1;
+}
+
+Result<plugin::LevelOfDetail> GltfAvatar::doLevelOfDetail(std::size_t level) const noexcept {
+  return plugin::guarded("level of detail", [&]() -> Result<plugin::LevelOfDetail> {
+    if (level != 0) return Error{"an avatar file has one level of detail"};
+    plugin::LevelOfDetail out;
+    out.meshes = state_->scene.meshes;
+    out.morphTargets = state_->scene.morphTargets;
+    return out;
+  });
+}
+
+std::vector<std::string> GltfAvatar::doMorphTargetNames() const noexcept {
+  return state_->scene.morphNames;
+}
+
+// The file's morph targets are not yet mapped onto the facial features: they stay at rest.
+Status GltfAvatar::doMorphWeights(const Posture&, std::span<float> weights) const noexcept {
+  std::fill(weights.begin(), weights.end(), 0.0f);
+  return {};
+}
+
+}  // namespace signwright::avatar
