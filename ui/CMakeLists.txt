@@ -41,7 +41,7 @@ target_link_libraries(signwright PRIVATE signwright_notation_signwriting_draw)
 # libpng for the images; the avatar and the renderer themselves are plugins, built with it.
 find_package(PNG REQUIRED)
 target_link_libraries(signwright PRIVATE signwright_render_core signwright_gl_headless PNG::PNG)
-foreach(render_plugin sw_avatar_generated sw_renderer_gl)
+foreach(render_plugin sw_avatar_generated sw_avatar_gltf sw_renderer_gl)
   if(TARGET ${render_plugin})
     add_dependencies(signwright ${render_plugin})
   endif()

@@ -87,7 +87,7 @@ int runExport(CommandContext& ctx) {
   if (!out || out->empty()) {
     return ctx.fail(kExitBadInput,
                     "--out FILE is required (.mp4, .webm, .gif, DIR/, .bvh, "
-                    ".glb, .gltf, .pose: see signwright help export)");
+                    ".glb, .gltf, .vrm, .pose: see signwright help export)");
   }
 
   // Everything that can be checked without work first: options, plugins, the destination.
@@ -212,7 +212,7 @@ const CommandRegistration exportCommand{
     {"export", "write postures, signs, sentences and texts as video, GIF, PNG, BVH, glTF or pose",
      "usage: signwright export (FILE | --sign GLOSS | --sentence \"GLOSSES\" | --text F.swtext)\n"
      "                         --out OUT [--fps N] [--size WxH] [--style S] [--camera C]\n"
-     "                         [--avatar ID] [--character ID] [--language CODE] [options]\n\n"
+     "                         [--avatar FILE|ID] [--character ID] [--language CODE] [options]\n\n"
      "Writes what is given as a file other programs read. FILE is a posture, gesture, sign or\n"
      "text document (or - for stdin); --sign takes a sign from the lexicon (--language CODE\n"
      "when several sign languages have the gloss), --sentence joins signs into a sentence,\n"
@@ -225,6 +225,7 @@ const CommandRegistration exportCommand{
      "  .bvh              BVH motion of every joint, fingers included (--bone-names mixamo for\n"
      "                    Mixamo-style names)\n"
      "  .glb, .gltf       glTF 2.0: the avatar's mesh, skin and animation, face morph weights\n"
+     "  .vrm              VRM 1.0: the same as a VRM humanoid (T pose)\n"
      "  .pose             pose-format v0.2, MediaPipe Holistic landmarks (sign.mt, pose viewers)\n"
      "The drawn formats are rendered headless (EGL, no display needed) while they are encoded.\n"
      "Nothing is left behind when the export fails or is interrupted (Ctrl-C): it is written\n"
@@ -236,8 +237,10 @@ const CommandRegistration exportCommand{
      "  --style ID        lifelike (default), outline or wireframe\n"
      "  --camera NAME     front (default), side, threeQuarter, rightHand, leftHand\n"
      "  --background C, --no-box   as for render\n"
-     "  --avatar ID, --renderer ID, --character ID   the plugins and the character\n"
-     "  --bone-names N    bvh: canonical (default) or mixamo\n"
+     "  --avatar FILE|ID  the avatar: a .vrm, .glb or .gltf file, an avatar's id or a body\n"
+     "                    model plugin (see signwright avatars)\n"
+     "  --renderer ID, --character ID   the renderer plugin and the character\n"
+     "  --bone-names N    bvh, glb, gltf, vrm: canonical (default) or mixamo\n"
      "  --option NAME=VALUE  an option of the format (see docs/export.md), repeatable\n"
      "  --json            print a signwright.export/1 report of what was written\n\n"
      "Exit status 2 for bad input (an unknown format or option, before any work), 1 when the\n"

@@ -2,11 +2,16 @@
 #include <array>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 
 #include "command.hpp"
+#include "lexicon_access.hpp"
 #include "posture_input.hpp"
+#include "signwright/app/avatar_choice.hpp"
+#include "signwright/app/session.hpp"
 #include "signwright/kernel/canonical_body.hpp"
 #include "signwright/kernel/conventions_doc.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
@@ -22,8 +27,52 @@ std::string vec3Text(glm::vec3 v) {
   return buffer;
 }
 
+// The avatar's joints that stand for canonical joints (named as they are), posed: world
+// positions by canonical name.
+struct AvatarJoints {
+  std::string id, file, lacks;
+  std::vector<std::pair<std::string, glm::vec3>> joints;  // in canonical order
+};
+
+std::optional<AvatarJoints> avatarJoints(CommandContext& ctx, const std::string& asked,
+                                         const Posture& posture, int& exitCode) {
+  auto registry = app::loadPlugins(sessionOptions(ctx));
+  auto choice = app::chooseAvatar(*registry, asked);
+  if (!choice) {
+    exitCode = ctx.fail(kExitBadInput, "--avatar: " + choice.error().message);
+    return std::nullopt;
+  }
+  auto body = app::makeAvatar(*registry, *choice);
+  auto skeleton = body ? (*body)->skeleton() : Result<plugin::BodySkeleton>(body.error());
+  if (!skeleton) {
+    exitCode =
+        ctx.fail(choice->file.empty() ? kExitFailed : kExitBadInput, skeleton.error().message);
+    return std::nullopt;
+  }
+  std::vector<plugin::JointTransform> local(skeleton->joints.size());
+  if (Status posed = (*body)->pose(posture, local); !posed) {
+    exitCode = ctx.fail(kExitFailed, posed.error().message);
+    return std::nullopt;
+  }
+  std::vector<int> parents;
+  for (const plugin::BodyJoint& joint : skeleton->joints) parents.push_back(joint.parent);
+  std::vector<glm::mat4> world(local.size());
+  plugin::worldMatrices(parents, local, world);
+  AvatarJoints out{choice->plugin, choice->file.string(), app::avatarLacks(**body), {}};
+  for (std::string_view name : canonicalSkeleton().names()) {
+    for (std::size_t j = 0; j < skeleton->joints.size(); ++j) {
+      if (skeleton->joints[j].name == name) out.joints.emplace_back(name, glm::vec3(world[j][3]));
+    }
+  }
+  if (!out.lacks.empty()) {
+    ctx.err << "signwright: " << (out.file.empty() ? out.id : out.file)
+            << ": the avatar lacks: " << out.lacks << '\n';
+  }
+  return out;
+}
+
 int runFk(CommandContext& ctx) {
-  Arguments args(ctx.args, {"--json"}, {});
+  Arguments args(ctx.args, {"--json"}, {"--avatar"});
   if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
   if (args.positionals().size() > 1)
     return ctx.fail(kExitBadInput, "takes one posture file (or -)");
@@ -36,6 +85,33 @@ int runFk(CommandContext& ctx) {
   std::array<glm::mat4, kCanonicalJointCount> world;
   fillComputedFields(*posture, world);
   const Skeleton& skeleton = canonicalSkeleton();
+
+  if (const auto asked = args.option("--avatar")) {
+    const auto avatar = avatarJoints(ctx, *asked, *posture, exitCode);
+    if (!avatar) return exitCode;
+    if (args.flag("--json")) {
+      auto document = postureToJson(*posture);
+      document["avatar"] = {{"plugin", avatar->id},
+                            {"file", avatar->file.empty() ? nlohmann::ordered_json()
+                                                          : nlohmann::ordered_json(avatar->file)},
+                            {"lacks", avatar->lacks}};
+      auto joints = nlohmann::ordered_json::object();
+      for (const auto& [name, p] : avatar->joints) {
+        joints[name] = {shortestDouble(p.x), shortestDouble(p.y), shortestDouble(p.z)};
+      }
+      document["joints"] = std::move(joints);
+      ctx.out << document.dump(2) << '\n';
+      return kExitOk;
+    }
+    ctx.out << "Avatar " << (avatar->file.empty() ? avatar->id : avatar->file)
+            << ": joint world positions (m), body frame: +X signer's left, +Y up, +Z forward\n";
+    for (const auto& [name, p] : avatar->joints) {
+      std::string padded = name;
+      padded.resize(16, ' ');
+      ctx.out << "  " << padded << vec3Text(p) << '\n';
+    }
+    return kExitOk;
+  }
 
   if (args.flag("--json")) {
     auto document = postureToJson(*posture);
@@ -111,13 +187,17 @@ const CommandRegistration posture{
 
 const CommandRegistration fk{
     {"posture fk", "forward kinematics: palm and elbow centres and every joint's position",
-     "usage: signwright posture fk [FILE|-] [--json]\n\n"
+     "usage: signwright posture fk [FILE|-] [--json] [--avatar FILE|ID]\n\n"
      "Reads a posture document (FILE, or stdin with '-' or when stdin is not a terminal; the\n"
      "neutral posture otherwise) and prints the palm centres, palm orientations (palm normals),\n"
      "finger directions and elbow centres in the body frame, and every joint's world position.\n"
      "With --json prints the posture document with its computed fields filled in\n"
      "(rHand.palmCenter, rForearm.elbowCenter, ...) plus a 'joints' table of world positions.\n"
-     "A bad document exits with status 2 and names each bad field.\n",
+     "With --avatar (an avatar file .vrm/.glb/.gltf, an avatar's id or a body model plugin;\n"
+     "see signwright avatars) the joints are the avatar's, posed by it, under the canonical\n"
+     "names of the joints it has (an avatar file's palm centres included); what the avatar\n"
+     "lacks is said on stderr, and with --json in avatar.lacks.\n"
+     "A bad document or avatar file exits with status 2 and says why.\n",
      runFk}};
 
 const CommandRegistration schema{

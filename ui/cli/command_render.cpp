@@ -15,6 +15,7 @@
 #include "lexicon_access.hpp"
 #include "option_values.hpp"
 #include "posture_input.hpp"
+#include "signwright/app/avatar_choice.hpp"
 #include "signwright/app/plugin_choice.hpp"
 #include "signwright/app/render_session.hpp"
 #include "signwright/app/session.hpp"
@@ -77,11 +78,16 @@ using app::RenderSession;
 std::unique_ptr<RenderSession> openSession(const CommandContext& ctx, const Arguments& args,
                                            int& exitCode) {
   auto registry = app::loadPlugins(sessionOptions(ctx));
-  const auto avatar =
-      app::choosePlugin(*registry, plugin::PluginKind::BodyModel, args.option("--avatar"));
+  const auto avatar = app::chooseAvatar(*registry, args.option("--avatar"));
   if (!avatar) {
-    exitCode =
-        ctx.fail(args.option("--avatar") ? kExitBadInput : kExitFailed, avatar.error().message);
+    exitCode = ctx.fail(args.option("--avatar") ? kExitBadInput : kExitFailed,
+                        "--avatar: " + avatar.error().message);
+    return nullptr;
+  }
+  // A file is read before the renderer starts: a broken one is bad input.
+  auto body = app::makeAvatar(*registry, *avatar);
+  if (!body) {
+    exitCode = ctx.fail(avatar->file.empty() ? kExitFailed : kExitBadInput, body.error().message);
     return nullptr;
   }
   const auto rendererId =
@@ -91,7 +97,8 @@ std::unique_ptr<RenderSession> openSession(const CommandContext& ctx, const Argu
                         rendererId.error().message);
     return nullptr;
   }
-  auto session = RenderSession::open(std::move(registry), *avatar, *rendererId);
+  auto session = RenderSession::open(std::move(registry), std::move(body).value(), avatar->plugin,
+                                     *rendererId);
   if (!session) {
     exitCode = ctx.fail(kExitFailed, session.error().message);
     return nullptr;
@@ -382,8 +389,10 @@ const CommandRegistration render{
      "  --lod N|auto      level of detail: auto (default) takes the coarsest that looks the\n"
      "                    same at the image's size; 0 fine (close-ups), 1 light (whole body),\n"
      "                    2 thumbnail (whole body, small)\n"
-     "  --avatar ID, --renderer ID  plugins to use (default: the generated avatar and the\n"
-     "                    OpenGL renderer)\n"
+     "  --avatar FILE|ID  the avatar: a .vrm, .glb or .gltf file, an avatar's id or a body\n"
+     "                    model plugin (signwright avatars; default: the generated avatar);\n"
+     "                    a file that is broken or not a humanoid exits 2 with the reason\n"
+     "  --renderer ID     the renderer plugin (default: the OpenGL renderer)\n"
      "  --json            print a signwright.render/1 document listing the images\n\n"
      "Prints the paths of the images written. Exit status 1 when there is no usable plugin or\n"
      "OpenGL, 2 for bad input. See docs/rendering.md.\n",

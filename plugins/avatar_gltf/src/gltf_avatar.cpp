@@ -67,6 +67,46 @@ std::string metaName(const nlohmann::json& doc) {
   return "";
 }
 
+// The joints that stand for canonical joints take the canonical names, so that whatever looks for
+// a joint by its canonical name (posture fk, exporters) finds it; a file's own joint already named
+// so but standing for nothing is renamed "<name>#<joint>".
+void nameCanonicalJoints(plugin::BodySkeleton& skeleton, const HumanoidMap& map) {
+  const auto names = canonicalSkeleton().names();
+  std::vector<bool> canonical(skeleton.joints.size(), false);
+  for (std::size_t c = 0; c < kCanonicalJointCount; ++c) {
+    if (map.joint[c] >= 0) canonical[static_cast<std::size_t>(map.joint[c])] = true;
+  }
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    std::string& name = skeleton.joints[j].name;
+    if (!canonical[j] && std::find(names.begin(), names.end(), name) != names.end()) {
+      name += "#" + std::to_string(j);
+    }
+  }
+  for (std::size_t c = 0; c < kCanonicalJointCount; ++c) {
+    if (map.joint[c] >= 0) skeleton.joints[static_cast<std::size_t>(map.joint[c])].name = names[c];
+  }
+}
+
+// A file without palm joints gets one per hand (no mesh follows it), where the retargeting puts
+// the palm centre: rPalmCenter and lPalmCenter are then the palms for every avatar.
+void addPalmCentres(plugin::BodySkeleton& skeleton, HumanoidMap& map, const Retarget& retarget) {
+  for (Side side : {Side::Right, Side::Left}) {
+    const CanonicalJoint palm = sideJoint(side, SideJoint::PalmCenter);
+    if (map.joint[index(palm)] >= 0) continue;
+    const int hand = map.joint[index(sideJoint(side, SideJoint::Wrist))];
+    const std::vector<glm::mat4> world = restWorld(skeleton);
+    const float scale = glm::length(glm::vec3(world[static_cast<std::size_t>(hand)][0]));
+    plugin::BodyJoint joint;
+    joint.name = std::string(canonicalSkeleton().names()[index(palm)]);
+    joint.parent = hand;
+    joint.rest.translation = retarget.palmLocal(side) / (scale > 0.0f ? scale : 1.0f);
+    joint.inverseBind =
+        glm::inverse(world[static_cast<std::size_t>(hand)] * plugin::jointMatrix(joint.rest));
+    map.joint[index(palm)] = static_cast<int>(skeleton.joints.size());
+    skeleton.joints.push_back(std::move(joint));
+  }
+}
+
 }  // namespace
 
 struct GltfAvatar::State {
@@ -127,6 +167,8 @@ Result<std::unique_ptr<GltfAvatar>> GltfAvatar::create(const GltfAvatarOptions& 
       return fail(valid.error().message);
 
     state->missing = lackingParts(state->map);
+    nameCanonicalJoints(s.skeleton, state->map);
+    addPalmCentres(s.skeleton, state->map, Retarget(s.skeleton, state->map));
     state->retarget = std::make_unique<Retarget>(s.skeleton, state->map);
     const std::string stem = file.stem().string();
     state->variant.id = stem.empty() ? "avatar" : stem;

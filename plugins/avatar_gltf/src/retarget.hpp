@@ -35,6 +35,8 @@ class Retarget {
 
   float armScale(Side side) const { return armScale_[side == Side::Right ? 0 : 1]; }
   glm::vec3 palmCentre(Side side, std::span<const glm::mat4> world) const;
+  // The palm centre in the frame of the avatar's hand at rest (rotation only, no scale).
+  glm::vec3 palmLocal(Side side) const { return palmLocal_[side == Side::Right ? 0 : 1]; }
 
  private:
   struct ArmIk {

@@ -221,16 +221,38 @@ TEST_F(AvatarFile, EachExportedAvatarLoadsBackWithEveryCanonicalBone) {
       const auto joint = static_cast<CanonicalJoint>(c);
       if (joint == CanonicalJoint::pelvis) continue;
       const std::string name(canonicalSkeleton().names()[c]);
-      // VRM has no finger tip bones; VRM and Mixamo no palm centre.
-      if (file == files().vrm && name.find("Tip") != std::string::npos) continue;
-      if (file != files().own && file != files().ownGltf &&
-          name.find("PalmCenter") != std::string::npos)
-        continue;
+      if (file == files().vrm && name.find("Tip") != std::string::npos) continue;  // VRM has none
       EXPECT_GE(avatar->jointFor(joint), 0) << canonicalSkeleton().names()[c];
     }
   }
   EXPECT_EQ(load(files().vrm)->boneMapSource(), avatar::BoneMapSource::Vrm1);
   EXPECT_EQ(load(files().mixamo)->boneMapSource(), avatar::BoneMapSource::Names);
+}
+
+TEST_F(AvatarFile, JointsThatStandForCanonicalOnesTakeTheirNamesAndPalmsAreJoints) {
+  for (const fs::path& file : {files().mixamo, files().vrm}) {
+    SCOPED_TRACE(file.filename().string());
+    auto avatar = load(file);
+    ASSERT_TRUE(avatar);
+    auto skeleton = avatar->skeleton();
+    ASSERT_TRUE(skeleton.ok());
+    for (CanonicalJoint joint : {CanonicalJoint::torso, CanonicalJoint::lElbow,
+                                 CanonicalJoint::rIndexPIP, CanonicalJoint::rPalmCenter}) {
+      const int j = avatar->jointFor(joint);
+      ASSERT_GE(j, 0);
+      EXPECT_EQ(skeleton->joints[static_cast<std::size_t>(j)].name,
+                canonicalSkeleton().names()[index(joint)]);
+    }
+    for (const Posture& posture : testPostures()) {
+      const auto world = posedWorld(*avatar, posture);
+      for (Side side : {Side::Right, Side::Left}) {
+        const int palm = avatar->jointFor(sideJoint(side, SideJoint::PalmCenter));
+        EXPECT_LT(glm::length(at(world[static_cast<std::size_t>(palm)]) -
+                              avatar->palmCentre(side, world)),
+                  1e-5f);
+      }
+    }
+  }
 }
 
 TEST_F(AvatarFile, ArmScalesAreTheFilesProportions) {

@@ -15,6 +15,7 @@ target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(cli_tests signwright)
 foreach(needed sw_notation_signwriting sw_notation_hamnosys sw_notation_stokoe sw_device_5dt
+               sw_avatar_generated sw_avatar_gltf sw_export_gltf
                signwright_default_lexicon signwright_sutton_fonts signwright_plugin_zoo)
   if(TARGET ${needed})
     add_dependencies(cli_tests ${needed})
@@ -32,7 +33,8 @@ target_include_directories(cli_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(cli_render_tests signwright)
 foreach(needed sw_notation_signwriting sw_notation_hamnosys sw_notation_stokoe sw_device_5dt
-               sw_device_opengloves sw_avatar_generated sw_renderer_gl signwright_default_lexicon
+               sw_device_opengloves sw_avatar_generated sw_avatar_gltf sw_export_gltf sw_renderer_gl
+               signwright_default_lexicon
                signwright_sutton_fonts signwright_plugin_zoo)
   if(TARGET ${needed})
     add_dependencies(cli_render_tests ${needed})

@@ -144,6 +144,18 @@ const std::vector<Example>& examples() {
        "mixamo",
        {"wrote we.bvh: Biovision Hierarchy motion (BVH)"}},
       {"build/bin/signwright export --sign LEARN --out learn.glb", {"wrote learn.glb: glTF 2.0"}},
+      {"build/bin/signwright export --sign LEARN --out signer.vrm", {"wrote signer.vrm: VRM 1.0"}},
+      {"build/bin/signwright export --sign LEARN --out mixamo.glb --bone-names mixamo --option "
+       "restPose=a-pose --option armLength=0.9",
+       {"wrote mixamo.glb: glTF 2.0"}},
+      {"build/bin/signwright avatars --dir .",
+       {"org.signwright.avatar.generated", "signer  (file", "mixamo  (file", "VRM 1.0 humanoid"}},
+      {"build/bin/signwright posture fk --avatar signer.vrm --json < posture.json",
+       {"\"avatar\"", "\"rPalmCenter\""},
+       {{"posture.json", kPosture}}},
+      {"build/bin/signwright render posture.json --avatar mixamo.glb --out mixamo.png",
+       {"mixamo.png"},
+       {{"posture.json", kPosture}}},
       {"build/bin/signwright export --sign LEARN --out learn.pose --size 1280x720",
        {"wrote learn.pose: pose-format"}},
       {"build/bin/signwright export --sign LEARN --out shots/ --fps 12", {"PNG images", " files"}},
@@ -359,9 +371,10 @@ TEST_F(DocumentExampleRun, EveryExampleExitsZeroAndPrintsWhatTheTextSays) {
     }
   }
   // What the examples say they write is there.
-  for (const char* written : {"hand.json", "good.sign.json", "sign.svg", "hand.png", "easy.png",
-                              "learn/frame_00000.png", "docs/images/handshapes.png", "learn.mp4",
-                              "we.bvh", "learn.glb", "learn.pose", "shots/frame_00000.png"}) {
+  for (const char* written :
+       {"hand.json", "good.sign.json", "sign.svg", "hand.png", "easy.png", "learn/frame_00000.png",
+        "docs/images/handshapes.png", "learn.mp4", "we.bvh", "learn.glb", "learn.pose",
+        "shots/frame_00000.png", "signer.vrm", "mixamo.png"}) {
     EXPECT_TRUE(fs::exists(dir_ / written)) << written;
   }
 }

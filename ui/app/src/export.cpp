@@ -1,5 +1,7 @@
 #include "signwright/app/export.hpp"
 
+#include "signwright/app/avatar_choice.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -214,14 +216,23 @@ Status checkExportSettings(plugin::PluginRegistry& registry, const ExportPlan& p
   auto asked = [](const std::string& id) {
     return id.empty() ? std::nullopt : std::optional<std::string>(id);
   };
-  auto body = choosePlugin(registry, plugin::PluginKind::BodyModel, asked(settings.bodyModel));
-  if (!body) return Error{"--avatar: " + body.error().message};
+  auto avatar = chooseAvatar(registry, asked(settings.bodyModel));
+  if (!avatar) return Error{"--avatar: " + avatar.error().message};
+  // An avatar file is read now: a broken one is bad input, found before any work.
+  std::shared_ptr<plugin::BodyModel> model;
+  if (!avatar->file.empty()) {
+    auto made = makeAvatar(registry, *avatar);
+    if (!made) return Error{"--avatar: " + made.error().message};
+    model = std::move(made).value();
+  } else if (!settings.character.empty()) {
+    auto found = registry.instance<plugin::BodyModel>(avatar->plugin);
+    if (!found) return Error{avatar->plugin + ": " + found.error().message};
+    model = *found;
+  }
   if (!settings.character.empty()) {
-    auto model = registry.instance<plugin::BodyModel>(*body);
-    if (!model) return Error{*body + ": " + model.error().message};
     std::string ids;
     bool known = false;
-    for (const plugin::CharacterVariant& v : (*model)->variants()) {
+    for (const plugin::CharacterVariant& v : model->variants()) {
       ids += (ids.empty() ? "" : ", ") + v.id;
       known = known || v.id == settings.character;
     }
@@ -291,8 +302,10 @@ Result<ExportResult> runExport(std::unique_ptr<plugin::PluginRegistry> registry,
   };
   auto exporter = registry->create<plugin::Exporter>(plan.exporterId);
   if (!exporter) return Error{plan.exporterId + ": " + exporter.error().message};
-  const std::string bodyId =
-      *choosePlugin(*registry, plugin::PluginKind::BodyModel, asked(settings.bodyModel));
+  const AvatarChoice avatar = *chooseAvatar(*registry, asked(settings.bodyModel));
+  const std::string& bodyId = avatar.plugin;
+  auto madeBody = makeAvatar(*registry, avatar);
+  if (!madeBody) return madeBody.error();
   const bool drawn = plan.kind.input == plugin::ExportInput::Frames;
 
   ExportResult result;
@@ -303,7 +316,8 @@ Result<ExportResult> runExport(std::unique_ptr<plugin::PluginRegistry> registry,
   if (drawn) {
     const std::string rendererId =
         *choosePlugin(*registry, plugin::PluginKind::Renderer, asked(settings.renderer));
-    auto opened = RenderSession::open(std::move(registry), bodyId, rendererId);
+    auto opened =
+        RenderSession::open(std::move(registry), std::move(madeBody).value(), bodyId, rendererId);
     if (!opened) return opened.error();
     session = std::move(opened).value();
     body = &session->bodyModel();
@@ -311,9 +325,7 @@ Result<ExportResult> runExport(std::unique_ptr<plugin::PluginRegistry> registry,
     result.renderer = rendererId;
     result.style = look.style;
   } else {
-    auto made = registry->create<plugin::BodyModel>(bodyId);
-    if (!made) return Error{bodyId + ": " + made.error().message};
-    ownBody = std::move(made).value();
+    ownBody = std::move(madeBody).value();
     body = ownBody.get();
   }
   if (!settings.character.empty()) {

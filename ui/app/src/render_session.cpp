@@ -52,11 +52,17 @@ Posture handShapePosture(const HandConfiguration& shape) {
 Result<std::unique_ptr<RenderSession>> RenderSession::open(
     std::unique_ptr<plugin::PluginRegistry> registry, const std::string& bodyModelId,
     const std::string& rendererId) {
+  auto body = registry->create<plugin::BodyModel>(bodyModelId);
+  if (!body) return Error{bodyModelId + ": " + body.error().message};
+  return open(std::move(registry), std::move(body).value(), bodyModelId, rendererId);
+}
+
+Result<std::unique_ptr<RenderSession>> RenderSession::open(
+    std::unique_ptr<plugin::PluginRegistry> registry, plugin::PluginPtr<plugin::BodyModel> body,
+    const std::string& bodyModelId, const std::string& rendererId) {
   std::unique_ptr<RenderSession> session(new RenderSession());
   session->registry_ = std::move(registry);
-  auto body = session->registry_->create<plugin::BodyModel>(bodyModelId);
-  if (!body) return Error{bodyModelId + ": " + body.error().message};
-  session->bodyModel_ = std::move(body).value();
+  session->bodyModel_ = std::move(body);
   auto renderer = session->registry_->create<plugin::Renderer>(rendererId);
   if (!renderer) return Error{rendererId + ": " + renderer.error().message};
   session->renderer_ = std::move(renderer).value();

@@ -79,9 +79,9 @@ ExportKind gltfKind(std::string id, std::string name, std::string extension,
       SettingType::Integer, 0, 15, kDefaultLevel));
   kind.options.push_back(
       choiceOption(kBoneNamesOption,
-                   "the joints' names: signwright (the body model's) or mixamo (mixamorig:Hips, "
+                   "the joints' names: canonical (the body model's) or mixamo (mixamorig:Hips, "
                    "mixamorig:LeftForeArm, ...)",
-                   {"signwright", "mixamo"}, "signwright"));
+                   {"canonical", "mixamo"}, "canonical"));
   kind.options.push_back(choiceOption(
       kRestPoseOption,
       "the rest (bind) pose written: bind (the body model's), t-pose (arms level) or a-pose (arms "

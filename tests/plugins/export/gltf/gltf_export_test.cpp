@@ -821,7 +821,7 @@ TEST_F(GltfExport, OffersGlbGltfAndVrmMotionKindsWithTheirOptions) {
     EXPECT_EQ(kind.options[0].name, "levelOfDetail");
     EXPECT_EQ(kind.options[0].value, 1);
     EXPECT_EQ(kind.options[1].name, "boneNames");
-    EXPECT_EQ(kind.options[1].value, "signwright");
+    EXPECT_EQ(kind.options[1].value, "canonical");
     EXPECT_EQ(kind.options[2].name, "restPose");
     EXPECT_EQ(kind.options[2].value, kind.file.id == "vrm" ? "t-pose" : "bind");
     EXPECT_EQ(kind.options[3].name, "armLength");

@@ -57,6 +57,10 @@ class RenderSession {
   static Result<std::unique_ptr<RenderSession>> open(
       std::unique_ptr<plugin::PluginRegistry> registry, const std::string& bodyModelId,
       const std::string& rendererId);
+  // The same with a body model already made (an avatar file's, avatar_choice.hpp) of `registry`.
+  static Result<std::unique_ptr<RenderSession>> open(
+      std::unique_ptr<plugin::PluginRegistry> registry, plugin::PluginPtr<plugin::BodyModel> body,
+      const std::string& bodyModelId, const std::string& rendererId);
   ~RenderSession();
   RenderSession(const RenderSession&) = delete;
   RenderSession& operator=(const RenderSession&) = delete;
