@@ -3,6 +3,10 @@ find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 # The editor's benchmarks need the editor (below).
 list(FILTER bench_sources EXCLUDE REGEX "bench_(editor|candidate_grid)\\.cpp$")
+# bench_avatar_file needs the avatar file library (tinygltf).
+if(NOT TARGET signwright_avatar_gltf)
+  list(FILTER bench_sources EXCLUDE REGEX "bench_avatar_file\\.cpp$")
+endif()
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -16,8 +20,10 @@ foreach(source ${bench_sources})
     endif()
   endforeach()
   signwright_warnings(${name})
-  # The avatar and the renderer's libraries (plugins/avatar_generated, plugins/renderer_gl).
-  foreach(render_target signwright_avatar_generated signwright_renderer_gl signwright_gl_headless)
+  # The avatars' and the renderer's libraries (plugins/avatar_generated, plugins/avatar_gltf,
+  # plugins/renderer_gl).
+  foreach(render_target signwright_avatar_generated signwright_avatar_gltf signwright_renderer_gl
+                        signwright_gl_headless)
     if(TARGET ${render_target})
       target_link_libraries(${name} PRIVATE ${render_target})
     endif()
@@ -69,6 +75,20 @@ if(TARGET bench_export)
                  sw_export_bvh sw_export_gltf sw_export_pose)
     if(TARGET ${needed})
       add_dependencies(bench_export ${needed})
+    endif()
+  endforeach()
+endif()
+
+# bench_avatar_file: the generated avatar written as VRM by the glTF exporter of the build, read
+# back by the avatar file library (tests/support/test_avatars.hpp makes the file).
+if(TARGET bench_avatar_file)
+  target_sources(bench_avatar_file PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/test_avatars.cpp)
+  target_include_directories(bench_avatar_file PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(bench_avatar_file PRIVATE
+    SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}")
+  foreach(needed sw_avatar_generated sw_export_gltf)
+    if(TARGET ${needed})
+      add_dependencies(bench_avatar_file ${needed})
     endif()
   endforeach()
 endif()

@@ -9,6 +9,8 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include "bench_framebuffer.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -85,21 +87,7 @@ Posture signingPosture(int variant) {
   return posture;
 }
 
-struct Framebuffer {
-  GLuint framebuffer = 0, colour = 0;
-  Framebuffer(int width, int height) {
-    glGenFramebuffers(1, &framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glGenRenderbuffers(1, &colour);
-    glBindRenderbuffer(GL_RENDERBUFFER, colour);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-  }
-  ~Framebuffer() {
-    glDeleteRenderbuffers(1, &colour);
-    glDeleteFramebuffers(1, &framebuffer);
-  }
-};
+using bench::Framebuffer;
 
 plugin::Scene sceneFor(const Posture& posture, std::size_t level, const char* style,
                        render::CameraPreset camera) {
