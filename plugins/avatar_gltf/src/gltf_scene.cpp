@@ -132,6 +132,16 @@ Result<std::vector<float>> readAccessor(const tinygltf::Model& model, int index,
     }
     return {};
   };
+  // Every element takes at least a byte of its buffer view (or, without one, of the sparse
+  // values): a count beyond that is a broken file, refused before anything is allocated.
+  const bool viewed = accessor.bufferView >= 0 &&
+                      static_cast<std::size_t>(accessor.bufferView) < model.bufferViews.size();
+  const std::size_t room =
+      viewed ? model.bufferViews[static_cast<std::size_t>(accessor.bufferView)].byteLength
+             : static_cast<std::size_t>(1) << 24;
+  if (accessor.count > room) {
+    return Error{"accessor " + std::to_string(index) + " has more elements than its buffer holds"};
+  }
   std::vector<float> out(accessor.count * static_cast<std::size_t>(components), 0.0f);
   if (accessor.bufferView >= 0) {
     Status read =
