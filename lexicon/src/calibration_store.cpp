@@ -53,7 +53,7 @@ CalibrationRecord readRow(sql::Statement& row) {
 }  // namespace
 
 Status saveCalibration(Lexicon& lexicon, const CalibrationRecord& record) {
-  if (lexicon.readOnly()) return Error{lexicon.path().string() + ": the lexicon is open read-only"};
+  if (Status writable = lexicon.checkWritable(); !writable) return writable;
   if (record.user.empty()) return Error{"calibration: no user"};
   if (record.device.empty()) return Error{"calibration: no device"};
   if (!record.profile.is_object()) return Error{"calibration: the profile must be a JSON object"};
@@ -116,7 +116,7 @@ Result<std::vector<CalibrationRecord>> listCalibrations(Lexicon& lexicon,
 }
 
 Result<bool> removeCalibration(Lexicon& lexicon, std::string_view user, std::string_view device) {
-  if (lexicon.readOnly()) return Error{lexicon.path().string() + ": the lexicon is open read-only"};
+  if (Status writable = lexicon.checkWritable(); !writable) return writable.error();
   try {
     sql::Database db = connect(lexicon);
     if (!hasTable(db)) return false;

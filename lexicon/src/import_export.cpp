@@ -352,7 +352,7 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
                                const ImportOptions& options, std::string problems,
                                LexiconContent* disposable = nullptr,
                                const std::vector<std::string_view>* signTexts = nullptr) {
-  if (impl.readOnly) return Error{impl.path.string() + ": opened read-only"};
+  if (Status writable = impl.requireWritable(); !writable) return writable.error();
   try {
     sql::Database& db = impl.db;
     const ImportCache cache(db);

@@ -18,9 +18,8 @@ namespace signwright::lexicon {
 
 namespace {
 
-Status requireWritable(const Lexicon::Impl& impl) {
-  if (impl.readOnly) return Error{impl.path.string() + ": opened read-only"};
-  return {};
+Status requireWritable(Lexicon::Impl& impl) {
+  return impl.requireWritable();
 }
 
 std::string inQuotes(std::string_view name) {

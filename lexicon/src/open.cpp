@@ -43,7 +43,7 @@ std::string Lexicon::Impl::describe(const sql::SqliteError& error) const {
       return path.string() + ": the lexicon is busy (another process kept it locked); try again";
     case SQLITE_CORRUPT:
     case SQLITE_NOTADB:
-      return path.string() + ": the lexicon is corrupt (" + error.what() + ")";
+      return damagedMessage(path, error.what());
     case SQLITE_READONLY:
       return path.string() + ": the lexicon is read-only (" + error.what() + ")";
     case SQLITE_FULL:
@@ -323,8 +323,11 @@ Result<Lexicon> Lexicon::open(const fs::path& path, const OpenOptions& options) 
   try {
     impl->db = sql::Database::open(path.string(), {.readOnly = options.readOnly, .create = false});
     configure(impl->db, options.busyTimeoutMs, !options.readOnly);
-    if (!options.readOnly && impl->db.scalar("PRAGMA user_version") < kSchemaVersion)
+    if (!options.readOnly && impl->db.scalar("PRAGMA user_version") < kSchemaVersion) {
+      // A migration is a write: a damaged file is refused before it.
+      if (Status writable = impl->requireWritable(); !writable) return writable.error();
       migrate(impl->db);
+    }
     impl->schemaVersion = static_cast<int>(impl->db.scalar("PRAGMA user_version"));
   } catch (const sql::SqliteError& error) {
     return Error{impl->describe(error)};

@@ -198,7 +198,7 @@ Result<std::vector<Completion>> Lexicon::complete(std::string_view prefix,
 }
 
 Status Lexicon::choose(std::int64_t completionId) {
-  if (impl_->readOnly) return Error{impl_->path.string() + ": opened read-only"};
+  if (Status writable = impl_->requireWritable(); !writable) return writable;
   return guarded(*impl_, [&]() -> Status {
     sql::Transaction transaction(impl_->db);
     sql::Statement& raise = impl_->db.cached("UPDATE completion SET uses = uses + 1 WHERE id = ?1");
@@ -495,7 +495,7 @@ Result<std::vector<SignCandidate>> Lexicon::signCandidates(std::string_view pref
 }
 
 Status Lexicon::addSignUses(const std::vector<std::pair<std::int64_t, std::int64_t>>& uses) {
-  if (impl_->readOnly) return Error{impl_->path.string() + ": opened read-only"};
+  if (Status writable = impl_->requireWritable(); !writable) return writable;
   for (const auto& [id, count] : uses) {
     if (count <= 0) return Error{"uses of sign " + std::to_string(id) + " must be > 0"};
   }

@@ -1,7 +1,10 @@
 #include "sqlite.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <system_error>
 #include <utility>
 
 namespace signwright::lexicon::sql {
@@ -146,14 +149,68 @@ void configureSqliteOnce() {
 
 }  // namespace
 
+namespace {
+
+// A file: URI for `path` (RFC 3986 percent escapes for what a URI would read as its syntax).
+std::string fileUri(const std::string& path, std::string_view query) {
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      const auto byte = static_cast<unsigned char>(c);
+      uri += '%';
+      uri += kHex[byte >> 4];
+      uri += kHex[byte & 15];
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?" + std::string(query);
+}
+
+enum class ReadAccess { ReadWriteQueryOnly, ReadOnly, Immutable };
+
+// How a connection that only reads opens the file. A WAL database's reader needs the -shm and
+// -wal files beside it; a read-only connection makes them when they are missing and leaves them
+// behind, and cannot make them in a folder it may not write to.
+// - The file and its folder writable, no -wal or -shm (the file at rest): a read-write connection
+//   that refuses every write (PRAGMA query_only); the last connection's close removes the side
+//   files again, as a writer's does.
+// - The folder not writable and no -shm (an installed lexicon, a read-only mount): nobody can be
+//   writing it, as no writer could make its log there: immutable, which needs no side files.
+// - Otherwise (another process has it open, or the file alone is write-protected): read-only,
+//   with the side files that are there.
+ReadAccess readAccess(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path file(path);
+  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  const bool hasWal = fs::exists(path + "-wal", ec);
+  const bool hasShm = fs::exists(path + "-shm", ec);
+  const bool folderWritable = ::access(folder.c_str(), W_OK) == 0;
+  if (!folderWritable) return hasShm ? ReadAccess::ReadOnly : ReadAccess::Immutable;
+  if (!hasWal && !hasShm && ::access(path.c_str(), W_OK) == 0)
+    return ReadAccess::ReadWriteQueryOnly;
+  return ReadAccess::ReadOnly;
+}
+
+}  // namespace
+
 Database Database::open(const std::string& path, OpenFlags flags) {
   configureSqliteOnce();
   sqlite3* db = nullptr;
-  int mode = flags.readOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
+  const ReadAccess access = flags.readOnly ? readAccess(path) : ReadAccess::ReadWriteQueryOnly;
+  int mode = flags.readOnly && access != ReadAccess::ReadWriteQueryOnly ? SQLITE_OPEN_READONLY
+                                                                        : SQLITE_OPEN_READWRITE;
   if (flags.create && !flags.readOnly) mode |= SQLITE_OPEN_CREATE;
   // One connection per thread (NOMUTEX); EXRESCODE gives the precise reason on failure.
   mode |= SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
-  const int code = sqlite3_open_v2(path.c_str(), &db, mode, nullptr);
+  std::string name = path;
+  if (flags.readOnly && access == ReadAccess::Immutable) {
+    name = fileUri(path, "immutable=1");
+    mode |= SQLITE_OPEN_URI;
+  }
+  const int code = sqlite3_open_v2(name.c_str(), &db, mode, nullptr);
   if (code != SQLITE_OK) {
     const std::string message = db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(code);
     sqlite3_close_v2(db);
@@ -162,7 +219,10 @@ Database Database::open(const std::string& path, OpenFlags flags) {
   sqlite3_extended_result_codes(db, 0);
   sqlite3_create_function_v2(db, "bit_xor", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, nullptr, nullptr,
                              bitXorStep, bitXorFinal, nullptr);
-  return Database(db);
+  Database opened(db);
+  if (flags.readOnly && access == ReadAccess::ReadWriteQueryOnly)
+    opened.exec("PRAGMA query_only = 1");
+  return opened;
 }
 
 Database::Database(Database&& other) noexcept

@@ -19,6 +19,9 @@ struct Lexicon::Impl {
 
   // "PATH: why", with the SQLite reason put in words a user can act on.
   std::string describe(const sql::SqliteError& error) const;
+  // What every write asks first: refused when the lexicon was opened read-only, or when the file
+  // is damaged (PRAGMA quick_check, run once per file and process; see intactForWrites()).
+  Status requireWritable();
 };
 
 // What `function` returns, or an Error in words when the store fails (an SQLite error, or a stored

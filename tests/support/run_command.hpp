@@ -21,6 +21,9 @@ CommandResult runSignwright(const std::vector<std::string>& args, const std::str
                             const Environment& environment = {},
                             const std::string& workingDirectory = "");
 
+// The bytes of a file ("" when it cannot be read).
+std::string readFileBytes(const std::string& path);
+
 // A lexicon of the test process's own, made once with `signwright lexicon init` (the bundled
 // default) in the temporary folder under `name` and the process id, so no user's is touched.
 const std::string& defaultLexiconCopy(const std::string& name);

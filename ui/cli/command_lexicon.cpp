@@ -1,4 +1,4 @@
-// signwright lexicon init | stats | import | export | search | complete | postures
+// signwright lexicon init | stats | check | import | export | search | complete | postures
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +20,28 @@ using namespace signwright::lexicon;
 
 std::optional<Lexicon> openLexicon(const CommandContext& ctx, bool readOnly, int& exitCode) {
   return openCommandLexicon(ctx, readOnly, exitCode);
+}
+
+// The lexicon of a subcommand that takes only options and reads (stats, check).
+std::optional<Lexicon> openToReadWithoutArguments(const CommandContext& ctx, const Arguments& args,
+                                                  int& exitCode) {
+  if (!args.ok()) {
+    exitCode = ctx.fail(kExitBadInput, args.error());
+    return std::nullopt;
+  }
+  if (!args.positionals().empty()) {
+    exitCode = ctx.fail(kExitBadInput, "takes no arguments");
+    return std::nullopt;
+  }
+  return openLexicon(ctx, true, exitCode);
+}
+
+// A failure of the lexicon's file (its message starts with the path: damaged, busy, ...) is exit
+// status 1; any other is bad input (a query SQLite's full-text syntax refuses, ...).
+int lexiconOrInputFailure(const CommandContext& ctx, const Lexicon& lexicon,
+                          const std::string& message) {
+  const bool file = message.rfind(lexicon.path().string() + ":", 0) == 0;
+  return ctx.fail(file ? kExitFailed : kExitBadInput, message);
 }
 
 std::optional<std::size_t> parseCount(const CommandContext& ctx,
@@ -95,11 +117,19 @@ int runInit(CommandContext& ctx) {
 
 int runStats(CommandContext& ctx) {
   Arguments args(ctx.args, {"--json"}, {});
-  if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
-  if (!args.positionals().empty()) return ctx.fail(kExitBadInput, "takes no arguments");
   int exitCode = kExitOk;
-  auto lexicon = openLexicon(ctx, true, exitCode);
+  auto lexicon = openToReadWithoutArguments(ctx, args, exitCode);
   if (!lexicon) return exitCode;
+  // Counting reads the indexes, not every row: the file is checked too (once per process).
+  auto damage = lexicon->quickCheck();
+  if (!damage) return ctx.fail(kExitFailed, damage.error().message);
+  if (!damage->empty()) {
+    return ctx.fail(kExitFailed, damagedMessage(lexicon->path(),
+                                                std::to_string(damage->size()) +
+                                                    (damage->size() == 1 ? " problem, first: "
+                                                                         : " problems, first: ") +
+                                                    damage->front()));
+  }
   auto stats = lexicon->stats();
   if (!stats) return ctx.fail(kExitFailed, stats.error().message);
   if (args.flag("--json")) {
@@ -202,7 +232,7 @@ int runSearch(CommandContext& ctx) {
   auto lexicon = openLexicon(ctx, true, exitCode);
   if (!lexicon) return exitCode;
   auto hits = lexicon->search(query, options);
-  if (!hits) return ctx.fail(kExitBadInput, hits.error().message);
+  if (!hits) return lexiconOrInputFailure(ctx, *lexicon, hits.error().message);
   if (args.flag("--json")) {
     Json list = Json::array();
     for (const SearchHit& hit : *hits) {
@@ -220,6 +250,79 @@ int runSearch(CommandContext& ctx) {
     ctx.out << score << "  " << hit.gloss << " (" << hit.language << ")\n";
   }
   ctx.out << hits->size() << (hits->size() == 1 ? " sign\n" : " signs\n");
+  return kExitOk;
+}
+
+int runCheck(CommandContext& ctx) {
+  Arguments args(ctx.args, {"--json"}, {});
+  int exitCode = kExitOk;
+  auto lexicon = openToReadWithoutArguments(ctx, args, exitCode);
+  if (!lexicon) return exitCode;
+  auto problems = lexicon->integrityCheck();
+  if (!problems) return ctx.fail(kExitFailed, problems.error().message);
+  if (args.flag("--json")) {
+    ctx.out << Json{{"path", lexicon->path().string()},
+                    {"intact", problems->empty()},
+                    {"problems", *problems}}
+                   .dump(2)
+            << '\n';
+  } else if (problems->empty()) {
+    ctx.out << lexicon->path().string() << ": intact (schema version " << lexicon->schemaVersion()
+            << ")\n";
+  } else {
+    for (const std::string& problem : *problems) ctx.out << problem << '\n';
+  }
+  if (problems->empty()) return kExitOk;
+  return ctx.fail(
+      kExitFailed,
+      damagedMessage(lexicon->path(), std::to_string(problems->size()) +
+                                          (problems->size() == 1 ? " problem" : " problems") +
+                                          " found by SQLite's integrity check"));
+}
+
+std::string entryCounts(const Stats& stats) {
+  return std::to_string(stats.signs) + " signs, " + std::to_string(stats.handConfigurations) +
+         " hand configurations, " + std::to_string(stats.postures) + " postures, " +
+         std::to_string(stats.facialSignals) + " facial signals, " +
+         std::to_string(stats.gestures) + " gestures";
+}
+
+int runRepair(CommandContext& ctx) {
+  Arguments args(ctx.args, {"--json"}, {});
+  if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
+  if (args.positionals().size() != 1)
+    return ctx.fail(kExitBadInput, "takes the path of the new lexicon to write");
+  int exitCode = kExitOk;
+  const auto damaged = commandLexiconLocation(ctx, exitCode);
+  if (!damaged) return exitCode;
+  const fs::path target = args.positionals()[0];
+  auto report = repairLexicon(*damaged, target);
+  if (!report) return ctx.fail(kExitFailed, report.error().message);
+  if (args.flag("--json")) {
+    ctx.out << Json{{"from", damaged->string()},
+                    {"to", target.string()},
+                    {"copied", statsJson(report->copied)},
+                    {"lost", statsJson(report->lost)},
+                    {"linksLost", report->linksLost},
+                    {"properties", report->propertiesCopied},
+                    {"calibrations", report->calibrationsCopied}}
+                   .dump(2)
+            << '\n';
+    return kExitOk;
+  }
+  ctx.out << "copied into " << target.string() << ": " << entryCounts(report->copied) << ", "
+          << report->copied.signLanguages << " sign languages, " << report->calibrationsCopied
+          << " calibrations\n";
+  const Stats& lost = report->lost;
+  if (lost.signs + lost.handConfigurations + lost.postures + lost.facialSignals + lost.gestures +
+          report->linksLost ==
+      0) {
+    ctx.out << "nothing was lost\n";
+  } else {
+    ctx.out << "could not be read: " << entryCounts(lost) << ", " << report->linksLost
+            << " links between signs\n";
+  }
+  ctx.out << damaged->string() << " was left as it was\n";
   return kExitOk;
 }
 
@@ -257,7 +360,7 @@ int runComplete(CommandContext& ctx) {
   auto lexicon = openLexicon(ctx, !choose, exitCode);
   if (!lexicon) return exitCode;
   auto candidates = lexicon->complete(args.positionals()[0], options);
-  if (!candidates) return ctx.fail(kExitBadInput, candidates.error().message);
+  if (!candidates) return lexiconOrInputFailure(ctx, *lexicon, candidates.error().message);
   auto candidateJson = [](std::size_t number, const Completion& c) {
     Json item{{"number", number},
               {"text", c.text},
@@ -377,7 +480,9 @@ const CommandRegistration lexiconGroup{
      "(~/.local/share/signwright/lexicon.sqlite), made from the bundled default lexicon on first\n"
      "use; an existing file is never overwritten. A file that is not a lexicon, is corrupt or "
      "comes\n"
-     "from a newer Signwright is refused and left as it was.\n",
+     "from a newer Signwright is refused and left as it was; a file with damaged pages is never\n"
+     "written (see 'lexicon check' and 'lexicon repair'). Reading leaves no -wal or -shm file\n"
+     "behind, and a lexicon in a folder that cannot be written is read all the same.\n",
      nullptr}};
 
 const CommandRegistration init{
@@ -392,6 +497,25 @@ const CommandRegistration stats{{"lexicon stats", "count the entries of each kin
                                  "--json prints {handConfigurations, postures, facialSignals, "
                                  "gestures, signs, signLanguages}.\n",
                                  runStats}};
+
+const CommandRegistration check{
+    {"lexicon check", "check the lexicon file for damage (SQLite's integrity check)",
+     "usage: signwright [--db PATH] lexicon check [--json]\n\n"
+     "Reads the whole file read-only and prints what SQLite's integrity check finds (every page,\n"
+     "every index against its table), or that the file is intact. Exit status 0 when intact, 1\n"
+     "when damaged. A damaged lexicon is never written: every command that would write to it is\n"
+     "refused with exit status 1, and a read that meets the damage says so.\n",
+     runCheck}};
+
+const CommandRegistration repair{
+    {"lexicon repair", "copy what can be read of a damaged lexicon into a new one",
+     "usage: signwright [--db PATH] lexicon repair NEW [--json]\n\n"
+     "Reads the lexicon (only reads it: it is left as it was) and writes every entry that can\n"
+     "still be read into a new lexicon at NEW, which must not exist; NEW appears only when it is\n"
+     "complete. Says how many entries of each kind were copied and how many could not be read.\n"
+     "Then check the new file ('--db NEW lexicon check') and use it instead of the damaged one.\n"
+     "What autocomplete learnt of each text is not carried over (each sign's uses are).\n",
+     runRepair}};
 
 const CommandRegistration importCommand{
     {"lexicon import", "import a signwright.lexicon/1 file (all or nothing)",

@@ -66,6 +66,8 @@ const std::vector<Example>& examples() {
        "--option simulation.motion=fist",
        {"saved as handshape 'claw'"}},
       {"build/bin/signwright lexicon search simple", {"EASY (ase)"}},
+      {"signwright lexicon check", {"intact"}},
+      {"signwright lexicon repair repaired.sqlite", {"nothing was lost"}},
       {"build/bin/signwright lexicon complete th --choose 1", {"THANK-YOU (ase)"}},
       {"build/bin/signwright lexicon postures --right-hand all,far,mid --right-elbow high",
        {"both-far-front", "right-far-front", "2 postures"}},

@@ -51,6 +51,9 @@ struct FileCheck {
 // size, application_id, schema version and file size. The error says what the file is instead.
 Result<FileCheck> checkLexiconFile(const std::filesystem::path& path);
 
+// "PATH: the lexicon is damaged (WHAT); ..." with what the user can do about it (check, repair).
+std::string damagedMessage(const std::filesystem::path& path, const std::string& what);
+
 struct Stats {
   std::int64_t handConfigurations = 0;
   std::int64_t postures = 0;
@@ -157,6 +160,27 @@ struct ExportOptions {
   std::string language;  // only signs (and their language) of this sign language; empty: all
 };
 
+// What `repairLexicon` copied and what it could not read.
+struct RepairReport {
+  Stats copied;  // entries (and sign languages) read and written into the new lexicon
+  Stats lost;    // entries the damaged file lists (in a table or one of its indexes) but that
+                 // could not be read
+  std::int64_t linksLost = 0;  // links between signs whose other sign could not be read
+  std::int64_t propertiesCopied = 0;
+  std::int64_t calibrationsCopied = 0;
+};
+
+// Copies what can still be read of the lexicon at `damaged` into a new lexicon at `target`
+// (docs/lexicon.md, "Damaged files"). `damaged` is only read (never written, not even its side
+// files), and `target` must not exist; the new file is built under a temporary name and linked
+// into place when complete. Every entry id is gathered from its table and from each of the
+// table's indexes, and each entry is then read by itself, so one damaged page loses only the
+// entries stored on it. Entries are written through the same rows as any write (search and
+// autocomplete built again; what autocomplete learnt of a text is not carried over, a sign's
+// uses are). Only the current schema is read.
+Result<RepairReport> repairLexicon(const std::filesystem::path& damaged,
+                                   const std::filesystem::path& target);
+
 class Lexicon {
  public:
   static Result<Lexicon> open(const std::filesystem::path& path, const OpenOptions& options = {});
@@ -172,6 +196,18 @@ class Lexicon {
   bool readOnly() const;
 
   Result<Stats> stats();
+
+  // ---- Damage (docs/lexicon.md, "Damaged files") ----
+  // Whether the lexicon may be written: open for writing, and the file not damaged. Every write
+  // asks this first; the check (PRAGMA quick_check, which reads the whole file) runs once per file
+  // and process, its verdict kept for the file.
+  Status checkWritable();
+  // PRAGMA quick_check, once per file and process as above: empty when the file is intact, else
+  // what SQLite found (at most 100 lines).
+  Result<std::vector<std::string>> quickCheck();
+  // PRAGMA integrity_check, run now (it also compares every index with its table): empty when
+  // the file is intact, else what SQLite found (at most `limit` lines).
+  Result<std::vector<std::string>> integrityCheck(int limit = 100);
 
   // ---- Sign languages ----
   Status addSignLanguage(const SignLanguage& language);  // replaces the name of an existing code
