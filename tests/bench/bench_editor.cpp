@@ -53,8 +53,8 @@ class Editor {
     session_ = std::make_unique<editor::LexiconSession>(std::move(opened).value());
     services_ = std::make_unique<editor::PluginServices>(std::vector<std::string>{});
     editor::MainWindowOptions options;
-    options.autosavePath =
-        QString::fromStdString((test::guiScratchDirectory() / "bench.autosave.json").string());
+    options.autosaveFolder =
+        QString::fromStdString((test::guiScratchDirectory() / "bench.autosave").string());
     options.offerRecovery = false;
     window_ = std::make_unique<editor::MainWindow>(session_.get(), services_.get(), options);
     window_->resize(1440, 900);

@@ -1,13 +1,17 @@
 // The editor's models without a window: documents and undo, sessions and autosave, the hand
 // shape families, the sign composer on a real lexicon file, the mouse and keyboard plugin through
 // its pipe, and the camera's picture of the body.
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QGuiApplication>
+#include <QThread>
 #include <QXmlStreamReader>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -138,29 +142,144 @@ TEST(EditorDocument, ABrokenSessionIsRefusedByPathAndChangesNothing) {
   EXPECT_EQ(document.undoStack()->count(), 1);
 }
 
+void nod(EditorDocument& document, float degrees) {
+  Posture posture = document.posture();
+  posture[Dof::head_nodA] = degrees;
+  document.editPosture(posture, QStringLiteral("nod"));
+}
+
+// The copies in an autosave folder.
+QStringList copiesIn(const QString& folder) {
+  return QDir(folder).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+}
+
 TEST(Autosave, KeepsACopyOfUnsavedWorkAndGivesItBack) {
   TemporaryDirectory directory;
-  const QString copy = directory.file("autosave/session.json");
+  const QString folder = directory.file("autosave");
   EditorDocument document;
-  Autosave autosave(document, copy);
-  ASSERT_TRUE(autosave.saveNow().ok());
-  EXPECT_FALSE(autosave.hasRecoverable()) << "nothing to keep before the first edit";
-  Posture posture = document.posture();
-  posture[Dof::head_nodA] = 15.0f;
-  document.editPosture(posture, QStringLiteral("nod"));
-  ASSERT_TRUE(autosave.saveNow().ok());
-  ASSERT_TRUE(autosave.hasRecoverable());
+  auto autosave = std::make_unique<Autosave>(document, folder, directory.file("lexicon.sqlite"));
+  ASSERT_TRUE(autosave->saveNow().ok());
+  EXPECT_TRUE(copiesIn(folder).isEmpty()) << "nothing to keep before the first edit";
+  nod(document, 15.0f);
+  ASSERT_TRUE(autosave->saveNow().ok());
+  ASSERT_TRUE(QFileInfo::exists(autosave->path()));
 
-  EditorDocument next;  // the next start, after a crash
-  Autosave recovered(next, copy);
-  ASSERT_TRUE(recovered.hasRecoverable());
+  // While its editor runs, its copy is no one else's to offer.
+  EditorDocument other;
+  Autosave running(other, folder, directory.file("lexicon.sqlite"));
+  EXPECT_EQ(running.findRecoverable(), 0u);
+
+  autosave.reset();     // the editor ends without closing its document
+  EditorDocument next;  // the next start
+  Autosave recovered(next, folder, directory.file("lexicon.sqlite"));
+  ASSERT_EQ(recovered.findRecoverable(), 1u);
+  const QString crashed = recovered.offeredPath();
   ASSERT_TRUE(recovered.recover().ok());
   EXPECT_FLOAT_EQ(next.posture()[Dof::head_nodA], 15.0f);
   EXPECT_TRUE(next.modified()) << "recovered work is in no file yet";
+  EXPECT_FALSE(QFileInfo::exists(crashed));
+  EXPECT_TRUE(QFileInfo::exists(recovered.path())) << "the restored work is this editor's copy now";
 
-  // Saving the document itself removes the copy.
-  ASSERT_TRUE(document.save(directory.file("saved.session.json")).ok());
+  // Saving the document itself removes its copy.
+  ASSERT_TRUE(next.save(directory.file("saved.session.json")).ok());
+  EXPECT_FALSE(QFileInfo::exists(recovered.path()));
+}
+
+// Issue 27, item 1: the copy of an editor that did not close waits for the user's answer. Before,
+// one copy per user was shared by every editor: the next one's autosave overwrote it when the
+// user edited before answering, and an editor on another lexicon deleted it when it closed.
+TEST(Autosave, ACrashedEditorsCopyIsKeptUntilTheUserDecides) {
+  TemporaryDirectory directory;
+  const QString folder = directory.file("autosave");
+  const QString lexicon = directory.file("lexicon.sqlite");
+  QString crashed;
+  {
+    EditorDocument document;
+    Autosave autosave(document, folder, lexicon);
+    nod(document, 21.0f);
+    ASSERT_TRUE(autosave.saveNow().ok());
+    crashed = autosave.path();
+  }  // ended without closing
+  QFile file(crashed);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QByteArray before = file.readAll();
+  file.close();
+
+  {
+    // An editor on another lexicon neither offers nor touches it, and closes cleanly.
+    EditorDocument document;
+    Autosave elsewhere(document, folder, directory.file("other.sqlite"));
+    EXPECT_EQ(elsewhere.findRecoverable(), 0u);
+    nod(document, 3.0f);
+    ASSERT_TRUE(elsewhere.saveNow().ok());
+    elsewhere.discard();
+  }
+  // The next editor on the lexicon offers it; the user edits before answering and its autosave
+  // runs several times.
+  EditorDocument next;
+  Autosave autosave(next, folder, lexicon);
+  ASSERT_EQ(autosave.findRecoverable(), 1u);
+  EXPECT_EQ(autosave.offeredPath(), crashed);
+  {
+    // A third editor started meanwhile does not offer it as well.
+    EditorDocument third;
+    Autosave another(third, folder, lexicon);
+    EXPECT_EQ(another.findRecoverable(), 0u);
+  }
+  nod(next, 40.0f);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(autosave.saveNow().ok());
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  EXPECT_EQ(file.readAll(), before) << "the crashed editor's copy was written over";
+  file.close();
+  EXPECT_EQ(copiesIn(folder).size(), 2) << copiesIn(folder).join(QLatin1Char(' ')).toStdString();
+
+  // Restoring then gives the crashed editor's work, not this one's.
+  ASSERT_TRUE(autosave.recover().ok());
+  EXPECT_FLOAT_EQ(next.posture()[Dof::head_nodA], 21.0f);
+  EXPECT_FALSE(QFileInfo::exists(crashed));
   EXPECT_FALSE(autosave.hasRecoverable());
+}
+
+TEST(Autosave, DiscardingTheOfferRemovesOnlyThatCopy) {
+  TemporaryDirectory directory;
+  const QString folder = directory.file("autosave");
+  const QString lexicon = directory.file("lexicon.sqlite");
+  for (float degrees : {5.0f, 6.0f}) {
+    EditorDocument document;
+    Autosave autosave(document, folder, lexicon);
+    nod(document, degrees);
+    ASSERT_TRUE(autosave.saveNow().ok());
+  }
+  ASSERT_EQ(copiesIn(folder).size(), 2);
+  EditorDocument next;
+  Autosave autosave(next, folder, lexicon);
+  ASSERT_EQ(autosave.findRecoverable(), 2u);
+  const QString first = autosave.offeredPath();
+  autosave.discardOffered();
+  EXPECT_FALSE(QFileInfo::exists(first));
+  ASSERT_TRUE(autosave.hasRecoverable());
+  EXPECT_TRUE(QFileInfo::exists(autosave.offeredPath()));
+  EXPECT_EQ(copiesIn(folder).size(), 1);
+}
+
+// A running editor writes its copy again at every interval while the work is unsaved, also
+// without a new edit: a copy removed meanwhile comes back (before, only the next edit wrote it).
+TEST(Autosave, WritesAgainWhenDueWithoutANewEdit) {
+  TemporaryDirectory directory;
+  EditorDocument document;
+  Autosave autosave(document, directory.file("autosave"), QString());
+  autosave.setInterval(std::chrono::milliseconds(20));
+  nod(document, 9.0f);
+  auto waitForCopy = [&] {
+    for (int i = 0; i < 200 && !QFileInfo::exists(autosave.path()); ++i) {
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+      QThread::msleep(5);
+    }
+    return QFileInfo::exists(autosave.path());
+  };
+  ASSERT_TRUE(waitForCopy());
+  ASSERT_TRUE(QFile::remove(autosave.path()));
+  EXPECT_TRUE(waitForCopy()) << "the copy was not written again";
 }
 
 TEST(HandShapeFamilies, ShareTheBaseOfTheirStokoeSymbol) {

@@ -1959,8 +1959,8 @@ rechte Hand: %2; linke Hand: %3</translation>
         <translation>&amp;Über Signwright</translation>
     </message>
     <message>
-        <source>Signwright kept a copy of unsaved work from last time.</source>
-        <translation>Signwright hat eine Kopie ungespeicherter Arbeit vom letzten Mal aufbewahrt.</translation>
+        <source>Signwright kept a copy of unsaved work from an editor that did not close (autosaved %1).</source>
+        <translation>Signwright hat eine Kopie ungespeicherter Arbeit aus einem Editor aufbewahrt, der nicht geschlossen wurde (automatisch gespeichert %1).</translation>
     </message>
     <message>
         <source>&amp;Restore it</source>

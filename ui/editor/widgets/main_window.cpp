@@ -15,6 +15,7 @@
 #include <QHeaderView>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -119,9 +120,10 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
     sceneModel_->setAvailableCharacters(services_->characters());
     sceneModel_->setAvailableStyles(services_->styles());
   }
-  autosave_ = std::make_unique<Autosave>(*document_, options_.autosavePath.isEmpty()
-                                                         ? Autosave::defaultPath()
-                                                         : options_.autosavePath);
+  autosave_ = std::make_unique<Autosave>(
+      *document_,
+      options_.autosaveFolder.isEmpty() ? Autosave::defaultFolder() : options_.autosaveFolder,
+      session_ != nullptr ? session_->path() : QString());
 
   // ---- Top: hand view | main view | hand view, icon strips under the hand views ----
   auto* top = new QWidget(this);
@@ -239,17 +241,10 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
   recoveryLayout->addWidget(recoverButton_);
   recoveryLayout->addWidget(discardButton_);
   recoveryBar_->hide();
-  connect(recoverButton_, &QPushButton::clicked, this, [this] {
-    if (Status recovered = autosave_->recover(); !recovered) {
-      showMessage(QString::fromStdString(recovered.error().message));
-    } else {
-      showMessage(tr("The autosaved work is back. Save it to keep it."));
-    }
-    recoveryBar_->hide();
-  });
+  connect(recoverButton_, &QPushButton::clicked, this, &MainWindow::restoreOffered);
   connect(discardButton_, &QPushButton::clicked, this, [this] {
-    autosave_->discard();
-    recoveryBar_->hide();
+    autosave_->discardOffered();
+    showRecoveryOffer();
   });
 
   auto* splitter = new QSplitter(Qt::Vertical, this);
@@ -454,7 +449,7 @@ void MainWindow::retranslate() {
   help_->setText(tr("Editor &guide"));
   shortcuts_->setText(tr("&Keyboard and mouse"));
   about_->setText(tr("&About Signwright"));
-  recoveryText_->setText(tr("Signwright kept a copy of unsaved work from last time."));
+  showRecoveryOffer();
   recoverButton_->setText(tr("&Restore it"));
   discardButton_->setText(tr("Discard it"));
   if (session_ != nullptr) {
@@ -562,8 +557,30 @@ void MainWindow::renderNextIcon() {
 }
 
 void MainWindow::offerRecovery() {
-  if (!autosave_->hasRecoverable()) return;
+  autosave_->findRecoverable();
+  showRecoveryOffer();
+}
+
+void MainWindow::showRecoveryOffer() {
+  if (!autosave_->hasRecoverable()) {
+    recoveryBar_->hide();
+    return;
+  }
+  recoveryText_->setText(
+      tr("Signwright kept a copy of unsaved work from an editor that did not close (autosaved %1).")
+          .arg(QLocale().toString(autosave_->offeredTime(), QLocale::ShortFormat)));
   recoveryBar_->show();
+}
+
+void MainWindow::restoreOffered() {
+  // The work of this session, edited before the answer, is not replaced without asking.
+  if (!maybeSave()) return;
+  if (Status recovered = autosave_->recover(); !recovered) {
+    showMessage(QString::fromStdString(recovered.error().message));
+    return;
+  }
+  showMessage(tr("The autosaved work is back. Save it to keep it."));
+  showRecoveryOffer();
 }
 
 bool MainWindow::maybeSave() {

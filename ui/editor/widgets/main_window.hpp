@@ -59,7 +59,7 @@ const char* panelName(Panel panel);  // "hand", "body", "face", ...
 std::optional<Panel> parsePanel(const QString& name);
 
 struct MainWindowOptions {
-  QString autosavePath;  // empty: Autosave::defaultPath()
+  QString autosaveFolder;  // empty: Autosave::defaultFolder()
   bool offerRecovery = true;
   QString lexiconProblem;  // why no lexicon is open, shown in the window
 };
@@ -100,6 +100,10 @@ class MainWindow : public QMainWindow {
   QAction* exportAction() const { return export_; }
   ExportDialog* exportDialog() const { return exportDialog_; }
   Autosave& autosave() { return *autosave_; }
+  // The bar that offers a copy an editor left when it did not close, and its two answers.
+  QWidget* recoveryBar() const { return recoveryBar_; }
+  QPushButton* restoreButton() const { return recoverButton_; }
+  QPushButton* discardButton() const { return discardButton_; }
 
   void showPanel(Panel panel);
   // Whether a language choice is kept in the settings for the next runs: the View menu's choice
@@ -133,6 +137,8 @@ class MainWindow : public QMainWindow {
   bool saveDocument();
   bool saveDocumentAs();
   void offerRecovery();
+  void showRecoveryOffer();
+  void restoreOffered();
   void showExport();
   void showHelp();
   void showShortcuts();

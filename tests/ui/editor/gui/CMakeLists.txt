@@ -25,3 +25,20 @@ foreach(needed sw_input_mouse_keyboard sw_renderer_gl sw_avatar_generated signwr
     add_dependencies(editor_gui_tests ${needed})
   endif()
 endforeach()
+
+# The crash safety of saves and autosave: a real editor (editor_crash_child) killed at random
+# moments, a few seconds in all (label gui and slow: release only, beside the other gui tests).
+add_executable(editor_crash_child editor_crash_child.cpp)
+target_link_libraries(editor_crash_child PRIVATE signwright_editor_widgets)
+signwright_warnings(editor_crash_child)
+signwright_add_test(editor_crash_tests
+  SOURCES editor_crash_test.cpp gui_main.cpp ${PROJECT_SOURCE_DIR}/tests/support/gui_environment.cpp
+          ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
+  LIBS signwright_editor_widgets Qt6::Test
+  LABELS gui slow)
+target_include_directories(editor_crash_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tests/support)
+add_dependencies(editor_crash_tests editor_crash_child)
+if(TARGET signwright_default_lexicon)
+  add_dependencies(editor_crash_tests signwright_default_lexicon)
+endif()

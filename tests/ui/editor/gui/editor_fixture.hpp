@@ -43,8 +43,8 @@ class EditorWindow {
     }
     services_ = std::make_unique<editor::PluginServices>(std::move(pluginDirectories));
     editor::MainWindowOptions options;
-    options.autosavePath =
-        QString::fromStdString((guiScratchDirectory() / (lexiconName + ".autosave.json")).string());
+    options.autosaveFolder =
+        QString::fromStdString((guiScratchDirectory() / (lexiconName + ".autosave")).string());
     options.offerRecovery = false;
     window_ = std::make_unique<editor::MainWindow>(session_.get(), services_.get(), options);
     window_->resize(1440, 900);
