@@ -6,6 +6,7 @@
 #include <set>
 
 #include "signwright/kernel/hand_constraint_solver.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/posture_json.hpp"
 
@@ -276,6 +277,7 @@ const plugin::CalibrationPose* CalibrationPoseSet::find(std::string_view id) con
 }
 
 Result<CalibrationPoseSet> parseCalibrationPoses(std::string_view text) {
+  if (auto problem = jsonLimitProblem(text)) return Error{"calibration poses: " + *problem};
   const Json document = Json::parse(text, nullptr, false);
   if (document.is_discarded() || !document.is_object())
     return Error{"calibration poses: not a JSON object"};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/posture_json.hpp"
 
@@ -40,7 +41,12 @@ Error badIndex(std::size_t index, const Gesture& gesture) {
 }
 
 bool validTime(double time) {
-  return std::isfinite(time) && time >= 0.0;
+  return std::isfinite(time) && time >= 0.0 && time <= kMaxGestureSeconds;
+}
+
+// "in [0, 3600]": the times validTime takes.
+std::string timeRange() {
+  return "in [0, " + formatFloat(static_cast<float>(kMaxGestureSeconds)) + "]";
 }
 
 }  // namespace
@@ -58,8 +64,8 @@ Status validateGesture(const Gesture& gesture) {
   for (std::size_t i = 0; i < gesture.keyframes.size(); ++i) {
     const double time = gesture.keyframes[i].time;
     if (!validTime(time)) {
-      appendProblem(problems,
-                    "keyframes[" + std::to_string(i) + "].time: must be a number of seconds >= 0");
+      appendProblem(problems, "keyframes[" + std::to_string(i) +
+                                  "].time: must be a number of seconds " + timeRange());
       continue;
     }
     if (i > 0 && validTime(gesture.keyframes[i - 1].time) &&
@@ -77,7 +83,7 @@ Result<GestureEdit> applyEdit(Gesture& gesture, const GestureEdit& edit) {
     Gesture& gesture;
     Result<GestureEdit> operator()(const InsertKeyframe& e) const {
       if (!validTime(e.keyframe.time))
-        return Error{"insert: time must be a number of seconds >= 0"};
+        return Error{"insert: time must be a number of seconds " + timeRange()};
       if (hasTime(gesture, e.keyframe.time)) {
         return Error{"insert: a keyframe already exists at " + seconds(e.keyframe.time)};
       }
@@ -102,7 +108,7 @@ Result<GestureEdit> applyEdit(Gesture& gesture, const GestureEdit& edit) {
     }
     Result<GestureEdit> operator()(const MoveKeyframe& e) const {
       if (e.index >= gesture.keyframes.size()) return badIndex(e.index, gesture);
-      if (!validTime(e.time)) return Error{"move: time must be a number of seconds >= 0"};
+      if (!validTime(e.time)) return Error{"move: time must be a number of seconds " + timeRange()};
       if (hasTime(gesture, e.time, e.index))
         return Error{"move: a keyframe already exists at " + seconds(e.time)};
       Keyframe moved = gesture.keyframes[e.index];
@@ -220,7 +226,7 @@ Result<Gesture> gestureFromJson(const Json& document, const GestureJsonOptions& 
         }
         if (!entry.contains("time") || !entry["time"].is_number() ||
             !validTime(entry["time"].get<double>())) {
-          appendProblem(problems, path + ".time: expected a number of seconds >= 0");
+          appendProblem(problems, path + ".time: expected a number of seconds " + timeRange());
           ok = false;
         }
         auto spec = readPostureSpec(entry, path, problems);
@@ -265,13 +271,11 @@ Result<Gesture> gestureFromJson(const Json& document, const GestureJsonOptions& 
 }
 
 Result<Gesture> parseGesture(std::string_view text, const GestureJsonOptions& options) {
-  Json document;
-  try {
-    document = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& error) {
-    return Error{options.pathPrefix + "(document): not valid JSON: " + error.what()};
-  }
-  return gestureFromJson(document, options);
+  std::string notJson;
+  JsonProblems problems(notJson, options.pathPrefix);
+  const auto document = parseJsonDocument<Json>(text, problems);
+  if (!document) return Error{notJson};
+  return gestureFromJson(*document, options);
 }
 
 Json gestureToJson(const Gesture& gesture, bool includeFormat) {

@@ -1,7 +1,10 @@
 #include "signwright/kernel/json_reader.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
+#include <unordered_set>
 
 namespace signwright {
 
@@ -122,6 +125,215 @@ DataGroup::DataGroup(JsonObjectReader& document, const std::vector<std::string>&
 void stopOnBundledData(const char* file, const Error& error) {
   std::fprintf(stderr, "signwright: %s: %s\n", file, error.message.c_str());
   std::abort();
+}
+
+namespace {
+
+// One open array or object while jsonLimitProblem scans: where it is (for the path of a problem)
+// and, for an object, the keys it has had.
+struct ScanFrame {
+  bool object = false;
+  std::size_t index = 0;               // an array's item being read
+  std::string_view key;                // an object's member being read
+  std::vector<std::string_view> keys;  // an object's keys; `many` holds them once there are many
+  std::unordered_set<std::string_view> many;
+  std::deque<std::string> decoded;  // keys written with escapes, decoded (keys views them)
+
+  void reset(bool isObject) {
+    object = isObject;
+    index = 0;
+    key = {};
+    keys.clear();
+    many.clear();
+    decoded.clear();
+  }
+  // False when `name` was a key already.
+  bool addKey(std::string_view name) {
+    constexpr std::size_t kFew = 32;
+    if (!many.empty()) return many.insert(name).second;
+    if (std::find(keys.begin(), keys.end(), name) != keys.end()) return false;
+    keys.push_back(name);
+    if (keys.size() > kFew) many.insert(keys.begin(), keys.end());
+    return true;
+  }
+};
+
+bool numberByte(char c) {
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+}
+
+class LimitScanner {
+ public:
+  LimitScanner(std::string_view text, const JsonLimits& limits) : text_(text), limits_(limits) {}
+
+  std::optional<std::string> run() {
+    if (limits_.maxBytes != 0 && text_.size() > limits_.maxBytes) {
+      return "(document): " + std::to_string(text_.size()) + " bytes, more than the " +
+             std::to_string(limits_.maxBytes >> 20) + " MiB a document may have";
+    }
+    std::size_t p = text_.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a byte order mark
+    const std::size_t n = text_.size();
+    bool expectKey = false;
+    while (p < n) {
+      const char c = text_[p];
+      switch (c) {
+        case ' ':
+        case '\t':
+        case '\n':
+        case '\r':
+          ++p;
+          continue;
+        case '{':
+        case '[': {
+          if (depth_ >= limits_.maxDepth) {
+            return "(document): arrays and objects nested deeper than " +
+                   std::to_string(limits_.maxDepth) + " at offset " + std::to_string(p);
+          }
+          if (frames_.size() == depth_) frames_.emplace_back();
+          frames_[depth_++].reset(c == '{');
+          expectKey = c == '{';
+          ++p;
+          continue;
+        }
+        case '}':
+        case ']':
+          if (depth_ == 0 || frames_[depth_ - 1].object != (c == '}')) return std::nullopt;
+          --depth_;
+          expectKey = false;
+          ++p;
+          continue;
+        case ',':
+          if (depth_ == 0) return std::nullopt;
+          if (frames_[depth_ - 1].object) {
+            expectKey = true;
+          } else {
+            ++frames_[depth_ - 1].index;
+          }
+          ++p;
+          continue;
+        case ':':
+          expectKey = false;
+          ++p;
+          continue;
+        case '"': {
+          auto problem = string(p, expectKey);
+          if (problem || p == std::string_view::npos) return problem;
+          expectKey = false;
+          continue;
+        }
+        default:
+          break;
+      }
+      if (numberByte(c)) {
+        const std::size_t start = p;
+        while (p < n && numberByte(text_[p])) ++p;
+        const std::string number(text_.substr(start, p - start));
+        char* end = nullptr;
+        const double value = std::strtod(number.c_str(), &end);
+        if (end == number.c_str() + number.size() && std::isinf(value))
+          return path() + ": the number " + capQuoted(number, 40) + " is too large";
+        continue;
+      }
+      if (c == '/' && p + 1 < n && (text_[p + 1] == '/' || text_[p + 1] == '*')) {
+        // A comment (the readers that allow them): passed over.
+        const bool line = text_[p + 1] == '/';
+        const std::size_t end = text_.find(line ? "\n" : "*/", p + 2);
+        if (end == std::string_view::npos) return std::nullopt;
+        p = end + (line ? 1 : 2);
+        continue;
+      }
+      if (c < 'a' || c > 'z') return std::nullopt;  // not JSON: the parser says why
+      while (p < n && text_[p] >= 'a' && text_[p] <= 'z') ++p;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  // The string starting at `p`; `p` moves past it (npos: it does not end).
+  std::optional<std::string> string(std::size_t& p, bool key) {
+    const std::size_t start = p + 1;
+    bool escaped = false, nul = false;
+    std::size_t q = start;
+    while (true) {
+      if (q >= text_.size()) {
+        p = std::string_view::npos;
+        return std::nullopt;
+      }
+      const char ch = text_[q];
+      if (ch == '"') break;
+      if (ch == '\\') {
+        escaped = true;
+        if (text_.substr(q + 1, 5) == "u0000") nul = true;
+        q += 2;
+        continue;
+      }
+      ++q;
+    }
+    p = q + 1;
+    std::string_view raw = text_.substr(start, q - start);
+    if (!key || depth_ == 0 || !frames_[depth_ - 1].object) {
+      if (nul) return path() + ": holds \\u0000, which no text may";
+      return std::nullopt;
+    }
+    ScanFrame& frame = frames_[depth_ - 1];
+    if (nul) {
+      frame.key = raw;  // as written: the path does not carry a NUL byte
+      return path() + ": the key holds \\u0000, which no text may";
+    }
+    if (escaped) {
+      const auto decoded = nlohmann::json::parse("\"" + std::string(raw) + "\"", nullptr,
+                                                 /*allow_exceptions=*/false);
+      if (!decoded.is_string()) {
+        p = std::string_view::npos;  // not JSON: the parser says why
+        return std::nullopt;
+      }
+      frame.decoded.push_back(decoded.get<std::string>());
+      raw = frame.decoded.back();
+    }
+    frame.key = raw;
+    if (!frame.addKey(raw)) return path() + ": the key appears twice in its object";
+    return std::nullopt;
+  }
+
+  std::string path() const {
+    std::string out;
+    for (std::size_t d = 0; d < depth_; ++d) {
+      const ScanFrame& frame = frames_[d];
+      out = frame.object ? jsonMemberPath(out, capQuoted(frame.key, 40))
+                         : jsonItemPath(out, frame.index);
+    }
+    return out.empty() ? "(document)" : out;
+  }
+
+  std::string_view text_;
+  const JsonLimits& limits_;
+  std::vector<ScanFrame> frames_;  // frames_[d] is reused by every container at depth d
+  std::size_t depth_ = 0;
+};
+
+}  // namespace
+
+std::optional<std::string> jsonLimitProblem(std::string_view text, const JsonLimits& limits) {
+  return LimitScanner(text, limits).run();
+}
+
+std::string capQuoted(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return std::string(text);
+  std::size_t cut = max;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size() - cut) +
+         " more bytes)";
+}
+
+std::string jsonParseMessage(std::string_view message) {
+  // nlohmann ends a syntax error with "last read: '<the token>'", the token as long as it was.
+  constexpr std::string_view kLastRead = "last read: '";
+  const auto at = message.find(kLastRead);
+  if (at == std::string_view::npos) return capQuoted(message, 400);
+  const std::size_t from = at + kLastRead.size();
+  std::string_view token = message.substr(from);
+  if (!token.empty() && token.back() == '\'') token.remove_suffix(1);
+  return std::string(message.substr(0, from)) + capQuoted(token, 80) + "'";
 }
 
 void JsonProblems::add(std::string_view path, std::string_view why) {

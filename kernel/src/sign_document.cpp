@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/number_format.hpp"
 
 namespace signwright {
@@ -284,13 +285,11 @@ Result<SignDocument> signFromJson(const Json& document, const SignJsonOptions& o
 }
 
 Result<SignDocument> parseSign(std::string_view text, const SignJsonOptions& options) {
-  Json document;
-  try {
-    document = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& error) {
-    return Error{options.pathPrefix + "(document): not valid JSON: " + error.what()};
-  }
-  return signFromJson(document, options);
+  std::string notJson;
+  JsonProblems problems(notJson, options.pathPrefix);
+  const auto document = parseJsonDocument<Json>(text, problems);
+  if (!document) return Error{notJson};
+  return signFromJson(*document, options);
 }
 
 Json signToJson(const SignDocument& sign) {
@@ -400,6 +399,8 @@ class Flattener {
       problem(pathPrefix + ": signs nested deeper than " + std::to_string(options_.maxDepth));
       return false;
     }
+    if (stack_.empty())
+      name_ = sign.gloss + (sign.language.empty() ? "" : " (" + sign.language + ")");
     stack_.push_back(sign.gloss + "/" + sign.language);
     const std::size_t firstOwnKey = keys.size();
     double end = keys.empty() ? 0.0 : keys.back().time;
@@ -408,7 +409,8 @@ class Flattener {
       std::string path;
     };
     std::vector<Deferred> inserts, modifies;
-    for (std::size_t i = 0; i < sign.parts.size(); ++i) {
+    for (std::size_t i = 0; i < sign.parts.size() && !tooLarge_; ++i) {
+      if (!withinLimits(++partsMade_, options_.maxParts, "parts")) break;
       const SignPart& part = sign.parts[i];
       const std::string path = pathPrefix + "parts[" + std::to_string(i) + "]";
       const std::string what = path + " (" + std::string(signPartKindName(part.kind)) +
@@ -425,6 +427,7 @@ class Flattener {
             break;
           }
           if (keys.empty()) {
+            ++keysMade_;
             keys.push_back({end, *posture, source});
           } else if (!samePosture(keys.back().posture, *posture)) {
             problem(what +
@@ -434,6 +437,7 @@ class Flattener {
           }
           end += part.duration;
           keys.push_back({end, std::move(posture).value(), source});
+          withinLimits(++keysMade_, options_.maxKeys, "keyframes");
           break;
         }
         case SignPartKind::Movement:
@@ -464,6 +468,7 @@ class Flattener {
           }
           if (!added.empty()) end = added.back().time;
           keys.insert(keys.end(), added.begin(), added.end());
+          withinLimits(keysMade_ += added.size(), options_.maxKeys, "keyframes");
           break;
         }
         case SignPartKind::Gesture:
@@ -483,6 +488,9 @@ class Flattener {
                 break;
               }
             }
+            if (!withinLimits(keysMade_ += gesture->keyframes.size(), options_.maxKeys,
+                              "keyframes"))
+              break;
             for (const Keyframe& k : gesture->keyframes) sub.push_back({k.time, k.posture, source});
           } else {
             const std::string language = part.language.empty() ? sign.language : part.language;
@@ -521,6 +529,7 @@ class Flattener {
             keys.push_back(std::move(sub[k]));
           }
           end = keys.back().time;
+          if (!withinLimits(end - keys.front().time, options_.maxDuration)) break;
           spans.push_back(
               {path, part.kind, part.ref.empty() ? part.label : part.ref, partStart, end, depth});
           for (PartSpan& span : subSpans) {
@@ -537,8 +546,13 @@ class Flattener {
           modifies.push_back({&part, path});
           continue;
       }
+      if (!keys.empty() && !withinLimits(end - keys.front().time, options_.maxDuration)) break;
       spans.push_back(
           {path, part.kind, part.label.empty() ? part.role : part.label, partStart, end, depth});
+    }
+    if (tooLarge_) {
+      stack_.pop_back();
+      return false;
     }
     // Inserted postures, then modifications, relative to this sign's start.
     const double signStart = keys.size() > firstOwnKey ? keys[firstOwnKey].time : end;
@@ -562,6 +576,7 @@ class Flattener {
         problem(posture.error().message);
         continue;
       }
+      if (!withinLimits(++keysMade_, options_.maxKeys, "keyframes")) break;
       keys.insert(at,
                   {time, std::move(posture).value(),
                    sourcePrefix + sign.gloss + " " + d.path.substr(pathPrefix.size()) + " insert"});
@@ -593,6 +608,29 @@ class Flattener {
   const std::string& problems() const { return problems_; }
 
  private:
+  // Whether `made` (keyframes or parts so far, nested signs included) is within `limit`; the
+  // first time it is not, the one problem of the whole sign, after which flattening stops.
+  bool withinLimits(std::size_t made, std::size_t limit, const char* what) {
+    if (made <= limit) return true;
+    tooLarge(std::string("flattens to more than ") + std::to_string(limit) + " " + what);
+    return false;
+  }
+  bool withinLimits(double duration, double limit) {
+    if (duration <= limit) return true;
+    tooLarge("lasts longer than " + seconds(limit));
+    return false;
+  }
+  void tooLarge(const std::string& why) {
+    if (tooLarge_) return;
+    tooLarge_ = true;
+    problems_.clear();
+    problem("parts: the sign " + name_ + " " + why +
+            " (the limit of a sign, nested signs included)");
+  }
+
+  std::size_t keysMade_ = 0, partsMade_ = 0;
+  bool tooLarge_ = false;
+  std::string name_;  // the sign flattened, for the problem of a sign too large
   const LexiconResolver* resolver_;
   FlattenOptions options_;
   std::vector<std::string> stack_;

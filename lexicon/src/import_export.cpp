@@ -348,6 +348,22 @@ void planList(sql::Database& db, EntryKind kind, const std::vector<Entry>& entri
 // another thread while the import builds its indexes and commits (freeing the documents of
 // 100,000 signs took about as long as committing them).
 // `signTexts`, when given, holds the text of each sign of `content`.
+// Every notation of `entries` read by options.checkNotation; a text it refuses is a problem at
+// the notation, naming the entry.
+template <typename Entry, typename NameOf>
+void checkNotations(const std::vector<Entry>& entries, const std::vector<std::size_t>& origins,
+                    std::string_view list, const ImportOptions& options, std::string& problems,
+                    NameOf nameOf) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    for (const Notation& notation : entries[i].notations) {
+      if (auto why = options.checkNotation(notation)) {
+        appendProblem(problems, entryPath(list, origins, i) + ".notations." + notation.system +
+                                    ": " + nameOf(entries[i]) + ": " + *why);
+      }
+    }
+  }
+}
+
 Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& content,
                                const ImportOptions& options, std::string problems,
                                LexiconContent* disposable = nullptr,
@@ -377,6 +393,14 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
         }
       }
       languages = declared;
+    }
+    if (options.checkNotation) {
+      checkNotations(
+          content.handConfigurations, origins.handConfigurations, "handConfigurations", options,
+          problems, [](const HandConfigurationEntry& e) { return "hand configuration " + e.name; });
+      checkNotations(
+          content.signs, origins.signs, "signs", options, problems,
+          [](const SignEntry& e) { return "sign " + e.gloss + " (" + e.language + ")"; });
     }
     planList(
         db, EntryKind::HandConfiguration, content.handConfigurations, origins.handConfigurations,

@@ -365,7 +365,8 @@ TEST(GestureJson, ErrorsNameTheirPath) {
   EXPECT_NE(message.find("keyframes[2].use: names need a lexicon to resolve them"),
             std::string::npos)
       << message;
-  EXPECT_NE(message.find("keyframes[3].time: expected a number of seconds >= 0"), std::string::npos)
+  EXPECT_NE(message.find("keyframes[3].time: expected a number of seconds in [0, 3600]"),
+            std::string::npos)
       << message;
   auto order = parseGesture(R"({"format": "signwright.gesture/1", "keyframes": [
       {"time": 1, "posture": {}}, {"time": 0.5, "posture": {}}]})");

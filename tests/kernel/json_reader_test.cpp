@@ -162,5 +162,72 @@ TEST(JsonReader, ReadsADocumentAndTheHeaderOfADataFile) {
             "group.source: \"c\" is not in \"sources\"");
 }
 
+// ---- Limits of a document (jsonLimitProblem) --------------------------------------------------
+
+TEST(JsonLimits, DeepNestingIsRefusedAtTheBracketThatGoesTooDeep) {
+  EXPECT_EQ(jsonLimitProblem(std::string(64, '[') + std::string(64, ']')), std::nullopt);
+  EXPECT_EQ(jsonLimitProblem(std::string(200000, '[')),
+            "(document): arrays and objects nested deeper than 64 at offset 64");
+  std::string objects;
+  for (int i = 0; i < 100; ++i) objects += "{\"a\": ";
+  EXPECT_EQ(
+      jsonLimitProblem(objects),
+      "(document): arrays and objects nested deeper than 64 at offset " + std::to_string(64 * 6));
+  EXPECT_EQ(jsonLimitProblem("[[[[", {.maxBytes = 0, .maxDepth = 3}),
+            "(document): arrays and objects nested deeper than 3 at offset 3");
+  // Brackets inside strings do not count; a byte order mark is passed over.
+  EXPECT_EQ(jsonLimitProblem("\xEF\xBB\xBF[\"" + std::string(100, '[') + "\"]"), std::nullopt);
+  EXPECT_NE(jsonLimitProblem("\xEF\xBB\xBF" + std::string(100, '[')), std::nullopt);
+  // ... and comments, for the readers that allow them.
+  EXPECT_NE(jsonLimitProblem("// [\n/* { */" + std::string(100, '[')), std::nullopt);
+}
+
+TEST(JsonLimits, ADocumentLargerThanTheLimitIsRefusedBeforeItIsRead) {
+  EXPECT_EQ(jsonLimitProblem(std::string(3u << 20, ' '), {.maxBytes = 2u << 20}),
+            "(document): 3145728 bytes, more than the 2 MiB a document may have");
+  EXPECT_EQ(jsonLimitProblem(std::string(3u << 20, ' '), {.maxBytes = 0}), std::nullopt);
+}
+
+TEST(JsonLimits, NumbersBeyondADoubleDuplicateKeysAndNulsAreRefusedWithTheirPath) {
+  EXPECT_EQ(jsonLimitProblem(R"({"rForearm": {"bendA": 1e999}})"),
+            "rForearm.bendA: the number 1e999 is too large");
+  EXPECT_EQ(jsonLimitProblem(R"({"keyframes": [{"time": 0}, {"time": -1E+999}]})"),
+            "keyframes[1].time: the number -1E+999 is too large");
+  const std::string digits(1000000, '7');
+  const auto many = jsonLimitProblem("[" + digits + "]");
+  ASSERT_TRUE(many);
+  EXPECT_EQ(many->rfind("[0]: the number 7777", 0), 0u) << *many;
+  EXPECT_LT(many->size(), 120u) << "the number is quoted shortened";
+  EXPECT_EQ(jsonLimitProblem("[1e-999, 0.5, -0, 18446744073709551616]"), std::nullopt)
+      << "what a double holds (or rounds to 0) is a number";
+  EXPECT_EQ(jsonLimitProblem(R"({"gloss": "A", "parts": [], "gloss": "B"})"),
+            "gloss: the key appears twice in its object");
+  EXPECT_EQ(jsonLimitProblem(R"({"a": {"x": 1, "\u0078": 2}})"),
+            "a.x: the key appears twice in its object")
+      << "keys compare as the text they stand for";
+  std::string wide = "{";
+  for (int i = 0; i < 100; ++i) wide += "\"k" + std::to_string(i) + "\": 0, ";
+  EXPECT_EQ(jsonLimitProblem(wide + "\"k7\": 1}"), "k7: the key appears twice in its object");
+  EXPECT_EQ(jsonLimitProblem(R"([{"a": 1}, {"a": 2}])"), std::nullopt) << "other objects";
+  EXPECT_EQ(jsonLimitProblem(R"({"signs": [{"gloss": "HO\u0000USE"}]})"),
+            "signs[0].gloss: holds \\u0000, which no text may");
+  EXPECT_EQ(jsonLimitProblem(R"({"a\u0000": 1})"),
+            "a\\u0000: the key holds \\u0000, which no text may");
+}
+
+TEST(JsonLimits, ParseJsonDocumentChecksThemAndCapsWhatItQuotes) {
+  JsonProblems problems;
+  EXPECT_FALSE(parseJsonDocument(std::string(100000, '['), problems));
+  EXPECT_EQ(problems.text(), "(document): arrays and objects nested deeper than 64 at offset 64");
+  // An invalid string of a megabyte is quoted by its first bytes only.
+  JsonProblems invalid;
+  EXPECT_FALSE(parseJsonDocument("[\"" + std::string(1 << 20, 'x') + "\n\"]", invalid));
+  EXPECT_LT(invalid.text().size(), 600u) << invalid.text().substr(0, 600);
+  EXPECT_NE(invalid.text().find("more bytes)"), std::string::npos) << invalid.text();
+  EXPECT_EQ(capQuoted("short"), "short");
+  EXPECT_EQ(capQuoted(std::string(10, 'a'), 4), "aaaa... (6 more bytes)");
+  EXPECT_EQ(capQuoted("\xC3\xA9\xC3\xA9", 3), "\xC3\xA9... (2 more bytes)") << "at a character";
+}
+
 }  // namespace
 }  // namespace signwright

@@ -1,6 +1,7 @@
 #include "signwright/kernel/sign_document.hpp"
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -213,6 +214,71 @@ TEST(FlattenSign, ASignThatIncludesItselfIsRefused) {
   EXPECT_NE(timeline.error().message.find("parts[1].ref: sign LOOP includes itself"),
             std::string::npos)
       << timeline.error().message;
+}
+
+// Signs S1..S`depth`, each made of S(k-1) `uses` times; S0 is a hold, a movement and a hold of
+// `hold` seconds each (a short sign by default, so that the counts come before the duration). S8
+// with eight uses flattens to about 8^8 keyframes.
+void addDoublingSigns(MapResolver& resolver, int depth, int uses, double hold = 0.001) {
+  const std::string h = std::to_string(hold);
+  resolver.addSign(R"({"format": "signwright.sign/1", "gloss": "S0", "language": "ase", "parts": [
+      {"kind": "hold", "duration": )" +
+                   h + R"(, "use": {"posture": "chest"}},
+      {"kind": "movement", "keyframes": [{"time": 0.01, "use": {"posture": "side"}}]},
+      {"kind": "hold", "duration": )" +
+                   h + R"(, "use": {"posture": "side"}}]})");
+  for (int k = 1; k <= depth; ++k) {
+    std::string parts;
+    for (int u = 0; u < uses; ++u)
+      parts += std::string(u == 0 ? "" : ", ") + R"({"kind": "sign", "ref": "S)" +
+               std::to_string(k - 1) + R"(", "transition": 0.01})";
+    resolver.addSign(R"({"format": "signwright.sign/1", "gloss": "S)" + std::to_string(k) +
+                     R"(", "language": "ase", "parts": [)" + parts + "]}");
+  }
+}
+
+TEST(FlattenSign, ASignThatExpandsBeyondTheLimitsIsRefusedQuicklyNamingTheSignAndTheLimit) {
+  MapResolver resolver = makeResolver();
+  addDoublingSigns(resolver, 8, 8);
+  const auto start = std::chrono::steady_clock::now();
+  auto timeline = flattenSign(resolver.signs["S8/ase"], &resolver);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_FALSE(timeline.ok());
+  const std::string& message = timeline.error().message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << "one problem, not one per copy: " << message;
+  EXPECT_EQ(message.rfind("parts: the sign S8 (ase) flattens to more than 10000 ", 0), 0u)
+      << message;
+  EXPECT_NE(message.find("(the limit of a sign, nested signs included)"), std::string::npos);
+  EXPECT_LT(seconds, 5.0) << "stopped at the limit, not after expanding 8^8 keyframes";
+  // Below the limits the same composition flattens whole: 8^3 copies of S0.
+  auto small = flattenSign(resolver.signs["S3/ase"], &resolver);
+  ASSERT_TRUE(small.ok()) << small.error().message;
+  EXPECT_GE(small->keys.size(), 512u * 2);
+  // Each limit on its own: keyframes, parts, duration.
+  FlattenOptions few;
+  few.maxKeys = 100;
+  auto keys = flattenSign(resolver.signs["S3/ase"], &resolver, few);
+  ASSERT_FALSE(keys.ok());
+  EXPECT_NE(keys.error().message.find("flattens to more than 100 keyframes"), std::string::npos)
+      << keys.error().message;
+  few = {};
+  few.maxParts = 50;
+  auto parts = flattenSign(resolver.signs["S3/ase"], &resolver, few);
+  ASSERT_FALSE(parts.ok());
+  EXPECT_NE(parts.error().message.find("flattens to more than 50 parts"), std::string::npos)
+      << parts.error().message;
+}
+
+TEST(FlattenSign, ASignLongerThanTenMinutesIsRefused) {
+  MapResolver resolver = makeResolver();
+  addDoublingSigns(resolver, 2, 8, 30.0);  // 64 copies of a 60 s sign
+  auto timeline = flattenSign(resolver.signs["S2/ase"], &resolver);
+  ASSERT_FALSE(timeline.ok());
+  EXPECT_EQ(timeline.error().message,
+            "parts: the sign S2 (ase) lasts longer than 600 s (the limit of a sign, nested signs "
+            "included)");
+  EXPECT_TRUE(flattenSign(resolver.signs["S1/ase"], &resolver).ok()) << "8 minutes pass";
 }
 
 // ---- Sentences ------------------------------------------------------------------------------

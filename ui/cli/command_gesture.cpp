@@ -190,7 +190,7 @@ const CommandRegistration frames{{"gesture frames",
                                   "usage: signwright gesture frames FILE|- [--fps N] [--json]\n\n"
                                   "Frame i covers [i/fps, (i+1)/fps); it shows the keyframe inside "
                                   "it or the in-between sampled at\n"
-                                  "i/fps. Default 24 fps.\n",
+                                  "i/fps. Default 24 fps. Keyframe times lie in [0, 3600] s.\n",
                                   runFrames}};
 const CommandRegistration sample{{"gesture sample", "the posture of a gesture at a time",
                                   "usage: signwright gesture sample FILE|- --time SECONDS\n\n"

@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "lexicon_access.hpp"
 #include "posture_input.hpp"
+#include "signwright/app/notation_session.hpp"
 #include "signwright/lexicon/lexicon.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
 
@@ -130,6 +131,10 @@ int runImport(CommandContext& ctx) {
   if (!lexicon) return exitCode;
   ImportOptions options;
   options.replace = args.flag("--replace");
+  auto checker = std::make_shared<app::NotationChecker>(sessionOptions(ctx));
+  options.checkNotation = [checker](const Notation& notation) {
+    return checker->check(notation.system, notation.code);
+  };
   auto report = lexicon->importText(*text, options);
   if (!report) {
     // Bad input is reported problem by problem; a database failure is one message.
@@ -398,8 +403,10 @@ const CommandRegistration importCommand{
      "usage: signwright [--db PATH] lexicon import FILE|- [--replace] [--json]\n\n"
      "Checks the whole file first (every entry, every name a gesture or sign uses, every link)\n"
      "and then imports all of it in one transaction, or nothing. Each problem is printed with its\n"
-     "JSON path and the command exits with status 2. An entry that already exists is a problem\n"
-     "unless --replace is given.\n",
+     "JSON path and the command exits with status 2 (the first 50, then how many more).\n"
+     "An entry that already exists is a problem unless --replace is given. Every notation\n"
+     "of a sign or hand configuration must read in its system (the notation plugins), and\n"
+     "every sign must flatten within the limits of a sign: 10000 keyframes and parts, 600 s.\n",
      runImport}};
 
 const CommandRegistration exportCommand{

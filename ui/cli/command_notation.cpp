@@ -25,6 +25,7 @@
 #include "lexicon_access.hpp"
 #include "signwright/app/notation_session.hpp"
 #include "signwright/app/session.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/plugin/notation_system.hpp"
 #include "signwright/kernel/posture_json.hpp"
 #include "signwright/plugin_host/plugin_registry.hpp"
@@ -243,12 +244,10 @@ int runTranscribe(CommandContext& ctx) {
         }
         auto text = readInput(ctx, args.positionals()[0]);
         if (!text) return static_cast<int>(kExitFailed);
-        Json document;
-        try {
-          document = Json::parse(*text);
-        } catch (const nlohmann::json::parse_error& error) {
-          return ctx.fail(kExitBadInput, args.positionals()[0] + ": " + error.what());
-        }
+        JsonProblems notJson;
+        const auto parsed = parseJsonDocument<Json>(*text, notJson);
+        if (!parsed) return ctx.fail(kExitBadInput, args.positionals()[0] + ": " + notJson.text());
+        const Json& document = *parsed;
         const std::string format =
             document.is_object() ? document.value("format", std::string()) : std::string();
         Result<std::string> notation = Error{""};

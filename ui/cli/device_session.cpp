@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "lexicon_access.hpp"
+#include "signwright/devices/simulators/simulated_gloves.hpp"
 
 namespace signwright::cli {
 
@@ -29,6 +30,15 @@ std::optional<app::ChosenDevice> chooseDevice(const CommandContext& ctx, const A
   if (!chosen) {
     exitCode = ctx.fail(kExitFailed, chosen.error().message);
     return std::nullopt;
+  }
+  // A simulated glove's options are read before it opens, so that one out of range is bad
+  // input (exit 2), not a device that failed to open.
+  if (const auto simulation = chosen->options.find("simulation");
+      chosen->entry.simulated() && simulation != chosen->options.end()) {
+    if (auto checked = devices::parseSimulationOptions(*simulation); !checked) {
+      exitCode = ctx.fail(kExitBadInput, "--option " + checked.error().message);
+      return std::nullopt;
+    }
   }
   return std::move(chosen).value();
 }

@@ -35,6 +35,10 @@ std::string usage() {
   text +=
       "\nResults go to stdout (--json for machines), diagnostics to stderr.\n"
       "Exit status: 0 done, 1 could not be done, 2 bad input or usage.\n"
+      "Every document read is bounded: JSON nested at most 64 deep, at most 64 MiB\n"
+      "(a lexicon file any size), no repeated key, no number beyond a double, no \\u0000;\n"
+      "a gesture's times in [0, 3600] s; a sign flattened, nested signs included, at most\n"
+      "10000 keyframes and parts and 600 s (docs/formats.md, \"Limits of what is read\").\n"
       "'signwright help COMMAND' explains a command.\n";
   return text;
 }

@@ -11,8 +11,19 @@ void reportProblems(const CommandContext& ctx, const std::string& source,
                     const std::string& message) {
   std::istringstream lines(message);
   std::string line;
-  while (std::getline(lines, line))
+  std::size_t shown = 0, more = 0;
+  while (std::getline(lines, line)) {
+    if (shown == kProblemsShown) {
+      ++more;
+      continue;
+    }
+    ++shown;
     ctx.err << "signwright: " << ctx.name << ": " << source << ": " << line << '\n';
+  }
+  if (more > 0) {
+    ctx.err << "signwright: " << ctx.name << ": " << source << ": and " << more << " more problem"
+            << (more == 1 ? "" : "s") << '\n';
+  }
 }
 
 std::optional<Posture> loadPostureArgument(const CommandContext& ctx,

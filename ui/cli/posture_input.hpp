@@ -13,7 +13,10 @@ namespace signwright::cli {
 std::optional<Posture> loadPostureArgument(const CommandContext& ctx,
                                            const std::optional<std::string>& path, int& exitCode);
 
-// Prints every line of a multi-line error as "signwright: <command>: <line>".
+// Prints the lines of a multi-line error as "signwright: <command>: <source>: <line>": the first
+// kProblemsShown of them, then "and N more problems" (an import of 55,000 duplicates is not
+// 55,000 lines).
+inline constexpr std::size_t kProblemsShown = 50;
 void reportProblems(const CommandContext& ctx, const std::string& source,
                     const std::string& message);
 

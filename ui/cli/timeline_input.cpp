@@ -10,6 +10,7 @@
 #include "posture_input.hpp"
 #include "signwright/app/sentence_composition.hpp"
 #include "signwright/app/text_composition.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/posture_json.hpp"
 #include "signwright/kernel/sign_document.hpp"
 #include "signwright/kernel/text_document.hpp"
@@ -162,10 +163,15 @@ std::optional<TimelineInput> loadTimelineInput(CommandContext& ctx, const Argume
   const std::string& text = *given.text;
   const std::string& source = given.source;
   input.name = source;
-  const Json document = Json::parse(text, nullptr, false);
+  JsonProblems notJson;
+  const auto document = parseJsonDocument<Json>(text, notJson);
+  if (!document) {
+    refused(source, Error{notJson.text()});
+    return std::nullopt;
+  }
   const std::string format =
-      document.is_object() && document.contains("format") && document["format"].is_string()
-          ? document["format"].get<std::string>()
+      document->is_object() && document->contains("format") && (*document)["format"].is_string()
+          ? (*document)["format"].get<std::string>()
           : "";
   if (format.rfind("signwright.gesture/", 0) == 0) {
     GestureJsonOptions options;

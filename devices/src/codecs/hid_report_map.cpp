@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "signwright/kernel/json_reader.hpp"
+
 namespace signwright::devices {
 
 namespace {
@@ -165,6 +167,7 @@ std::vector<std::string> HidReportMap::channels() const {
 }
 
 Result<HidReportMap> parseHidReportMap(std::string_view text) {
+  if (auto problem = jsonLimitProblem(text)) return Error{*problem};
   const Json document = Json::parse(text, nullptr, false, true);
   if (document.is_discarded()) return Error{"not valid JSON"};
   if (!document.is_object()) return Error{"the report map must be a JSON object"};

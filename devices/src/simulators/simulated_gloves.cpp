@@ -1,6 +1,7 @@
 #include "signwright/devices/simulators/simulated_gloves.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 
@@ -22,6 +23,13 @@ std::int64_t periodOf(double rate) {
 std::uint16_t toAnalog(float reading, std::uint16_t max) {
   return static_cast<std::uint16_t>(
       std::lround(std::clamp(reading, 0.0f, 1.0f) * static_cast<float>(max)));
+}
+
+// A limit as people write it: 0.5, 4294967295, 1e+06 (the shortest text that reads back).
+std::string readable(double value) {
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, written.ptr);
 }
 
 bool every(std::size_t n, std::size_t count) {
@@ -47,8 +55,8 @@ Result<SimulationOptions> parseSimulationOptions(const Json& json) {
     const Json& value = json[key];
     if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < low ||
         value.get<double>() > high) {
-      problem(std::string("simulation.") + key + ": a number in [" + std::to_string(low) + ", " +
-              std::to_string(high) + "]");
+      problem(std::string("simulation.") + key + ": a number in [" + readable(low) + ", " +
+              readable(high) + "]");
       return std::nullopt;
     }
     return value.get<double>();

@@ -143,11 +143,12 @@ std::optional<SettingRule> readSettingRule(const std::string& where, const order
 }  // namespace
 
 Result<PluginMetadata> parsePluginMetadata(std::string_view text) {
+  if (auto problem = jsonLimitProblem(text)) return Error{*problem};
   ordered_json document;
   try {
     document = ordered_json::parse(text);
-  } catch (const ordered_json::parse_error& error) {
-    return Error{std::string("not valid JSON: ") + error.what()};
+  } catch (const ordered_json::exception& error) {
+    return Error{"not valid JSON: " + jsonParseMessage(error.what())};
   }
   if (!document.is_object()) return Error{"expected a JSON object, found " + typeName(document)};
 

@@ -11,6 +11,8 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include "signwright/plugin_host/elf_check.hpp"
+
 namespace signwright::plugin {
 namespace {
 
@@ -229,6 +231,11 @@ struct PluginRegistry::Impl {
     PluginInfo& info = record.info;
     const PluginMetadata& metadata = *info.metadata;
 
+    // A cut library would be mapped past its file's end (SIGBUS): refused before the loader.
+    if (auto broken = elfStructureProblem(info.library)) {
+      refuse(record, PluginState::NotAPlugin, "cannot be loaded: " + *broken);
+      return;
+    }
     auto library = std::make_shared<dll::shared_library>();
     boost::dll::fs::error_code error;
     ::dlerror();  // forget an earlier failure, so the one read below is this load's

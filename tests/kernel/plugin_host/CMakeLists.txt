@@ -71,6 +71,7 @@ set(zoo_definitions SIGNWRIGHT_PLUGIN_ZOO_DIR="${zoo_dir}"
 # The interfaces' checks, the metadata reader and the search path: no shared library involved.
 signwright_add_test(plugin_interface_tests
   SOURCES interface_checks_test.cpp plugin_metadata_test.cpp search_path_test.cpp
+          elf_check_test.cpp
   LIBS Signwright::plugin_host LABELS unit)
 target_compile_definitions(plugin_interface_tests PRIVATE ${zoo_definitions})
 

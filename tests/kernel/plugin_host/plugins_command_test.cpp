@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -80,6 +82,46 @@ void expectZooStates(const json& document, const std::string& origin) {
     if (plugin["name"].get<std::string>().rfind("sw_zoo_", 0) == 0) ++zooEntries;
   }
   EXPECT_EQ(zooEntries, 24u);
+}
+
+// A real plugin cut short, as a copy that stopped or a full disk leaves it, under an id of its
+// own (so that the build's whole copy does not take its place): refused with the reason before
+// it is loaded, never SIGBUS, in `plugins` and in a command that uses plugins.
+TEST(PluginsCommand, ATruncatedPluginIsRefusedAndTheProgramGoesOn) {
+  const fs::path real = fs::path(SIGNWRIGHT_BINARY_DIR) / "bin" / "plugins" / "sw_device_5dt.so";
+  ASSERT_TRUE(fs::exists(real)) << real;
+  std::ifstream whole(real, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(whole)),
+                          std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), std::size_t{1} << 20);
+  json metadata = json::parse(std::ifstream(real.parent_path() / "sw_device_5dt.json"));
+  metadata["id"] = "org.signwright.test.truncated";
+  std::string pattern = (fs::temp_directory_path() / "signwright-cut-plugin-XXXXXX").string();
+  ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+  const fs::path dir = pattern;
+  std::ofstream(dir / "sw_cut.json") << metadata.dump(2);
+  PluginPathVariable set(dir.c_str());
+  for (std::size_t length : {std::size_t{1} << 10, std::size_t{16} << 10, std::size_t{128} << 10,
+                             std::size_t{512} << 10, std::size_t{1} << 20}) {
+    std::ofstream(dir / "sw_cut.so", std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(length));
+    const auto listed = runSignwright({"plugins", "--json"});
+    ASSERT_EQ(listed.exitCode, 0) << length << ": " << listed.err;
+    const json document = json::parse(listed.out);
+    const json* cut = pluginNamed(document, "sw_cut");
+    ASSERT_NE(cut, nullptr) << document.dump(2);
+    EXPECT_EQ((*cut)["state"], "not-a-plugin");
+    EXPECT_EQ((*cut)["reason"].get<std::string>().rfind("cannot be loaded: truncated: ", 0), 0u)
+        << (*cut)["reason"];
+    EXPECT_NE((*cut)["reason"].get<std::string>().find(std::to_string(length) + " bytes"),
+              std::string::npos)
+        << (*cut)["reason"];
+    const auto devices = runSignwright({"devices", "--json"});
+    EXPECT_EQ(devices.exitCode, 0) << length << ": " << devices.err;
+    EXPECT_NE(devices.out.find("sim:5dt"), std::string::npos) << "the whole plugin still works";
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
 }
 
 TEST(PluginsCommand, ListsTheZooGivenWithThePluginsOption) {

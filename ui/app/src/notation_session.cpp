@@ -37,4 +37,18 @@ Result<plugin::PluginPtr<NotationSystem>> makeNotationSystem(
   return made;
 }
 
+std::optional<std::string> NotationChecker::check(const std::string& system,
+                                                  std::string_view code) {
+  if (!registry_) registry_ = loadPlugins(options_);
+  auto known = pluginIds_.find(system);
+  if (known == pluginIds_.end())
+    known = pluginIds_.emplace(system, findNotationSystem(*registry_, system)).first;
+  if (!known->second) return std::nullopt;
+  auto shared = registry_->instance<NotationSystem>(*known->second);
+  if (!shared) return std::nullopt;
+  const auto issues = (*shared)->validate(code);
+  if (issues.empty()) return std::nullopt;
+  return "offset " + std::to_string(issues.front().offset) + ": " + issues.front().reason;
+}
+
 }  // namespace signwright::app

@@ -1,6 +1,8 @@
 #include "signwright/app/session.hpp"
 
 #include <cctype>
+#include <filesystem>
+#include <system_error>
 
 #include "signwright/lexicon/user_lexicon.hpp"
 
@@ -21,6 +23,17 @@ std::string databaseLocationProblem(const std::string& location) {
              "...' is a URL, not a path; the lexicon is a SQLite file (--db PATH), and there is "
              "no backend for URLs yet";
     }
+  }
+  // A special file (a FIFO would block or fail deep in SQLite); a folder is the lexicon's
+  // own error (it cannot be opened).
+  std::error_code error;
+  const auto status = std::filesystem::status(location, error);
+  if (!error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    const char* what = std::filesystem::is_fifo(status)     ? "a FIFO (named pipe)"
+                       : std::filesystem::is_socket(status) ? "a socket"
+                                                            : "a device or other special file";
+    return "--db: " + location + ": is " + what + ", not a lexicon file";
   }
   return "";
 }

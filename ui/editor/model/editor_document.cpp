@@ -10,6 +10,7 @@
 #include "editor_commands.hpp"
 #include "signwright/kernel/forward_kinematics.hpp"
 #include "signwright/kernel/hand_constraint_solver.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/kernel/posture_json.hpp"
 
 namespace signwright::editor {
@@ -321,6 +322,8 @@ Status EditorDocument::load(const QString& path) {
     return Error{path.toStdString() + ": " + file.errorString().toStdString()};
   }
   const QByteArray bytes = file.readAll();
+  if (auto problem = jsonLimitProblem(std::string_view(bytes.constData(), bytes.size())))
+    return Error{path.toStdString() + ": " + *problem};
   const ordered_json document =
       ordered_json::parse(bytes.constData(), bytes.constData() + bytes.size(), nullptr,
                           /*allow_exceptions=*/false);

@@ -21,6 +21,10 @@ enum class Interpolation : std::uint8_t {
   Linear = 2,
 };
 
+// The latest time a keyframe may have (an hour): a gesture is played and sampled frame by frame,
+// so a time of 1e12 s would ask for more frames than any memory holds.
+inline constexpr double kMaxGestureSeconds = 3600.0;
+
 struct Keyframe {
   double time = 0.0;  // seconds
   Posture posture = Posture::neutral();

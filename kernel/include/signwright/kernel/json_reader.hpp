@@ -66,6 +66,12 @@ class JsonProblems {
   JsonProblems& operator=(const JsonProblems&) = delete;
 
   void add(std::string_view path, std::string_view why);
+  // One line "path: why" whose path gets this reader's prefix.
+  void addPrefixed(std::string_view line) {
+    std::string prefixed = prefix_;
+    prefixed += line;
+    appendProblem(text(), prefixed);
+  }
   // Lines that already carry their paths (from another reader).
   void addLines(std::string_view lines) {
     if (!lines.empty()) appendProblem(text(), lines);
@@ -263,14 +269,40 @@ class BasicJsonObjectReader {
 
 using JsonObjectReader = BasicJsonObjectReader<nlohmann::ordered_json>;
 
+// What every document a person hands in may hold, checked before it is parsed so that a hostile
+// text costs little time and memory: its size, how deep arrays and objects nest, and that no
+// object has a key twice, no number is beyond a double (1e999, a million digits) and no string
+// holds U+0000. maxBytes 0: any size (the lexicon interchange, which streams).
+struct JsonLimits {
+  std::size_t maxBytes = std::size_t{64} << 20;
+  std::size_t maxDepth = 64;
+};
+
+// The first thing in `text` that breaks `limits`, as "path: why" ("(document)" for the size and
+// the depth, with the byte offset), or nothing. A text that is not JSON is scanned only as far as
+// it reads; the parser says what is wrong with it.
+std::optional<std::string> jsonLimitProblem(std::string_view text, const JsonLimits& limits = {});
+
+// `text` shortened to at most `max` bytes (at a character's start) with "... (N more bytes)", for
+// quoting what a person wrote in a message.
+std::string capQuoted(std::string_view text, std::size_t max = 200);
+
+// The parser's message (nlohmann's what()), its quotation of the text capped (capQuoted).
+std::string jsonParseMessage(std::string_view message);
+
 // `text` read as JSON, or nullopt after reporting "(document): not valid JSON: ..." (where the
-// parser stopped).
+// parser stopped) or what breaks `limits` (jsonLimitProblem).
 template <typename Json = nlohmann::ordered_json>
-std::optional<Json> parseJsonDocument(std::string_view text, JsonProblems& problems) {
+std::optional<Json> parseJsonDocument(std::string_view text, JsonProblems& problems,
+                                      const JsonLimits& limits = {}) {
+  if (auto problem = jsonLimitProblem(text, limits)) {
+    problems.addPrefixed(*problem);
+    return std::nullopt;
+  }
   try {
     return Json::parse(text.begin(), text.end());
-  } catch (const typename Json::parse_error& error) {
-    problems.add("(document)", std::string("not valid JSON: ") + error.what());
+  } catch (const nlohmann::json::exception& error) {
+    problems.add("(document)", "not valid JSON: " + jsonParseMessage(error.what()));
     return std::nullopt;
   }
 }

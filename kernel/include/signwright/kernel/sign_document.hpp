@@ -97,8 +97,13 @@ struct SignTimeline {
   Gesture toGesture() const;
 };
 
+// How far a sign may expand: nested signs multiply (eight signs each using the one before eight
+// times flatten to 8^8 keyframes), so flattening stops at these, naming the sign and the limit.
 struct FlattenOptions {
-  int maxDepth = 16;  // nested signs
+  int maxDepth = 16;             // nested signs
+  std::size_t maxKeys = 10000;   // keyframes of the flattened sign
+  std::size_t maxParts = 10000;  // parts of the composition tree, nested ones included
+  double maxDuration = 600.0;    // seconds from the first keyframe to the last
 };
 
 // Resolves names, concatenates the parts, applies inserts and modifications and classifies the
