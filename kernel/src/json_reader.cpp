@@ -137,7 +137,6 @@ struct ScanFrame {
   std::string_view key;                // an object's member being read
   std::vector<std::string_view> keys;  // an object's keys; `many` holds them once there are many
   std::unordered_set<std::string_view> many;
-  std::deque<std::string> decoded;  // keys written with escapes, decoded (keys views them)
 
   void reset(bool isObject) {
     object = isObject;
@@ -145,7 +144,6 @@ struct ScanFrame {
     key = {};
     keys.clear();
     many.clear();
-    decoded.clear();
   }
   // False when `name` was a key already.
   bool addKey(std::string_view name) {
@@ -287,8 +285,8 @@ class LimitScanner {
         p = std::string_view::npos;  // not JSON: the parser says why
         return std::nullopt;
       }
-      frame.decoded.push_back(decoded.get<std::string>());
-      raw = frame.decoded.back();
+      decoded_.push_back(decoded.get<std::string>());
+      raw = decoded_.back();
     }
     frame.key = raw;
     if (!frame.addKey(raw)) return path() + ": the key appears twice in its object";
@@ -308,6 +306,9 @@ class LimitScanner {
   std::string_view text_;
   const JsonLimits& limits_;
   std::vector<ScanFrame> frames_;  // frames_[d] is reused by every container at depth d
+  // Keys written with escapes, decoded: the frames' keys view them, so they live here, where
+  // a frame copied as frames_ grows does not take them along.
+  std::deque<std::string> decoded_;
   std::size_t depth_ = 0;
 };
 

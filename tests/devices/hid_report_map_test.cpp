@@ -101,5 +101,31 @@ TEST(HidReportMapErrors, NameTheirJsonPath) {
   EXPECT_FALSE(parseHidReportMap("not json").ok());
 }
 
+// A float field holding NaN or an infinity is no reading: the report is refused, never passed on
+// as a NaN finger angle (found by fuzz_devices).
+TEST(HidReportMap, AFloatFieldThatIsNoNumberRefusesTheReport) {
+  auto map = parseHidReportMap(
+      R"({"format": "signwright.hidglove/1", "name": "t", "vendorId": 1, "productId": 2,
+    "hand": "right", "reportSize": 4, "channels": [{"name": "index.flexion", "offset": 0,
+    "type": "f32le", "min": 0, "max": 2}]})");
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  std::vector<float> value(1);
+  const std::vector<std::uint8_t> one = {0x00, 0x00, 0x80, 0x3f};       // 1.0f
+  const std::vector<std::uint8_t> nan = {0x00, 0x00, 0xc0, 0x7f};       // NaN
+  const std::vector<std::uint8_t> infinity = {0x00, 0x00, 0x80, 0x7f};  // +inf
+  EXPECT_EQ(decodeHidReport(*map, one, value), HidReportStatus::Ok);
+  EXPECT_FLOAT_EQ(value[0], 0.5f);
+  EXPECT_EQ(decodeHidReport(*map, nan, value), HidReportStatus::NotANumber);
+  EXPECT_EQ(decodeHidReport(*map, infinity, value), HidReportStatus::NotANumber);
+}
+
+// A map document is bounded as every document is (docs/formats.md, "Limits of what is read").
+TEST(HidReportMap, ADeeplyNestedMapIsRefusedWithItsOffset) {
+  auto map = parseHidReportMap(std::string(100000, '['));
+  ASSERT_FALSE(map.ok());
+  EXPECT_EQ(map.error().message,
+            "(document): arrays and objects nested deeper than 64 at offset 64");
+}
+
 }  // namespace
 }  // namespace signwright::devices

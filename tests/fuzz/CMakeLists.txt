@@ -1,4 +1,4 @@
-# libFuzzer targets for every notation parser (opt-in: -DSIGNWRIGHT_FUZZ=ON with clang). Each runs
+# libFuzzer targets for every notation parser and every document a person hands in (opt-in: -DSIGNWRIGHT_FUZZ=ON with clang). Each runs
 # a parser on arbitrary bytes and checks that a rejected input gets a reason and a position inside
 # it and that an accepted one writes out and reads back the same. scripts/fuzz.sh builds and runs
 # them for a bounded time (CI: .ci/run); corpus/ holds the seeds (the specifications' examples).
@@ -25,3 +25,10 @@ signwright_add_fuzzer(fuzz_fsw signwright_notation_signwriting)
 signwright_add_fuzzer(fuzz_hamnosys signwright_notation_hamnosys)
 signwright_add_fuzzer(fuzz_sigml signwright_notation_hamnosys)
 signwright_add_fuzzer(fuzz_stokoe signwright_notation_stokoe)
+# The documents a person hands in (structured inputs: fuzz_generate.hpp) and the glove codecs.
+signwright_add_fuzzer(fuzz_posture signwright_kernel)
+signwright_add_fuzzer(fuzz_gesture signwright_kernel)
+signwright_add_fuzzer(fuzz_sign signwright_kernel)
+signwright_add_fuzzer(fuzz_text signwright_kernel)
+signwright_add_fuzzer(fuzz_lexicon signwright_lexicon)
+signwright_add_fuzzer(fuzz_devices signwright_devices)

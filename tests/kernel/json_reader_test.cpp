@@ -209,6 +209,16 @@ TEST(JsonLimits, NumbersBeyondADoubleDuplicateKeysAndNulsAreRefusedWithTheirPath
   for (int i = 0; i < 100; ++i) wide += "\"k" + std::to_string(i) + "\": 0, ";
   EXPECT_EQ(jsonLimitProblem(wide + "\"k7\": 1}"), "k7: the key appears twice in its object");
   EXPECT_EQ(jsonLimitProblem(R"([{"a": 1}, {"a": 2}])"), std::nullopt) << "other objects";
+  // Escaped keys at every level of a deep document, compared after the levels below were read
+  // (found by fuzz_sign: the decoded keys once moved with the levels' records).
+  std::string nested;
+  for (int i = 0; i < 60; ++i) nested += "{\"\\u00" + std::to_string(41 + i % 9) + "x\": ";
+  nested += "0";
+  for (int i = 59; i >= 0; --i) nested += ", \"" + std::string(1, char('A' + i % 9)) + "x\": 1}";
+  const auto twice = jsonLimitProblem(nested);
+  ASSERT_TRUE(twice);
+  EXPECT_EQ(twice->rfind("Ax.Bx.Cx.", 0), 0u) << *twice;
+  EXPECT_NE(twice->find("Fx: the key appears twice in its object"), std::string::npos) << *twice;
   EXPECT_EQ(jsonLimitProblem(R"({"signs": [{"gloss": "HO\u0000USE"}]})"),
             "signs[0].gloss: holds \\u0000, which no text may");
   EXPECT_EQ(jsonLimitProblem(R"({"a\u0000": 1})"),

@@ -346,6 +346,7 @@ HidReportStatus decodeHidReport(const HidReportMap& map, std::span<const std::ui
   for (std::size_t i = 0; i < count; ++i) {
     const HidReportField& field = map.fields[i];
     values[i] = static_cast<float>((rawValue(field, report) - field.min) / (field.max - field.min));
+    if (!std::isfinite(values[i])) return HidReportStatus::NotANumber;  // found by fuzz_devices
   }
   return HidReportStatus::Ok;
 }

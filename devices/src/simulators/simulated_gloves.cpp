@@ -74,7 +74,8 @@ Result<SimulationOptions> parseSimulationOptions(const Json& json) {
                                 "splitPackets", "emptyEvery",  "shortEvery",  "maxAnalog",
                                 "lockStep",     "baud",        "info",        "splay",
                                 "joints",       "side",        "sensors"};
-  for (const auto& [key, value] : json.items()) {
+  for (const auto& item : json.items()) {
+    const std::string& key = item.key();  // a name, not a binding: lambdas capture it (clang 14)
     if (std::none_of(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; })) {
       problem("simulation." + key + ": unknown option");
     }

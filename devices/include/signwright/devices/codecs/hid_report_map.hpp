@@ -77,7 +77,14 @@ struct HidReportMap {
 // do not fit in a report of 12 bytes".
 Result<HidReportMap> parseHidReportMap(std::string_view json);
 
-enum class HidReportStatus : std::uint8_t { Ok = 1, WrongReportId = 2, TooShort = 3 };
+// NotANumber: a float field holds NaN or an infinity, which is no reading (the report is dropped,
+// as a foreign or damaged one is).
+enum class HidReportStatus : std::uint8_t {
+  Ok = 1,
+  WrongReportId = 2,
+  TooShort = 3,
+  NotANumber = 4
+};
 
 // Decodes a report into one value per field (fractions of each sensor's range).
 HidReportStatus decodeHidReport(const HidReportMap& map, std::span<const std::uint8_t> report,
