@@ -13,6 +13,7 @@
 #include "database_resolver.hpp"
 #include "document_checks.hpp"
 #include "interchange_internal.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/lexicon/lexicon.hpp"
 #include "store_internal.hpp"
 #include "store_writes.hpp"
@@ -394,10 +395,9 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
       }
       languages = declared;
     }
+    // A sign's notations are whole texts; a hand configuration's are symbols of a hand shape
+    // (a SignWriting key, a Stokoe dez), which no system reads as a text on their own.
     if (options.checkNotation) {
-      checkNotations(
-          content.handConfigurations, origins.handConfigurations, "handConfigurations", options,
-          problems, [](const HandConfigurationEntry& e) { return "hand configuration " + e.name; });
       checkNotations(
           content.signs, origins.signs, "signs", options, problems,
           [](const SignEntry& e) { return "sign " + e.gloss + " (" + e.language + ")"; });
@@ -582,6 +582,9 @@ Result<ImportReport> Lexicon::importDocument(const Json& document, const ImportO
 }
 
 Result<ImportReport> Lexicon::importText(std::string_view text, const ImportOptions& options) {
+  // Depth, repeated keys, numbers beyond a double and U+0000 as in every document a person hands
+  // in (any size: the reader streams). The reader itself reads what nlohmann reads.
+  if (auto problem = jsonLimitProblem(text, {.maxBytes = 0})) return Error{*problem};
   std::string problems;
   std::vector<std::string_view> signTexts;
   auto content = readLexiconText(text, problems, &signTexts);

@@ -470,8 +470,6 @@ std::optional<std::string> signDocumentText(std::string_view entry) {
 Result<LexiconContent> readLexiconText(std::string_view text, std::string& problems,
                                        std::vector<std::string_view>* signTexts) {
   if (signTexts != nullptr) signTexts->clear();
-  // Depth, duplicate keys, numbers beyond a double and U+0000 as in every document; any size.
-  if (auto problem = jsonLimitProblem(text, {.maxBytes = 0})) return Error{*problem};
   if (const auto split = findSignsSplit(text, kSplitFromSigns)) {
     if (auto content = readInTwo(text, *split, problems, signTexts)) return std::move(*content);
   }

@@ -4,7 +4,8 @@
 // hundred thousand times or write 1e999; these do, so that every reader meets its limits.
 //   0, 1   the bytes as they are (after the first)
 //   2      deep nesting: '[' or '{"k":' as many times as the next two bytes say (x8), then the rest
-//   3      a huge count: the rest repeated (as many times as the next two bytes say) in an array
+//   3      a huge count: the rest repeated (as many times as the next two bytes say, x4, up to
+//          2 MiB) in an array
 //   4      the seed document with the rest put in at a place the next two bytes choose
 //   5      the seed document with an extreme value in place of one of its numbers: 1e999, a
 //          thousand digits, -0, a duplicate key, \u0000 in a string
@@ -56,7 +57,7 @@ inline std::string structuredDocument(const std::uint8_t* data, std::size_t size
       const std::string_view item = in.rest().empty() ? std::string_view("0") : in.rest();
       std::string text = "[";
       text.reserve(count * (item.size() + 1) + 2);
-      for (std::size_t i = 0; i < count && text.size() < (std::size_t{8} << 20); ++i) {
+      for (std::size_t i = 0; i < count && text.size() < (std::size_t{2} << 20); ++i) {
         if (i > 0) text += ',';
         text += item;
       }

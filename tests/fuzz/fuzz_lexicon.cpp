@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "fuzz_generate.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/lexicon/interchange.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -14,6 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       "parts": [{"kind": "hold", "use": {"posture": "neutral"}, "duration": 0.2}],
       "notations": {"hamnosys": "\ue001"}, "keywords": ["a"]}]})";
   const std::string text = signwright::fuzz::structuredDocument(data, size, seed);
+  // As Lexicon::importText: the limits of every document first, then the streaming reader.
+  if (auto problem = signwright::jsonLimitProblem(text, {.maxBytes = 0})) {
+    signwright::fuzz::checkProblems(*problem);
+    return 0;
+  }
   std::string problems;
   auto content = signwright::lexicon::readLexiconText(text, problems);
   if (!content) {

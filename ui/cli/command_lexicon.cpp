@@ -405,8 +405,8 @@ const CommandRegistration importCommand{
      "and then imports all of it in one transaction, or nothing. Each problem is printed with its\n"
      "JSON path and the command exits with status 2 (the first 50, then how many more).\n"
      "An entry that already exists is a problem unless --replace is given. Every notation\n"
-     "of a sign or hand configuration must read in its system (the notation plugins), and\n"
-     "every sign must flatten within the limits of a sign: 10000 keyframes and parts, 600 s.\n",
+     "of a sign must read in its system (the notation plugins), and every sign must\n"
+     "flatten within the limits of a sign: 10000 keyframes and parts, 600 s.\n",
      runImport}};
 
 const CommandRegistration exportCommand{

@@ -147,7 +147,7 @@ struct ImportOptions {
   // Replace entries that already exist (same name, or same gloss and language) instead of
   // reporting them as errors.
   bool replace = false;
-  // Why a notation an entry carries does not read in its system, or nothing (also for a system
+  // Why a notation a sign carries does not read in its system, or nothing (also for a system
   // the caller does not know). The command line checks with the notation plugins, so that a shared
   // lexicon cannot carry a text that no reader takes; without it notations are stored as they are.
   std::function<std::optional<std::string>(const Notation&)> checkNotation;
