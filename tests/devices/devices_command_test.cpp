@@ -176,7 +176,7 @@ TEST(DeviceCommandsUsage, BadInputIsExitTwoAndMissingDevicesExitOne) {
   EXPECT_NE(missing.err.find("no device 'sim:theremin'"), std::string::npos) << missing.err;
   auto badSimulation =
       runSignwright({"capture", "--device", "sim:5dt", "--option", "simulation.motion=juggle"});
-  EXPECT_EQ(badSimulation.exitCode, 1);
+  EXPECT_EQ(badSimulation.exitCode, 2) << "a simulated glove's options are read before it opens";
   EXPECT_NE(badSimulation.err.find("'juggle' is not a motion"), std::string::npos)
       << badSimulation.err;
   auto badWatch = runSignwright({"devices", "--watch", "0"});
