@@ -13,6 +13,7 @@
 #include "database_resolver.hpp"
 #include "document_checks.hpp"
 #include "interchange_internal.hpp"
+#include "signwright/kernel/json_reader.hpp"
 #include "signwright/lexicon/lexicon.hpp"
 #include "store_internal.hpp"
 #include "store_writes.hpp"
@@ -348,6 +349,22 @@ void planList(sql::Database& db, EntryKind kind, const std::vector<Entry>& entri
 // another thread while the import builds its indexes and commits (freeing the documents of
 // 100,000 signs took about as long as committing them).
 // `signTexts`, when given, holds the text of each sign of `content`.
+// Every notation of `entries` read by options.checkNotation; a text it refuses is a problem at
+// the notation, naming the entry.
+template <typename Entry, typename NameOf>
+void checkNotations(const std::vector<Entry>& entries, const std::vector<std::size_t>& origins,
+                    std::string_view list, const ImportOptions& options, std::string& problems,
+                    NameOf nameOf) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    for (const Notation& notation : entries[i].notations) {
+      if (auto why = options.checkNotation(notation)) {
+        appendProblem(problems, entryPath(list, origins, i) + ".notations." + notation.system +
+                                    ": " + nameOf(entries[i]) + ": " + *why);
+      }
+    }
+  }
+}
+
 Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& content,
                                const ImportOptions& options, std::string problems,
                                LexiconContent* disposable = nullptr,
@@ -377,6 +394,13 @@ Result<ImportReport> runImport(Lexicon::Impl& impl, const LexiconContent& conten
         }
       }
       languages = declared;
+    }
+    // A sign's notations are whole texts; a hand configuration's are symbols of a hand shape
+    // (a SignWriting key, a Stokoe dez), which no system reads as a text on their own.
+    if (options.checkNotation) {
+      checkNotations(
+          content.signs, origins.signs, "signs", options, problems,
+          [](const SignEntry& e) { return "sign " + e.gloss + " (" + e.language + ")"; });
     }
     planList(
         db, EntryKind::HandConfiguration, content.handConfigurations, origins.handConfigurations,
@@ -558,6 +582,9 @@ Result<ImportReport> Lexicon::importDocument(const Json& document, const ImportO
 }
 
 Result<ImportReport> Lexicon::importText(std::string_view text, const ImportOptions& options) {
+  // Depth, repeated keys, numbers beyond a double and U+0000 as in every document a person hands
+  // in (any size: the reader streams). The reader itself reads what nlohmann reads.
+  if (auto problem = jsonLimitProblem(text, {.maxBytes = 0})) return Error{*problem};
   std::string problems;
   std::vector<std::string_view> signTexts;
   auto content = readLexiconText(text, problems, &signTexts);

@@ -486,7 +486,7 @@ Result<LexiconContent> readLexiconText(std::string_view text, std::string& probl
   // Not JSON (or not to the fast reader): nlohmann's parser says where.
   StreamReader reader;
   if (!Json::sax_parse(text.begin(), text.end(), &reader)) {
-    return Error{"(document): not valid JSON: " + reader.error()};
+    return Error{"(document): not valid JSON: " + jsonParseMessage(reader.error())};
   }
   return reader.finish(problems);
 }
