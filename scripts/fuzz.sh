@@ -12,6 +12,8 @@ seconds="${FUZZ_SECONDS:-60}"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_FLAGS=-Wno-unknown-warning-option \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
   -DSIGNWRIGHT_FUZZ=ON -DSIGNWRIGHT_BUILD_BENCHMARKS=OFF -DSIGNWRIGHT_SUTTON_NPM=OFF \
   -DSIGNWRIGHT_PLUGINS=all >/dev/null
 targets=(fuzz_fsw fuzz_hamnosys fuzz_sigml fuzz_stokoe fuzz_posture fuzz_gesture fuzz_sign
