@@ -15,8 +15,8 @@ namespace signwright::exporting::gltf {
 
 struct RigOptions {
   std::string names = "canonical";  // "canonical" (the body model's names) or "mixamo"
-  std::string restPose = "bind";     // "bind" (the body model's), "t-pose" or "a-pose"
-  float armLength = 1.0f;            // the arms below the shoulders (rShoulder, lShoulder) scaled
+  std::string restPose = "bind";    // "bind" (the body model's), "t-pose" or "a-pose"
+  float armLength = 1.0f;           // the arms below the shoulders (rShoulder, lShoulder) scaled
 };
 
 struct Rig {
