@@ -9,9 +9,14 @@ include(GoogleTest)
 # One label per suite: gtest_discover_tests passes PROPERTIES on as key-value pairs, so a second
 # label would be read as a property name (and `ctest -LE render` would miss the suite).
 # One executable per suite; each TEST becomes a CTest test carrying the labels.
+# Test programs compile at -O1 in optimised builds: their time is in the code they test (built
+# as the preset says), and -O1 compiles a test file in about two thirds of the time -O3 takes.
+# Under the sanitizers a program labelled render or slow is not built by default and registers no
+# tests: CI's sanitizer run leaves those labels out (.ci/run), so building them only cost time.
 function(signwright_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     SIGNWRIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -22,6 +27,10 @@ function(signwright_add_test name)
   signwright_warnings(${name})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
+  endif()
+  if(SIGNWRIGHT_SANITIZE AND ARG_LABELS MATCHES "^(.*;)?(render|slow)(;.*)?$")
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+    return()
   endif()
   list(LENGTH ARG_LABELS label_count)
   if(label_count GREATER 1)
