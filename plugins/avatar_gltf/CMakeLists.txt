@@ -11,7 +11,8 @@ add_library(signwright_avatar_gltf STATIC
   src/gltf_avatar.cpp
   src/gltf_scene.cpp
   src/humanoid_map.cpp
-  src/retarget.cpp)
+  src/retarget.cpp
+  src/simplify.cpp)
 target_include_directories(signwright_avatar_gltf
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

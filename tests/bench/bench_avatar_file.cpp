@@ -5,6 +5,9 @@
 // detail copied out, as a renderer asks for it), and a life-like 640x480 frame of it signing on
 // headless llvmpipe (posing with the retargeting and its arm IK, skinning, drawing, glFinish).
 //
+// The frame takes each mesh from the level of detail the renderer's automatic choice gives it
+// (the coarser levels are the avatar file's simplified ones); `drawn` counts its triangles.
+//
 // Budgets (issue 24): loading a 50,000-triangle VRM <= 300 ms; the frame <= 16 ms.
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
@@ -80,6 +83,20 @@ std::size_t triangles(const plugin::LevelOfDetail& level) {
   return count;
 }
 
+// The triangles the automatic level of detail draws in a viewport `height` pixels tall: each
+// mesh from the level plugin::chooseMeshLevels gives it.
+std::size_t drawnTriangles(const plugin::Scene& scene, int height) {
+  plugin::LevelOfDetailSpacings measured;
+  const plugin::BodyModel& model = *scene.bodyModel;
+  const float pixelsPerMetre = plugin::pixelsPerMetre(scene.camera, height);
+  const std::size_t body = plugin::chooseLevelOfDetail(*measured.of(model), pixelsPerMetre);
+  const auto chosen = plugin::chooseMeshLevels(*measured.deviationsOf(model), body, pixelsPerMetre);
+  std::size_t count = 0;
+  for (std::size_t m = 0; m < chosen.size(); ++m)
+    count += model.levelOfDetail(chosen[m])->meshes[m].indices.size() / 3;
+  return chosen.empty() ? triangles(*model.levelOfDetail(body)) : count;
+}
+
 void BM_LoadVrm(benchmark::State& state) {
   Fixture& f = fixture();
   std::size_t count = 0;
@@ -95,6 +112,29 @@ void BM_LoadVrm(benchmark::State& state) {
   }
   state.counters["triangles"] = static_cast<double>(count);
 }
+// The coarser levels of detail, made by simplification when a renderer first asks for them (the
+// first frame of a file avatar): loading, then every level fetched.
+void BM_LoadVrmWithItsLevelsOfDetail(benchmark::State& state) {
+  Fixture& f = fixture();
+  for (auto _ : state) {
+    auto loaded = avatar::GltfAvatar::create({f.files[state.range(0)].string()});
+    if (!loaded.ok()) {
+      state.SkipWithError(loaded.error().message.c_str());
+      return;
+    }
+    for (std::size_t l = 0; l < (*loaded)->levelOfDetailCount(); ++l) {
+      auto level = (*loaded)->levelOfDetail(l);
+      benchmark::DoNotOptimize(level);
+    }
+  }
+}
+BENCHMARK(BM_LoadVrmWithItsLevelsOfDetail)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
 BENCHMARK(BM_LoadVrm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 using bench::Framebuffer;
@@ -114,7 +154,7 @@ void BM_LifelikeFrame640x480OfTheVrm(benchmark::State& state) {
   plugin::Scene scene;
   scene.bodyModel = f.avatars[state.range(0)].get();
   scene.posture = &posture;
-  scene.levelOfDetail = 0;
+  scene.levelOfDetail = plugin::kAutomaticLevelOfDetail;  // as `render` draws it
   scene.style = render::kLifelikeStyle;
   scene.camera = render::presetCamera(render::CameraPreset::Front, posture);
   scene.environment.minimum.y = canonicalLandmarks().groundY;
@@ -131,6 +171,7 @@ void BM_LifelikeFrame640x480OfTheVrm(benchmark::State& state) {
   }
   auto level = scene.bodyModel->levelOfDetail(0);
   state.counters["triangles"] = level.ok() ? static_cast<double>(triangles(*level)) : 0.0;
+  state.counters["drawn"] = static_cast<double>(drawnTriangles(scene, 480));
 }
 BENCHMARK(BM_LifelikeFrame640x480OfTheVrm)
     ->Arg(0)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -10,6 +11,7 @@
 #include "humanoid_map.hpp"
 #include "retarget.hpp"
 #include "signwright/kernel/plugin/plugin_interface.hpp"
+#include "simplify.hpp"
 
 namespace signwright::avatar {
 namespace {
@@ -115,6 +117,9 @@ struct GltfAvatar::State {
   std::vector<std::string> missing;
   std::unique_ptr<Retarget> retarget;
   plugin::CharacterVariant variant;
+  // The coarser levels of detail, simplified from the file's meshes when first asked for.
+  std::mutex coarserMutex;
+  std::vector<plugin::LevelOfDetail> coarser;
 };
 
 Result<std::unique_ptr<GltfAvatar>> GltfAvatar::create(const GltfAvatarOptions& options) {
@@ -242,16 +247,21 @@ Status GltfAvatar::doPose(const Posture& posture,
 }
 
 std::size_t GltfAvatar::doLevelOfDetailCount() const noexcept {
-  return 1;
+  return 1 + std::size(kSimplifyTolerances);
 }
 
 Result<plugin::LevelOfDetail> GltfAvatar::doLevelOfDetail(std::size_t level) const noexcept {
   return plugin::guarded("level of detail", [&]() -> Result<plugin::LevelOfDetail> {
-    if (level != 0) return Error{"an avatar file has one level of detail"};
-    plugin::LevelOfDetail out;
-    out.meshes = state_->scene.meshes;
-    out.morphTargets = state_->scene.morphTargets;
-    return out;
+    plugin::LevelOfDetail fine;
+    fine.meshes = state_->scene.meshes;
+    fine.morphTargets = state_->scene.morphTargets;
+    if (level == 0) return fine;
+    if (level >= doLevelOfDetailCount())
+      return Error{"level of detail " + std::to_string(level) + " of " +
+                   std::to_string(doLevelOfDetailCount())};
+    std::lock_guard lock(state_->coarserMutex);
+    if (state_->coarser.empty()) state_->coarser = simplifiedLevels(fine, kSimplifyTolerances);
+    return state_->coarser[level - 1];
   });
 }
 
