@@ -161,20 +161,19 @@ class TriangleGrid {
   std::vector<std::uint32_t> entries_;
 };
 
-// The largest distance to the surface of `to` from the triangle centres of `from`, its vertices
-// (unless they are known to lie on `to`) and its edge midpoints (where `from` is the coarse mesh,
-// whose large triangles may bulge away between their vertices).
-float oneSidedDistance(const SkinnedMesh& from, const TriangleGrid& to, bool vertices,
-                       bool midpoints) {
+// The largest distance to the surface of `to` from the vertices of `from`, and, where `from` is
+// the coarse mesh (whose large triangles may bulge away between their vertices, which lie on the
+// fine surface), from its triangle centres and edge midpoints instead.
+float oneSidedDistance(const SkinnedMesh& from, const TriangleGrid& to, bool coarse) {
   float largest = 0.0f;
-  if (vertices)
+  if (!coarse) {
     for (const glm::vec3& p : from.positions) largest = std::max(largest, to.distance(p, largest));
+    return largest;
+  }
   for (std::size_t t = 0; t + 2 < from.indices.size(); t += 3) {
     const glm::vec3 a = from.positions[from.indices[t]], b = from.positions[from.indices[t + 1]],
                     c = from.positions[from.indices[t + 2]];
-    largest = std::max(largest, to.distance((a + b + c) / 3.0f, largest));
-    if (!midpoints) continue;
-    for (const glm::vec3& p : {0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a)})
+    for (const glm::vec3& p : {(a + b + c) / 3.0f, 0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a)})
       largest = std::max(largest, to.distance(p, largest));
   }
   return largest;
@@ -536,9 +535,8 @@ std::vector<LevelOfDetail> simplifiedLevels(const LevelOfDetail& fine,
         coarse.deviation = levels[l - 1].meshes[m].deviation;  // nothing collapsed since
       } else if (coarse.indices.size() < mesh.indices.size()) {
         const TriangleGrid coarseGrid(coarse);
-        // The coarse vertices are fine ones: on the fine surface.
-        coarse.deviation = std::max(oneSidedDistance(coarse, fineGrid, false, true),
-                                    oneSidedDistance(mesh, coarseGrid, true, false));
+        coarse.deviation = std::max(oneSidedDistance(coarse, fineGrid, true),
+                                    oneSidedDistance(mesh, coarseGrid, false));
       }
       levels[l].meshes[m] = std::move(coarse);
       for (std::size_t k = 0; k < slots.size(); ++k)

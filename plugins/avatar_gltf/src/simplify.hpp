@@ -23,8 +23,8 @@ inline constexpr float kSimplifyTolerances[] = {0.0005f, 0.001f, 0.002f, 0.004f}
 // The coarser levels of `fine` (level 0), one per tolerance, each with the same meshes in the same
 // order and the morph targets of the vertices it keeps. Every mesh states its deviation: the
 // largest distance, in the rest pose, from its triangles' centres and edge midpoints to the fine
-// mesh's surface and from the fine mesh's vertices and triangle centres to its surface (its own
-// vertices are the fine mesh's).
+// mesh's surface and from the fine mesh's vertices to its surface (its own vertices are the fine
+// mesh's).
 std::vector<plugin::LevelOfDetail> simplifiedLevels(const plugin::LevelOfDetail& fine,
                                                     std::span<const float> tolerances);
 

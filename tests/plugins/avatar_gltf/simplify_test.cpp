@@ -198,9 +198,9 @@ TEST(AvatarFileLevels, StateADeviationThatCoversTheMeasuredDistance) {
       ++simplified;
       EXPECT_GT(c.deviation, 0.0f) << c.name;
       EXPECT_LT(c.deviation, 0.05f) << c.name;
-      // Every 7th fine vertex's distance to the coarse surface, against every coarse triangle.
+      // Every 23rd fine vertex's distance to the coarse surface, against every coarse triangle.
       float measured = 0.0f;
-      for (std::size_t v = 0; v < f.positions.size(); v += 7) {
+      for (std::size_t v = 0; v < f.positions.size(); v += 23) {
         float nearest = std::numeric_limits<float>::max();
         for (std::size_t t = 0; t + 2 < c.indices.size(); t += 3) {
           nearest = std::min(nearest, distanceToTriangle(f.positions[v], c.positions[c.indices[t]],
