@@ -10,7 +10,6 @@ add_library(signwright_avatar_generated STATIC
   src/face_rig.cpp
   src/generated_avatar.cpp
   src/mesh_attributes.cpp
-  src/mesh_cache.cpp
   src/mesh_simplify.cpp
   src/signed_distance.cpp
   src/surface_nets.cpp)
@@ -21,8 +20,7 @@ signwright_embed_file(signwright_avatar_generated ${CMAKE_CURRENT_SOURCE_DIR}/da
 target_include_directories(signwright_avatar_generated
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(signwright_avatar_generated PUBLIC Signwright::kernel PRIVATE Threads::Threads
-                      ${CMAKE_DL_LIBS})
+target_link_libraries(signwright_avatar_generated PUBLIC Signwright::kernel PRIVATE Threads::Threads)
 signwright_warnings(signwright_avatar_generated)
 
 if(COMMAND signwright_add_plugin)

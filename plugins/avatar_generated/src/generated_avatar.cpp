@@ -13,8 +13,8 @@
 #include "character_pool.hpp"
 #include "face_rig.hpp"
 #include "mesh_attributes.hpp"
-#include "mesh_cache.hpp"
 #include "mesh_simplify.hpp"
+#include "signwright/kernel/plugin/mesh_cache.hpp"
 #include "signwright/kernel/plugin/plugin_interface.hpp"
 #include "surface_nets.hpp"
 
@@ -84,13 +84,17 @@ struct GeneratedAvatar::State {
   std::vector<plugin::LevelOfDetail> cachedOrGenerated(std::size_t character) const {
     if (!cacheDirectory) return generate(characters[character]);
     const std::string& id = characters[character].id;
-    const std::uint64_t key = meshCacheKey(id, poolText, faceText);
-    const std::filesystem::path file = meshCacheFile(*cacheDirectory, id, key);
-    if (auto cached = readMeshCache(file, key); cached && cached->size() == std::size(kBudgets)) {
+    static const std::string generator =
+        plugin::libraryIdentity(reinterpret_cast<const void*>(&GeneratedAvatar::create));
+    const std::uint64_t key =
+        plugin::MeshCacheKey().add(id).add(poolText).add(faceText).add(generator).value();
+    const std::filesystem::path file = plugin::meshCacheFile(*cacheDirectory, id, key);
+    if (auto cached = plugin::readMeshCache(file, key);
+        cached && cached->size() == std::size(kBudgets)) {
       return std::move(*cached);
     }
     std::vector<plugin::LevelOfDetail> made = generate(characters[character]);
-    writeMeshCache(file, key, made);  // an unwritable cache only costs the next start time
+    plugin::writeMeshCache(file, key, made);  // an unwritable cache only costs the next start time
     return made;
   }
 
@@ -160,7 +164,7 @@ Result<std::unique_ptr<GeneratedAvatar>> GeneratedAvatar::create(
                                                     : options.characterPool;
     state->faceText = options.faceRig.empty() ? std::string(embeddedFaceRig()) : options.faceRig;
     if (options.cacheDirectory.empty()) {
-      state->cacheDirectory = defaultMeshCacheDirectory();
+      state->cacheDirectory = plugin::defaultMeshCacheDirectory("avatar-generated");
     } else if (options.cacheDirectory != "none") {
       state->cacheDirectory = std::filesystem::path(options.cacheDirectory);
     }

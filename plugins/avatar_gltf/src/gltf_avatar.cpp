@@ -2,14 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gltf_scene.hpp"
 #include "humanoid_map.hpp"
 #include "retarget.hpp"
+#include "signwright/kernel/plugin/mesh_cache.hpp"
 #include "signwright/kernel/plugin/plugin_interface.hpp"
 #include "simplify.hpp"
 
@@ -117,9 +121,29 @@ struct GltfAvatar::State {
   std::vector<std::string> missing;
   std::unique_ptr<Retarget> retarget;
   plugin::CharacterVariant variant;
-  // The coarser levels of detail, simplified from the file's meshes when first asked for.
+  // The coarser levels of detail, simplified from the file's meshes when first asked for, or read
+  // from the mesh cache folder (none: no cache) where an earlier run left them.
   std::mutex coarserMutex;
   std::vector<plugin::LevelOfDetail> coarser;
+  std::optional<std::filesystem::path> cacheDirectory;
+
+  std::vector<plugin::LevelOfDetail> cachedOrSimplified(const plugin::LevelOfDetail& fine) const {
+    if (!cacheDirectory) return simplifiedLevels(fine, kSimplifyTolerances);
+    static const std::string simplifier =
+        plugin::libraryIdentity(reinterpret_cast<const void*>(&GltfAvatar::create));
+    plugin::MeshCacheKey key;
+    key.add("avatar-gltf levels").add(fine).add(simplifier);
+    for (float tolerance : kSimplifyTolerances) key.add(std::to_string(tolerance));
+    const std::filesystem::path file =
+        plugin::meshCacheFile(*cacheDirectory, variant.id, key.value());
+    if (auto cached = plugin::readMeshCache(file, key.value());
+        cached && cached->size() == std::size(kSimplifyTolerances)) {
+      return std::move(*cached);
+    }
+    std::vector<plugin::LevelOfDetail> made = simplifiedLevels(fine, kSimplifyTolerances);
+    plugin::writeMeshCache(file, key.value(), made);  // an unwritable cache only costs time
+    return made;
+  }
 };
 
 Result<std::unique_ptr<GltfAvatar>> GltfAvatar::create(const GltfAvatarOptions& options) {
@@ -171,6 +195,11 @@ Result<std::unique_ptr<GltfAvatar>> GltfAvatar::create(const GltfAvatarOptions& 
     if (Status valid = plugin::validateSkeleton(s.skeleton); !valid.ok())
       return fail(valid.error().message);
 
+    if (options.cacheDirectory.empty()) {
+      state->cacheDirectory = plugin::defaultMeshCacheDirectory("avatar-gltf");
+    } else if (options.cacheDirectory != "none") {
+      state->cacheDirectory = std::filesystem::path(options.cacheDirectory);
+    }
     state->missing = lackingParts(state->map);
     nameCanonicalJoints(s.skeleton, state->map);
     addPalmCentres(s.skeleton, state->map, Retarget(s.skeleton, state->map));
@@ -260,7 +289,7 @@ Result<plugin::LevelOfDetail> GltfAvatar::doLevelOfDetail(std::size_t level) con
       return Error{"level of detail " + std::to_string(level) + " of " +
                    std::to_string(doLevelOfDetailCount())};
     std::lock_guard lock(state_->coarserMutex);
-    if (state_->coarser.empty()) state_->coarser = simplifiedLevels(fine, kSimplifyTolerances);
+    if (state_->coarser.empty()) state_->coarser = state_->cachedOrSimplified(fine);
     return state_->coarser[level - 1];
   });
 }

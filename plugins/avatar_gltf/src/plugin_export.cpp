@@ -41,6 +41,10 @@ Result<std::unique_ptr<plugin::BodyModel>> createAvatar(const plugin::PluginCont
   if (context.configuration.contains("file") && context.configuration["file"].is_string()) {
     options.file = context.configuration["file"].get<std::string>();
   }
+  if (context.configuration.contains("cacheDirectory") &&
+      context.configuration["cacheDirectory"].is_string()) {
+    options.cacheDirectory = context.configuration["cacheDirectory"].get<std::string>();
+  }
   if (options.file.empty()) return std::unique_ptr<plugin::BodyModel>(new AvatarWithoutFile());
   auto made = avatar::GltfAvatar::create(options);
   if (!made.ok()) return made.error();

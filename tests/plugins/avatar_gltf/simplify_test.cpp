@@ -6,6 +6,8 @@
 // coarser meshes where they are within a pixel.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -239,6 +241,72 @@ TEST(AvatarFileLevels, TheRenderersChooserTakesCoarserMeshesWhereTheyAreWithinAP
   EXPECT_EQ(drawn(20000.0f), triangles(l.levels[0]));
   // A thumbnail draws fewer still.
   EXPECT_LT(drawn(100.0f), at640);
+}
+
+// The coarser levels are simplified once: a later avatar of the same file reads them from the mesh
+// cache, the same to the last byte; a damaged cache file is simplified again and written whole.
+TEST(AvatarFileLevels, AreCachedAndReadBackByALaterAvatarOfTheSameFile) {
+  const Loaded& l = vrm();
+  ASSERT_TRUE(l.avatar);
+  char pattern[] = "/tmp/signwright-gltf-cache-XXXXXX";
+  ASSERT_NE(::mkdtemp(pattern), nullptr);
+  const std::filesystem::path folder = pattern;
+  auto cachedAvatar = [&] {
+    avatar::GltfAvatarOptions options;
+    options.file = test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).vrm.string();
+    options.cacheDirectory = folder.string();
+    auto made = avatar::GltfAvatar::create(options);
+    EXPECT_TRUE(made.ok()) << made.error().message;
+    return made.ok() ? std::move(made).value() : nullptr;
+  };
+  auto files = [&] {
+    std::vector<std::filesystem::path> found;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+      found.push_back(entry.path());
+    return found;
+  };
+  auto expectLevelsOfTheFirst = [&](const avatar::GltfAvatar& avatar) {
+    for (std::size_t level = 1; level < l.levels.size(); ++level) {
+      auto lod = avatar.levelOfDetail(level);
+      ASSERT_TRUE(lod.ok()) << lod.error().message;
+      ASSERT_EQ(lod->meshes.size(), l.levels[level].meshes.size());
+      for (std::size_t m = 0; m < lod->meshes.size(); ++m) {
+        EXPECT_EQ(lod->meshes[m].indices, l.levels[level].meshes[m].indices) << level << "/" << m;
+        EXPECT_EQ(lod->meshes[m].positions, l.levels[level].meshes[m].positions);
+        EXPECT_EQ(lod->meshes[m].weights, l.levels[level].meshes[m].weights);
+        EXPECT_EQ(lod->meshes[m].deviation, l.levels[level].meshes[m].deviation);
+      }
+      ASSERT_EQ(lod->morphTargets.size(), l.levels[level].morphTargets.size());
+      for (std::size_t t = 0; t < lod->morphTargets.size(); ++t)
+        EXPECT_EQ(lod->morphTargets[t].vertices, l.levels[level].morphTargets[t].vertices);
+    }
+  };
+  {
+    auto first = cachedAvatar();
+    ASSERT_TRUE(first);
+    EXPECT_TRUE(files().empty()) << "loading alone simplifies nothing";
+    expectLevelsOfTheFirst(*first);
+  }
+  auto written = files();
+  ASSERT_EQ(written.size(), 1u);
+  EXPECT_EQ(written[0].extension(), ".mesh");
+  const auto size = std::filesystem::file_size(written[0]);
+  const auto writtenAt = std::filesystem::last_write_time(written[0]);
+  {
+    auto later = cachedAvatar();
+    ASSERT_TRUE(later);
+    expectLevelsOfTheFirst(*later);
+  }
+  EXPECT_EQ(std::filesystem::last_write_time(written[0]), writtenAt) << "read, not written again";
+  std::filesystem::resize_file(written[0], size / 2);
+  {
+    auto afterDamage = cachedAvatar();
+    ASSERT_TRUE(afterDamage);
+    expectLevelsOfTheFirst(*afterDamage);
+  }
+  EXPECT_EQ(std::filesystem::file_size(written[0]), size);
+  EXPECT_EQ(files().size(), 1u);  // no temporary file left behind
+  std::filesystem::remove_all(folder);
 }
 
 }  // namespace

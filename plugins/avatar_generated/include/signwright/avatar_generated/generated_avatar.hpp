@@ -6,7 +6,7 @@
 //
 // Meshes are generated on first use per character (both levels of detail together, a few seconds)
 // and kept; they are also written to a disk cache that later processes read in milliseconds
-// (src/mesh_cache.hpp). All methods may be called from several threads.
+// (signwright/kernel/plugin/mesh_cache.hpp). All methods may be called from several threads.
 
 #include <memory>
 #include <string>

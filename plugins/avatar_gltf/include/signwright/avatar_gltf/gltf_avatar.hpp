@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -17,7 +18,11 @@
 namespace signwright::avatar {
 
 struct GltfAvatarOptions {
+  GltfAvatarOptions(std::string file_ = {}) : file(std::move(file_)) {}
   std::string file;  // .glb, .gltf or .vrm
+  // Where the coarser levels of detail are cached (signwright/kernel/plugin/mesh_cache.hpp):
+  // empty for the default folder, "none" for no cache, or a folder.
+  std::string cacheDirectory;
 };
 
 // Which file format the avatar came from and how its bones were found.

@@ -1,16 +1,16 @@
-#include "mesh_cache.hpp"
+#include "signwright/kernel/plugin/mesh_cache.hpp"
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <type_traits>
 
-namespace signwright::avatar {
+namespace signwright::plugin {
 namespace {
 
 namespace fs = std::filesystem;
@@ -19,7 +19,7 @@ constexpr char kMagic[8] = {'S', 'W', 'A', 'V', 'M', 'E', 'S', 'H'};
 constexpr std::uint32_t kFormat = 2;
 constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
 constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-// No array in a generated avatar comes near this; a larger count is a damaged file.
+// No array of an avatar comes near this; a larger count is a damaged file.
 constexpr std::uint64_t kMaxCount = 1u << 26;
 
 std::uint64_t fnv(std::uint64_t hash, const void* data, std::size_t size) {
@@ -32,21 +32,6 @@ std::uint64_t fnv(std::uint64_t hash, std::string_view text) {
   const std::uint64_t size = text.size();
   hash = fnv(hash, &size, sizeof size);
   return fnv(hash, text.data(), text.size());
-}
-
-// The library this code is in: a rebuilt generator has another size or time.
-std::string generatorIdentity() {
-  Dl_info info{};
-  if (::dladdr(reinterpret_cast<const void*>(&meshCacheKey), &info) == 0 ||
-      info.dli_fname == nullptr) {
-    return "unknown";
-  }
-  std::error_code ec;
-  fs::path library = info.dli_fname;
-  if (library.empty() || !fs::exists(library, ec)) library = fs::read_symlink("/proc/self/exe", ec);
-  const auto size = fs::file_size(library, ec);
-  const auto time = fs::last_write_time(library, ec).time_since_epoch().count();
-  return library.string() + ":" + std::to_string(size) + ":" + std::to_string(time);
 }
 
 class Writer {
@@ -112,31 +97,33 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+void writeLevel(Writer& w, const plugin::LevelOfDetail& level) {
+  w.value<std::uint64_t>(level.meshes.size());
+  for (const plugin::SkinnedMesh& mesh : level.meshes) {
+    w.text(mesh.name);
+    w.text(mesh.material);
+    w.array(mesh.positions);
+    w.array(mesh.normals);
+    w.array(mesh.uvs);
+    w.array(mesh.colours);
+    w.array(mesh.joints);
+    w.array(mesh.weights);
+    w.array(mesh.indices);
+    w.value(mesh.deviation);
+  }
+  w.value<std::uint64_t>(level.morphTargets.size());
+  for (const plugin::MorphTarget& target : level.morphTargets) {
+    w.text(target.name);
+    w.value<std::uint64_t>(target.mesh);
+    w.array(target.vertices);
+    w.array(target.positionDeltas);
+    w.array(target.normalDeltas);
+  }
+}
+
 void writeLevels(Writer& w, const std::vector<plugin::LevelOfDetail>& levels) {
   w.value<std::uint64_t>(levels.size());
-  for (const plugin::LevelOfDetail& level : levels) {
-    w.value<std::uint64_t>(level.meshes.size());
-    for (const plugin::SkinnedMesh& mesh : level.meshes) {
-      w.text(mesh.name);
-      w.text(mesh.material);
-      w.array(mesh.positions);
-      w.array(mesh.normals);
-      w.array(mesh.uvs);
-      w.array(mesh.colours);
-      w.array(mesh.joints);
-      w.array(mesh.weights);
-      w.array(mesh.indices);
-      w.value(mesh.deviation);
-    }
-    w.value<std::uint64_t>(level.morphTargets.size());
-    for (const plugin::MorphTarget& target : level.morphTargets) {
-      w.text(target.name);
-      w.value<std::uint64_t>(target.mesh);
-      w.array(target.vertices);
-      w.array(target.positionDeltas);
-      w.array(target.normalDeltas);
-    }
-  }
+  for (const plugin::LevelOfDetail& level : levels) writeLevel(w, level);
 }
 
 bool readLevels(Reader& r, std::vector<plugin::LevelOfDetail>& levels) {
@@ -145,7 +132,7 @@ bool readLevels(Reader& r, std::vector<plugin::LevelOfDetail>& levels) {
   levels.resize(static_cast<std::size_t>(levelCount));
   for (plugin::LevelOfDetail& level : levels) {
     std::uint64_t meshCount = 0;
-    if (!r.value(meshCount) || meshCount == 0 || meshCount > 64) return false;
+    if (!r.value(meshCount) || meshCount == 0 || meshCount > 4096) return false;
     level.meshes.resize(static_cast<std::size_t>(meshCount));
     for (plugin::SkinnedMesh& mesh : level.meshes) {
       if (!r.text(mesh.name) || !r.text(mesh.material) || !r.array(mesh.positions) ||
@@ -190,30 +177,64 @@ bool readLevels(Reader& r, std::vector<plugin::LevelOfDetail>& levels) {
 
 }  // namespace
 
-std::optional<fs::path> defaultMeshCacheDirectory() {
+std::optional<fs::path> defaultMeshCacheDirectory(std::string_view folder) {
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && xdg[0] == '/') {
-    return fs::path(xdg) / "signwright" / "avatar-generated";
+    return fs::path(xdg) / "signwright" / folder;
   }
   if (const char* home = std::getenv("HOME"); home != nullptr && home[0] == '/') {
-    return fs::path(home) / ".cache" / "signwright" / "avatar-generated";
+    return fs::path(home) / ".cache" / "signwright" / folder;
   }
   return std::nullopt;
 }
 
-std::uint64_t meshCacheKey(std::string_view characterId, std::string_view characterPool,
-                           std::string_view faceRig) {
-  static const std::string identity = generatorIdentity();
-  std::uint64_t hash = fnv(kFnvOffset, &kFormat, sizeof kFormat);
-  hash = fnv(hash, characterId);
-  hash = fnv(hash, characterPool);
-  hash = fnv(hash, faceRig);
-  return fnv(hash, identity);
+// /proc/self/maps lines read "start-end perms offset dev inode path": the mapping that holds the
+// address names the file its code came from.
+std::string libraryIdentity(const void* address) {
+  const auto at = reinterpret_cast<std::uintptr_t>(address);
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  fs::path library;
+  while (std::getline(maps, line)) {
+    std::istringstream fields(line);
+    std::string range, perms, offset, device, inode, path;
+    if (!(fields >> range >> perms >> offset >> device >> inode)) continue;
+    std::getline(fields >> std::ws, path);
+    const auto dash = range.find('-');
+    if (dash == std::string::npos || path.empty() || path[0] != '/') continue;
+    const std::uintptr_t start = std::stoull(range.substr(0, dash), nullptr, 16);
+    const std::uintptr_t end = std::stoull(range.substr(dash + 1), nullptr, 16);
+    if (at >= start && at < end) {
+      library = path;
+      break;
+    }
+  }
+  std::error_code ec;
+  if (library.empty() || !fs::exists(library, ec)) return "unknown";
+  const auto size = fs::file_size(library, ec);
+  const auto time = fs::last_write_time(library, ec).time_since_epoch().count();
+  return library.string() + ":" + std::to_string(size) + ":" + std::to_string(time);
 }
 
-fs::path meshCacheFile(const fs::path& directory, std::string_view characterId, std::uint64_t key) {
+MeshCacheKey::MeshCacheKey() : hash_(fnv(kFnvOffset, &kFormat, sizeof kFormat)) {}
+
+MeshCacheKey& MeshCacheKey::add(std::string_view text) {
+  hash_ = fnv(hash_, text);
+  return *this;
+}
+
+MeshCacheKey& MeshCacheKey::add(const LevelOfDetail& level) {
+  Writer w;
+  writeLevel(w, level);
+  const std::uint64_t size = w.buffer().size();
+  hash_ = fnv(hash_, &size, sizeof size);
+  hash_ = fnv(hash_, w.buffer().data(), w.buffer().size());
+  return *this;
+}
+
+fs::path meshCacheFile(const fs::path& directory, std::string_view name, std::uint64_t key) {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
-  return directory / (std::string(characterId) + "-" + hex + ".mesh");
+  return directory / (std::string(name) + "-" + hex + ".mesh");
 }
 
 std::optional<std::vector<plugin::LevelOfDetail>> readMeshCache(const fs::path& file,
@@ -273,4 +294,4 @@ bool writeMeshCache(const fs::path& file, std::uint64_t key,
   return true;
 }
 
-}  // namespace signwright::avatar
+}  // namespace signwright::plugin
