@@ -1,6 +1,7 @@
-# The lexicon: SQLite store of hand configurations, postures, facial signals, gestures and signs
+# The lexicon: SQLite store (and the shared lexicon on PostgreSQL, through libpq) of hand configurations, postures, facial signals, gestures and signs
 # (no Qt), and the default lexicon compiled from the JSON text in data/ at build time.
 find_package(SQLite3 REQUIRED)
+find_package(PostgreSQL REQUIRED)
 
 file(GLOB lexicon_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(signwright_lexicon STATIC ${lexicon_sources})
@@ -8,7 +9,7 @@ add_library(Signwright::lexicon ALIAS signwright_lexicon)
 target_include_directories(signwright_lexicon
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(signwright_lexicon PUBLIC Signwright::kernel PRIVATE SQLite::SQLite3)
+target_link_libraries(signwright_lexicon PUBLIC Signwright::kernel PRIVATE SQLite::SQLite3 PostgreSQL::PostgreSQL)
 target_compile_definitions(signwright_lexicon PRIVATE
   SIGNWRIGHT_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}")
 signwright_warnings(signwright_lexicon)

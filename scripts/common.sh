@@ -4,6 +4,7 @@ SIGNWRIGHT_PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libglm-dev nlohmann-json3-dev libboost-dev libsqlite3-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libpq-dev postgresql
   qt6-base-dev libqt6opengl6-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libgl1-mesa-dri libegl-mesa0
   libpng-dev libfreetype-dev
   libhidapi-dev libusb-1.0-0-dev

@@ -5,12 +5,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# signwright_add_test(<name> SOURCES ... [LIBS ...] [LABELS label])
+# signwright_add_test(<name> SOURCES ... [LIBS ...] [LABELS label] [WHOLE])
+# WHOLE: the program is one CTest test (for a program that starts something once for all its
+# tests, such as a PostgreSQL server).
 # One label per suite: gtest_discover_tests passes PROPERTIES on as key-value pairs, so a second
 # label would be read as a property name (and `ctest -LE render` would miss the suite).
 # One executable per suite; each TEST becomes a CTest test carrying the labels.
 function(signwright_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "WHOLE" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
@@ -24,7 +26,7 @@ function(signwright_add_test name)
     set(ARG_LABELS unit)
   endif()
   list(LENGTH ARG_LABELS label_count)
-  if(label_count GREATER 1)
+  if(label_count GREATER 1 OR ARG_WHOLE)
     # gtest_discover_tests hands its properties on word by word, so a second label would arrive as
     # a property of its own: a program with several labels (gui slow) is one test.
     add_test(NAME ${name} COMMAND ${name})

@@ -2,6 +2,9 @@
 
 #include <sstream>
 
+#include "document_checks.hpp"
+#include "signwright/kernel/json_reader.hpp"
+
 #include "store_writes.hpp"
 
 namespace signwright::lexicon {
@@ -37,10 +40,36 @@ std::string prefixed(const std::string& prefix, const std::string& lines) {
   return out;
 }
 
+template <typename Read>
+auto readById(sql::Database& db, EntryKind kind, std::string_view name, std::string_view language,
+              Read read) -> decltype(read(db, std::int64_t{})) {
+  const auto id = store::findId(db, kind, name, language);
+  if (!id) return std::nullopt;
+  return read(db, *id);
+}
+
 }  // namespace
 
-DatabaseResolver::DatabaseResolver(sql::Database& db, const LexiconContent* overlay, bool cache)
-    : db_(db), overlay_(overlay), cache_(cache) {
+std::optional<PostureEntry> SqliteEntryReader::postureNamed(std::string_view name) {
+  return readById(db_, EntryKind::Posture, name, {}, store::readPosture);
+}
+std::optional<HandConfigurationEntry> SqliteEntryReader::handConfigurationNamed(
+    std::string_view name) {
+  return readById(db_, EntryKind::HandConfiguration, name, {}, store::readHandConfiguration);
+}
+std::optional<FacialSignalEntry> SqliteEntryReader::facialSignalNamed(std::string_view name) {
+  return readById(db_, EntryKind::FacialSignal, name, {}, store::readFacialSignal);
+}
+std::optional<GestureEntry> SqliteEntryReader::gestureNamed(std::string_view name) {
+  return readById(db_, EntryKind::Gesture, name, {}, store::readGesture);
+}
+std::optional<SignEntry> SqliteEntryReader::signNamed(std::string_view gloss,
+                                                      std::string_view language) {
+  return readById(db_, EntryKind::Sign, gloss, language, store::readSign);
+}
+
+OverlayResolver::OverlayResolver(EntryReader& reader, const LexiconContent* overlay, bool cache)
+    : reader_(reader), overlay_(overlay), cache_(cache) {
   if (overlay_ == nullptr) return;
   overlayPostures_ = indexOf(overlay_->postures, [](const PostureEntry& e) { return e.name; });
   overlayHands_ =
@@ -52,66 +81,59 @@ DatabaseResolver::DatabaseResolver(sql::Database& db, const LexiconContent* over
       indexOf(overlay_->signs, [](const SignEntry& e) { return signKey(e.gloss, e.language); });
 }
 
-std::optional<Posture> DatabaseResolver::posture(std::string_view name) const {
+std::optional<Posture> OverlayResolver::posture(std::string_view name) const {
   return cached(cache_, postures_, std::string(name), [&]() -> std::optional<Posture> {
     if (const auto it = overlayPostures_.find(std::string(name)); it != overlayPostures_.end()) {
       return overlay_->postures[it->second].posture;
     }
-    const auto id = store::findId(db_, EntryKind::Posture, name);
-    if (!id) return std::nullopt;
-    auto entry = store::readPosture(db_, *id);
+    auto entry = reader_.postureNamed(name);
     if (!entry) return std::nullopt;
     return entry->posture;
   });
 }
 
 // One read of the entry answers both its angles and its contacts.
-std::optional<DatabaseResolver::HandShape> DatabaseResolver::hand(std::string_view name) const {
+std::optional<OverlayResolver::HandShape> OverlayResolver::hand(std::string_view name) const {
   return cached(cache_, hands_, std::string(name), [&]() -> std::optional<HandShape> {
     if (const auto it = overlayHands_.find(std::string(name)); it != overlayHands_.end()) {
       const HandConfigurationEntry& entry = overlay_->handConfigurations[it->second];
       return HandShape{entry.angles, entry.contacts};
     }
-    const auto id = store::findId(db_, EntryKind::HandConfiguration, name);
-    if (!id) return std::nullopt;
-    auto entry = store::readHandConfiguration(db_, *id);
+    auto entry = reader_.handConfigurationNamed(name);
     if (!entry) return std::nullopt;
     return HandShape{entry->angles, entry->contacts};
   });
 }
 
-std::optional<HandConfiguration> DatabaseResolver::handConfiguration(std::string_view name) const {
+std::optional<HandConfiguration> OverlayResolver::handConfiguration(std::string_view name) const {
   const auto shape = hand(name);
   return shape ? std::optional(shape->angles) : std::nullopt;
 }
 
-ThumbContacts DatabaseResolver::handContacts(std::string_view name) const {
+ThumbContacts OverlayResolver::handContacts(std::string_view name) const {
   const auto shape = hand(name);
   return shape ? shape->contacts : ThumbContacts{0};
 }
 
-std::optional<PostureOverrides> DatabaseResolver::facialSignal(std::string_view name) const {
+std::optional<PostureOverrides> OverlayResolver::facialSignal(std::string_view name) const {
   return cached(cache_, facial_, std::string(name), [&]() -> std::optional<PostureOverrides> {
     if (const auto it = overlayFacial_.find(std::string(name)); it != overlayFacial_.end()) {
       return facialOverrides(overlay_->facialSignals[it->second]);
     }
-    const auto id = store::findId(db_, EntryKind::FacialSignal, name);
-    if (!id) return std::nullopt;
-    auto entry = store::readFacialSignal(db_, *id);
+    auto entry = reader_.facialSignalNamed(name);
     if (!entry) return std::nullopt;
     return facialOverrides(*entry);
   });
 }
 
-std::optional<Gesture> DatabaseResolver::gesture(std::string_view name) const {
+std::optional<Gesture> OverlayResolver::gesture(std::string_view name) const {
   return cached(cache_, gestures_, std::string(name), [&]() -> std::optional<Gesture> {
     const nlohmann::ordered_json* document = nullptr;
     std::optional<GestureEntry> stored;
     if (const auto it = overlayGestures_.find(std::string(name)); it != overlayGestures_.end()) {
       document = &overlay_->gestures[it->second].document;
-    } else if (const auto id = store::findId(db_, EntryKind::Gesture, name)) {
-      stored = store::readGesture(db_, *id);
-      if (stored) document = &stored->document;
+    } else if ((stored = reader_.gestureNamed(name))) {
+      document = &stored->document;
     }
     if (document == nullptr) return std::nullopt;
     auto gesture = readGestureDocument(*document, *this, "");
@@ -120,16 +142,15 @@ std::optional<Gesture> DatabaseResolver::gesture(std::string_view name) const {
   });
 }
 
-std::optional<SignDocument> DatabaseResolver::sign(std::string_view gloss,
-                                                   std::string_view language) const {
+std::optional<SignDocument> OverlayResolver::sign(std::string_view gloss,
+                                                  std::string_view language) const {
   return cached(cache_, signs_, signKey(gloss, language), [&]() -> std::optional<SignDocument> {
     const nlohmann::ordered_json* document = nullptr;
     std::optional<SignEntry> stored;
     if (const auto it = overlaySigns_.find(signKey(gloss, language)); it != overlaySigns_.end()) {
       document = &overlay_->signs[it->second].document;
-    } else if (const auto id = store::findId(db_, EntryKind::Sign, gloss, language)) {
-      stored = store::readSign(db_, *id);
-      if (stored) document = &stored->document;
+    } else if ((stored = reader_.signNamed(gloss, language))) {
+      document = &stored->document;
     }
     if (document == nullptr) return std::nullopt;
     SignJsonOptions options;
@@ -138,6 +159,56 @@ std::optional<SignDocument> DatabaseResolver::sign(std::string_view gloss,
     if (!sign) return std::nullopt;
     return std::move(sign).value();
   });
+}
+
+namespace {
+std::string inQuotes(std::string_view name) {
+  return "\"" + std::string(name) + "\"";
+}
+}  // namespace
+
+// The gesture's name must be the document's, and every name it uses must resolve.
+Status checkGestureEntry(const GestureEntry& entry, const LexiconResolver& resolver) {
+  const auto name = entry.document.find("name");
+  if (name == entry.document.end() || !name->is_string() ||
+      name->get<std::string>() != entry.name) {
+    return Error{"gesture " + inQuotes(entry.name) +
+                 ": the document's \"name\" must be the entry's name"};
+  }
+  auto gesture =
+      readGestureDocument(entry.document, resolver, "gesture " + inQuotes(entry.name) + ": ");
+  if (!gesture) return gesture.error();
+  return {};
+}
+
+Status checkSignEntry(const SignEntry& entry, const LexiconResolver& resolver,
+                      const std::function<bool(const std::string&)>& languageExists) {
+  const auto gloss = entry.document.find("gloss");
+  const auto language = entry.document.find("language");
+  if (gloss == entry.document.end() || *gloss != entry.gloss || language == entry.document.end() ||
+      *language != entry.language) {
+    return Error{"sign " + inQuotes(entry.gloss) +
+                 ": the document's \"gloss\" and \"language\" must be the entry's"};
+  }
+  if (Status valid =
+          checkSignDocument(entry.document, resolver, "sign " + inQuotes(entry.gloss) + ": ");
+      !valid) {
+    return valid;
+  }
+  if (const std::string problems = signListsProblem(entry); !problems.empty()) {
+    std::string message;
+    appendProblems(message, "sign " + inQuotes(entry.gloss) + ": ", problems);
+    return Error{message};
+  }
+  if (!isLanguageCode(entry.language)) {
+    return Error{"sign " + inQuotes(entry.gloss) + ": \"" + entry.language +
+                 "\" is not an ISO 639-3 code"};
+  }
+  if (!languageExists(entry.language)) {
+    return Error{"sign " + inQuotes(entry.gloss) + ": the sign language \"" + entry.language +
+                 "\" is not in the lexicon (add it first)"};
+  }
+  return {};
 }
 
 PostureOverrides facialOverrides(const FacialSignalEntry& entry) {

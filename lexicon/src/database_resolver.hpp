@@ -2,6 +2,7 @@
 // Answers the names in gesture and sign documents from the database, optionally looking first at
 // content that is about to be imported (so that a document can use entries defined beside it).
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -15,11 +16,23 @@
 
 namespace signwright::lexicon {
 
-class DatabaseResolver final : public LexiconResolver {
+// Reads entries by name from a database (SQLite or PostgreSQL) for OverlayResolver.
+class EntryReader {
  public:
-  // `overlay` (may be null) must outlive the resolver. With `cache`, each name is read once:
-  // right for one import or one flattening, wrong across changes.
-  DatabaseResolver(sql::Database& db, const LexiconContent* overlay, bool cache);
+  virtual ~EntryReader() = default;
+  virtual std::optional<PostureEntry> postureNamed(std::string_view name) = 0;
+  virtual std::optional<HandConfigurationEntry> handConfigurationNamed(std::string_view name) = 0;
+  virtual std::optional<FacialSignalEntry> facialSignalNamed(std::string_view name) = 0;
+  virtual std::optional<GestureEntry> gestureNamed(std::string_view name) = 0;
+  virtual std::optional<SignEntry> signNamed(std::string_view gloss, std::string_view language) = 0;
+};
+
+// Answers names from content about to be imported first, then from the reader's database.
+class OverlayResolver : public LexiconResolver {
+ public:
+  // `reader` and `overlay` (may be null) must outlive the resolver. With `cache`, each name is
+  // read once: right for one import or one flattening, wrong across changes.
+  OverlayResolver(EntryReader& reader, const LexiconContent* overlay, bool cache);
 
   std::optional<Posture> posture(std::string_view name) const override;
   std::optional<HandConfiguration> handConfiguration(std::string_view name) const override;
@@ -38,7 +51,7 @@ class DatabaseResolver final : public LexiconResolver {
   };
   std::optional<HandShape> hand(std::string_view name) const;
 
-  sql::Database& db_;
+  EntryReader& reader_;
   const LexiconContent* overlay_;
   bool cache_;
   std::unordered_map<std::string, std::size_t> overlayPostures_, overlayHands_, overlayFacial_,
@@ -48,6 +61,30 @@ class DatabaseResolver final : public LexiconResolver {
   mutable Cache<PostureOverrides> facial_;
   mutable Cache<Gesture> gestures_;
   mutable Cache<SignDocument> signs_;
+};
+
+// The SQLite lexicon's entries by name.
+class SqliteEntryReader final : public EntryReader {
+ public:
+  explicit SqliteEntryReader(sql::Database& db) : db_(db) {}
+  std::optional<PostureEntry> postureNamed(std::string_view name) override;
+  std::optional<HandConfigurationEntry> handConfigurationNamed(std::string_view name) override;
+  std::optional<FacialSignalEntry> facialSignalNamed(std::string_view name) override;
+  std::optional<GestureEntry> gestureNamed(std::string_view name) override;
+  std::optional<SignEntry> signNamed(std::string_view gloss, std::string_view language) override;
+
+ private:
+  sql::Database& db_;
+};
+
+// Names from the SQLite database, optionally looking first at content about to be imported.
+class DatabaseResolver final : public OverlayResolver {
+ public:
+  DatabaseResolver(sql::Database& db, const LexiconContent* overlay, bool cache)
+      : OverlayResolver(reader_, overlay, cache), reader_(db) {}
+
+ private:
+  SqliteEntryReader reader_;
 };
 
 // The overrides a facial signal applies to a posture (head.facialID, facialDegree, feature ids,
@@ -61,5 +98,12 @@ Result<Gesture> readGestureDocument(const nlohmann::ordered_json& document,
 // Reads a sign document and flattens it, which checks every name and Movement-Hold rule.
 Status checkSignDocument(const nlohmann::ordered_json& document, const LexiconResolver& resolver,
                          const std::string& prefix);
+
+// An entry's own checks before add() or update() writes it: the gesture's name is its document's
+// and every name it uses resolves; the sign's gloss and language are its document's, it
+// flattens, its lists are sound and its language is known.
+Status checkGestureEntry(const GestureEntry& entry, const LexiconResolver& resolver);
+Status checkSignEntry(const SignEntry& entry, const LexiconResolver& resolver,
+                      const std::function<bool(const std::string&)>& languageExists);
 
 }  // namespace signwright::lexicon

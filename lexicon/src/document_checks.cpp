@@ -1,5 +1,8 @@
 #include "document_checks.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include "signwright/kernel/number_format.hpp"
 #include "signwright/kernel/plugin/notation_system.hpp"
 
@@ -13,6 +16,61 @@ std::string foldText(std::string_view text) {
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
   }
   return folded;
+}
+
+std::string kindWords(EntryKind kind) {
+  switch (kind) {
+    case EntryKind::HandConfiguration:
+      return "hand configuration";
+    case EntryKind::Posture:
+      return "posture";
+    case EntryKind::FacialSignal:
+      return "facial signal";
+    case EntryKind::Gesture:
+      return "gesture";
+    case EntryKind::Sign:
+      return "sign";
+  }
+  return "entry";
+}
+
+bool isWordByte(unsigned char c) {
+  return c >= 0x80 || std::isalnum(c) != 0;
+}
+
+std::vector<QueryChunk> queryChunks(std::string_view query) {
+  std::vector<QueryChunk> chunks;
+  std::size_t i = 0;
+  while (i < query.size()) {
+    while (i < query.size() && std::isspace(static_cast<unsigned char>(query[i])) != 0) ++i;
+    std::size_t end = i;
+    while (end < query.size() && std::isspace(static_cast<unsigned char>(query[end])) == 0) ++end;
+    QueryChunk chunk{std::string(query.substr(i, end - i)), false};
+    i = end;
+    if (!chunk.text.empty() && chunk.text.back() == '*') {
+      chunk.prefix = true;
+      chunk.text.pop_back();
+    }
+    if (std::none_of(chunk.text.begin(), chunk.text.end(),
+                     [](char c) { return isWordByte(static_cast<unsigned char>(c)); })) {
+      continue;
+    }
+    chunks.push_back(std::move(chunk));
+  }
+  return chunks;
+}
+
+std::string foldedWholeQuery(std::string_view query) {
+  std::string whole(query);
+  whole.erase(0, whole.find_first_not_of(" \t\n"));
+  whole.erase(whole.find_last_not_of(" \t\n*") + 1);
+  return foldText(whole);
+}
+
+std::size_t utf8Length(std::string_view text) {
+  std::size_t count = 0;
+  for (char c : text) count += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+  return count;
 }
 
 namespace {

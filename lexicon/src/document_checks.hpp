@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,23 @@ namespace signwright::lexicon {
 // The form of a word that search and autocomplete compare: ASCII letters in lower case, other
 // characters (HamNoSys symbols, accented letters) as they are.
 std::string foldText(std::string_view text);
+
+// "hand configuration", "posture", ... for messages.
+std::string kindWords(EntryKind kind);
+
+// A byte of a search word: an ASCII letter or digit, or any byte of a non-ASCII character.
+bool isWordByte(unsigned char c);
+// The words of a search query as people type them (white space between, `word*` a prefix);
+// words without a letter or digit are left out.
+struct QueryChunk {
+  std::string text;  // without the '*'
+  bool prefix = false;
+};
+std::vector<QueryChunk> queryChunks(std::string_view query);
+// The whole query folded, without the spaces and '*' around it (a gloss may have spaces).
+std::string foldedWholeQuery(std::string_view query);
+// Characters (not bytes) of UTF-8 text.
+std::size_t utf8Length(std::string_view text);
 
 // What the lexicon requires of a sign's lists beyond their types, one line per problem (empty when
 // none): a code per notation system, each word once per relation (as search compares words), a

@@ -26,22 +26,6 @@ std::string inQuotes(std::string_view name) {
   return "\"" + std::string(name) + "\"";
 }
 
-std::string kindWords(EntryKind kind) {
-  switch (kind) {
-    case EntryKind::HandConfiguration:
-      return "hand configuration";
-    case EntryKind::Posture:
-      return "posture";
-    case EntryKind::FacialSignal:
-      return "facial signal";
-    case EntryKind::Gesture:
-      return "gesture";
-    case EntryKind::Sign:
-      return "sign";
-  }
-  return "entry";
-}
-
 // Checks an entry's own fields before it is written by add() or update().
 Status checkName(EntryKind kind, std::string_view name) {
   if (name.empty()) return Error{kindWords(kind) + ": the name must not be empty"};
@@ -105,52 +89,18 @@ Result<std::optional<Entry>> readByName(Lexicon::Impl& impl, EntryKind kind, std
   });
 }
 
-// The gesture's name must be the document's, and every name it uses must resolve.
 Status checkGesture(Lexicon::Impl& impl, const GestureEntry& entry) {
-  const auto name = entry.document.find("name");
-  if (name == entry.document.end() || !name->is_string() ||
-      name->get<std::string>() != entry.name) {
-    return Error{"gesture " + inQuotes(entry.name) +
-                 ": the document's \"name\" must be the entry's name"};
-  }
   try {
-    const DatabaseResolver resolver(impl.db, nullptr, true);
-    auto gesture =
-        readGestureDocument(entry.document, resolver, "gesture " + inQuotes(entry.name) + ": ");
-    if (!gesture) return gesture.error();
+    return checkGestureEntry(entry, DatabaseResolver(impl.db, nullptr, true));
   } catch (const sql::SqliteError& error) {
     return Error{impl.describe(error)};
   }
-  return {};
 }
 
 Status checkSign(Lexicon::Impl& impl, const SignEntry& entry) {
-  const auto gloss = entry.document.find("gloss");
-  const auto language = entry.document.find("language");
-  if (gloss == entry.document.end() || *gloss != entry.gloss || language == entry.document.end() ||
-      *language != entry.language) {
-    return Error{"sign " + inQuotes(entry.gloss) +
-                 ": the document's \"gloss\" and \"language\" must be the entry's"};
-  }
-  if (Status valid = checkSignDocument(entry.document, DatabaseResolver(impl.db, nullptr, true),
-                                       "sign " + inQuotes(entry.gloss) + ": ");
-      !valid) {
-    return valid;
-  }
-  if (const std::string problems = signListsProblem(entry); !problems.empty()) {
-    std::string message;
-    appendProblems(message, "sign " + inQuotes(entry.gloss) + ": ", problems);
-    return Error{message};
-  }
-  if (!isLanguageCode(entry.language)) {
-    return Error{"sign " + inQuotes(entry.gloss) + ": \"" + entry.language +
-                 "\" is not an ISO 639-3 code"};
-  }
-  if (!store::languageExists(impl.db, entry.language)) {
-    return Error{"sign " + inQuotes(entry.gloss) + ": the sign language \"" + entry.language +
-                 "\" is not in the lexicon (add it first)"};
-  }
-  return {};
+  return checkSignEntry(
+      entry, DatabaseResolver(impl.db, nullptr, true),
+      [&impl](const std::string& code) { return store::languageExists(impl.db, code); });
 }
 
 // Resolves a sign's links to ids; every target must exist.

@@ -20,10 +20,6 @@ namespace {
 // How many of the best bm25 matches are re-ranked with word weights and uses.
 constexpr int kSearchPool = 200;
 
-bool isWordByte(unsigned char c) {
-  return c >= 0x80 || std::isalnum(c) != 0;
-}
-
 struct QueryWords {
   std::string match;                // the FTS5 query: every word, quoted; "word"* for a prefix
   std::vector<std::string> folded;  // the words and the whole query, for word weights
@@ -31,39 +27,15 @@ struct QueryWords {
 
 QueryWords queryWords(std::string_view query) {
   QueryWords words;
-  std::size_t i = 0;
-  while (i < query.size()) {
-    while (i < query.size() && std::isspace(static_cast<unsigned char>(query[i])) != 0) ++i;
-    std::size_t end = i;
-    while (end < query.size() && std::isspace(static_cast<unsigned char>(query[end])) == 0) ++end;
-    std::string chunk(query.substr(i, end - i));
-    i = end;
-    bool prefix = false;
-    if (!chunk.empty() && chunk.back() == '*') {
-      prefix = true;
-      chunk.pop_back();
-    }
-    if (std::none_of(chunk.begin(), chunk.end(),
-                     [](char c) { return isWordByte(static_cast<unsigned char>(c)); })) {
-      continue;
-    }
+  for (const QueryChunk& chunk : queryChunks(query)) {
     std::string quotedChunk = "\"";
-    for (char c : chunk) quotedChunk += c == '"' ? std::string("\"\"") : std::string(1, c);
-    quotedChunk += prefix ? "\"*" : "\"";
+    for (char c : chunk.text) quotedChunk += c == '"' ? std::string("\"\"") : std::string(1, c);
+    quotedChunk += chunk.prefix ? "\"*" : "\"";
     words.match += (words.match.empty() ? "" : " ") + quotedChunk;
-    words.folded.push_back(foldText(chunk));
+    words.folded.push_back(foldText(chunk.text));
   }
-  std::string whole(query);
-  whole.erase(0, whole.find_first_not_of(" \t\n"));
-  whole.erase(whole.find_last_not_of(" \t\n*") + 1);
-  if (!whole.empty()) words.folded.push_back(foldText(whole));
+  if (std::string whole = foldedWholeQuery(query); !whole.empty()) words.folded.push_back(whole);
   return words;
-}
-
-std::size_t utf8Length(std::string_view text) {
-  std::size_t count = 0;
-  for (char c : text) count += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
-  return count;
 }
 
 // The smallest string greater than every string starting with `prefix` (byte order).

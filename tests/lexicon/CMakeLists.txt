@@ -18,3 +18,18 @@ target_compile_definitions(lexicon_tests PRIVATE
 if(TARGET signwright_default_lexicon)
   add_dependencies(lexicon_tests signwright_default_lexicon)
 endif()
+
+# The suites that run on both backends (*_backends.cpp) and those of the shared lexicon alone
+# (*_postgres.cpp): one program, one PostgreSQL server for all of its tests
+# (tests/support/postgres_server.hpp), so one CTest test.
+find_package(PostgreSQL REQUIRED)
+file(GLOB backend_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_backends.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/*_postgres.cpp)
+signwright_add_test(lexicon_backend_tests
+  SOURCES ${backend_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/lexicon_test_support.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/postgres_server.cpp
+  LIBS signwright_lexicon SQLite::SQLite3 PostgreSQL::PostgreSQL
+  LABELS integration
+  WHOLE)
+target_include_directories(lexicon_backend_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/lexicon/src)

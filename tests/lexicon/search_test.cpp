@@ -1,5 +1,5 @@
-// Full-text search and autocomplete on a real lexicon: what is found, in which order, and how
-// choosing a candidate changes the order.
+// Full-text search and autocomplete on a real SQLite lexicon: the full-text index's own check and
+// the writing candidates (search and autocomplete on both backends are search_backends.cpp).
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "lexicon_test_support.hpp"
+#include "search_samples.hpp"
 
 namespace signwright::lexicon::test {
 namespace {
@@ -18,58 +19,7 @@ class LexiconSearch : public ::testing::Test {
   void SetUp() override {
     path_ = dir_ / "lexicon.sqlite";
     lexicon_.emplace(createLexicon(path_));
-    ASSERT_TRUE(lexicon_->addSignLanguage({"ase", "American Sign Language"}));
-    ASSERT_TRUE(lexicon_->addSignLanguage({"gsg", "German Sign Language"}));
-    ASSERT_TRUE(lexicon_->add(samplePosture("neutral", 0, 0)));
-    ASSERT_TRUE(lexicon_->add(samplePosture("chest", 20, 90)));
-    HandConfigurationEntry five = sampleHand("5");
-    five.notations = {{"signwriting", "S14c20"}, {"stokoe", "5"}};
-    ASSERT_TRUE(lexicon_->add(five));
-    ASSERT_TRUE(lexicon_->add(sampleHand("B")));
-    add("EASY",
-        {{"easy", WordRelation::Keyword, 1.0},
-         {"simple", WordRelation::Keyword, 0.6},
-         {"hard", WordRelation::Antonym, 0.7}},
-        {{"signwriting", "M518x529S14c20481x471S14c28501x485"}});
-    add("SIMPLE", {{"simple", WordRelation::Keyword, 1.0}, {"plain", WordRelation::Keyword, 0.5}});
-    add("HARD", {{"hard", WordRelation::Keyword, 1.0},
-                 {"difficult", WordRelation::Keyword, 0.9},
-                 {"easy", WordRelation::Antonym, 0.7}});
-    add("SIGN", {{"sign", WordRelation::Keyword, 1.0}, {"signature", WordRelation::Related, 0.4}});
-    add("SIGN-NAME", {{"signature", WordRelation::Keyword, 0.9}});
-    add("LEICHT", {{"easy", WordRelation::Keyword, 1.0}}, {}, "gsg");
-  }
-
-  void add(const std::string& gloss, std::vector<SignWord> words,
-           std::vector<Notation> notations = {}, const std::string& language = "ase") {
-    SignEntry sign = sampleSign(gloss);
-    sign.language = language;
-    sign.document["language"] = language;
-    sign.words = std::move(words);
-    sign.notations = std::move(notations);
-    auto id = lexicon_->add(sign);
-    ASSERT_TRUE(id) << gloss << ": " << (id ? "" : id.error().message);
-  }
-
-  std::vector<std::string> glosses(const std::string& query, const SearchOptions& options = {}) {
-    auto hits = lexicon_->search(query, options);
-    EXPECT_TRUE(hits) << hits.error().message;
-    std::vector<std::string> list;
-    if (hits) {
-      for (const SearchHit& hit : *hits) list.push_back(hit.gloss);
-    }
-    return list;
-  }
-
-  std::vector<std::string> completions(const std::string& prefix,
-                                       const CompletionOptions& options = {}) {
-    auto candidates = lexicon_->complete(prefix, options);
-    EXPECT_TRUE(candidates) << candidates.error().message;
-    std::vector<std::string> list;
-    if (candidates) {
-      for (const Completion& c : *candidates) list.push_back(c.text + ">" + c.entryName);
-    }
-    return list;
+    addSearchSamples(*lexicon_);
   }
 
   std::vector<std::string> writing(const std::string& typed, const std::string& language = "ase") {
@@ -94,145 +44,8 @@ class LexiconSearch : public ::testing::Test {
   std::optional<Lexicon> lexicon_;
 };
 
-TEST_F(LexiconSearch, FindsByGlossKeywordRelatedWordAndNotation) {
-  EXPECT_EQ(glosses("plain"), (std::vector<std::string>{"SIMPLE"}));
-  EXPECT_EQ(glosses("difficult"), (std::vector<std::string>{"HARD"}));
-  const auto signature = glosses("signature");
-  EXPECT_EQ(signature, (std::vector<std::string>{"SIGN-NAME", "SIGN"}))
-      << "a keyword outranks a related word";
-  EXPECT_EQ(glosses("S14c20"), (std::vector<std::string>{"EASY"}))
-      << "a SignWriting symbol inside the sign";
-  EXPECT_EQ(glosses("diff*"), (std::vector<std::string>{"HARD"})) << "a prefix with *";
-  EXPECT_TRUE(glosses("nothing-like-this").empty());
-}
-
-TEST_F(LexiconSearch, RanksTheGlossAndHeavierWordsFirst) {
-  // SIMPLE is glossed "simple" and has it as a full keyword; EASY has it at weight 0.6.
-  EXPECT_EQ(glosses("simple"), (std::vector<std::string>{"SIMPLE", "EASY"}));
-  // HARD: gloss and keyword; EASY only has it as an antonym.
-  EXPECT_EQ(glosses("hard"), (std::vector<std::string>{"HARD", "EASY"}));
-  auto hits = *lexicon_->search("simple");
-  EXPECT_GT(hits[0].score, hits[1].score);
-}
-
-TEST_F(LexiconSearch, FiltersBySignLanguageAndLimits) {
-  SearchOptions gsg;
-  gsg.language = "gsg";
-  EXPECT_EQ(glosses("easy", gsg), (std::vector<std::string>{"LEICHT"}));
-  SearchOptions one;
-  one.limit = 1;
-  EXPECT_EQ(glosses("easy", one).size(), 1u);
-  EXPECT_FALSE(lexicon_->search("  * ")) << "no words";
-}
-
-TEST_F(LexiconSearch, ChoosingASignRaisesItsSearchScore) {
-  const double before = (*lexicon_->search("signature"))[1].score;
-  auto candidates = *lexicon_->complete("sign");
-  const auto sign = std::find_if(candidates.begin(), candidates.end(),
-                                 [](const Completion& c) { return c.entryName == "SIGN"; });
-  ASSERT_NE(sign, candidates.end());
-  ASSERT_TRUE(lexicon_->choose(sign->id));
-  const auto hits = *lexicon_->search("signature");
-  const auto after =
-      std::find_if(hits.begin(), hits.end(), [](const SearchHit& h) { return h.gloss == "SIGN"; });
-  ASSERT_NE(after, hits.end());
-  EXPECT_GT(after->score, before);
-}
-
-TEST_F(LexiconSearch, CompletesGlossesKeywordsAndNotationCodesByPrefix) {
-  // Ranked by weight: glosses and full keywords (1.0), the keyword "signature" (0.9), then the
-  // keyword "simple", which SIMPLE (1.0) and EASY (0.6) share: one candidate of both, weighing
-  // their mean and leading to no single sign.
-  EXPECT_EQ(completions("si"),
-            (std::vector<std::string>{"SIMPLE>SIMPLE", "SIGN>SIGN", "sign>SIGN",
-                                      "SIGN-NAME>SIGN-NAME", "signature>SIGN-NAME", "simple>"}));
-  const Completion simple = (*lexicon_->complete("si")).back();
-  EXPECT_EQ(simple.source, CompletionSource::Keyword);
-  EXPECT_EQ(simple.entries, 2);
-  EXPECT_EQ(simple.entryId, 0);
-  EXPECT_DOUBLE_EQ(simple.weight, 0.8);
-  const Completion hard = (*lexicon_->complete("difficult")).front();
-  EXPECT_EQ(hard.entries, 1);
-  EXPECT_EQ(hard.entryId, (*lexicon_->sign("HARD", "ase"))->id);
-  EXPECT_EQ(completions("SIM"), completions("sim")) << "case does not matter";
-  EXPECT_EQ(completions("S14c"), (std::vector<std::string>{"S14c20>5"}));
-  EXPECT_EQ(completions("M518"),
-            (std::vector<std::string>{"M518x529S14c20481x471S14c28501x485>EASY"}));
-  EXPECT_EQ(completions("d"), (std::vector<std::string>{"difficult>HARD"}));
-  EXPECT_TRUE(completions("zz").empty());
-  EXPECT_FALSE(lexicon_->complete(""));
-}
-
-TEST_F(LexiconSearch, CompletionFiltersByKindLanguageAndLimit) {
-  CompletionOptions hands;
-  hands.kind = EntryKind::HandConfiguration;
-  EXPECT_EQ(completions("5", hands), (std::vector<std::string>{"5>5", "5>5"}))
-      << "name and Stokoe code";
-  CompletionOptions gsg;
-  gsg.language = "gsg";
-  EXPECT_EQ(completions("e", gsg), (std::vector<std::string>{"easy>LEICHT"}));
-  CompletionOptions two;
-  two.limit = 2;
-  EXPECT_EQ(completions("s", two).size(), 2u);
-}
-
-TEST_F(LexiconSearch, ChoosingACandidateRanksItHigherAndIsRemembered) {
-  auto candidates = *lexicon_->complete("sim");
-  ASSERT_EQ(candidates.back().text, "simple");
-  const std::int64_t simple = candidates.back().id;
-  ASSERT_TRUE(lexicon_->choose(simple));
-  auto after = *lexicon_->complete("sim");
-  EXPECT_EQ(after.front().id, simple) << "0.8 + 1 use ranks above 1.0";
-  EXPECT_EQ(after.front().uses, 1);
-  EXPECT_DOUBLE_EQ(after.front().score, 1.8);
-  // The short-prefix indexes see the same ranking.
-  EXPECT_EQ((*lexicon_->complete("s")).front().id, simple);
-  EXPECT_EQ((*lexicon_->complete("si")).front().id, simple);
-
-  lexicon_.reset();
-  auto reopened = Lexicon::open(path_);
-  ASSERT_TRUE(reopened);
-  EXPECT_EQ((*reopened->complete("simp")).front().id, simple) << "stored, not kept in memory";
-  EXPECT_EQ((*reopened->sign("EASY", "ase"))->uses, 0) << "the text leads to two signs";
-  EXPECT_EQ((*reopened->sign("SIMPLE", "ase"))->uses, 0);
-  EXPECT_FALSE(reopened->choose(987654)) << "no such candidate";
-}
-
-// A text several entries carry is one candidate; it follows the entries as they come and go.
-TEST_F(LexiconSearch, ASharedTextIsOneCandidateThatFollowsItsEntries) {
-  auto simpleCandidate = [this]() -> std::optional<Completion> {
-    const std::vector<Completion> candidates = lexicon_->complete("simple").value();
-    const auto keyword =
-        std::find_if(candidates.begin(), candidates.end(),
-                     [](const Completion& c) { return c.source == CompletionSource::Keyword; });
-    if (keyword == candidates.end()) return std::nullopt;
-    return *keyword;
-  };
-  ASSERT_TRUE(lexicon_->choose(simpleCandidate()->id));
-  add("PLAIN", {{"simple", WordRelation::Keyword, 0.2}});
-  EXPECT_EQ(simpleCandidate()->entries, 3);
-  EXPECT_DOUBLE_EQ(simpleCandidate()->weight, 0.6) << "(1.0 + 0.6 + 0.2) / 3";
-  EXPECT_EQ(simpleCandidate()->uses, 1);
-
-  ASSERT_TRUE(lexicon_->remove(EntryKind::Sign, (*lexicon_->sign("SIMPLE", "ase"))->id));
-  auto easy = **lexicon_->sign("EASY", "ase");
-  easy.words.erase(std::remove_if(easy.words.begin(), easy.words.end(),
-                                  [](const SignWord& w) { return w.word == "simple"; }),
-                   easy.words.end());
-  ASSERT_TRUE(lexicon_->update(easy));
-  const auto left = simpleCandidate();
-  ASSERT_TRUE(left);
-  EXPECT_EQ(left->entries, 1);
-  EXPECT_EQ(left->entryId, (*lexicon_->sign("PLAIN", "ase"))->id);
-  EXPECT_EQ(left->entryName, "PLAIN");
-  EXPECT_NEAR(left->weight, 0.2, 1e-12);
-  EXPECT_EQ(left->uses, 1) << "learnt while an entry carried it";
-  ASSERT_TRUE(lexicon_->choose(left->id));
-  EXPECT_EQ((*lexicon_->sign("PLAIN", "ase"))->uses, 1) << "now it leads to PLAIN alone";
-
-  ASSERT_TRUE(lexicon_->remove(EntryKind::Sign, (*lexicon_->sign("PLAIN", "ase"))->id));
-  EXPECT_FALSE(simpleCandidate()) << "gone with its last entry";
-}
+// Search and autocomplete on both backends: search_backends.cpp. Here what only the SQLite
+// lexicon has: its full-text index's own check, writing candidates.
 
 // Each change of a sign takes its old terms out of the full-text index and puts the new ones in.
 TEST_F(LexiconSearch, TheFullTextIndexFollowsEveryChangeOfASign) {
@@ -241,13 +54,15 @@ TEST_F(LexiconSearch, TheFullTextIndexFollowsEveryChangeOfASign) {
   hard.words = {{"tough", WordRelation::Keyword, 1.0}, {"rigid", WordRelation::Related, 0.5}};
   hard.notations = {{"stokoe", "X"}, {"signwriting", "M518x529S20500490x490"}};
   ASSERT_TRUE(lexicon_->update(hard));
-  EXPECT_EQ(glosses("tough"), (std::vector<std::string>{"HARD"}));
-  EXPECT_EQ(glosses("S20500"), (std::vector<std::string>{"HARD"})) << "a symbol of its new code";
-  EXPECT_TRUE(glosses("difficult").empty()) << "its old keyword is gone from the index";
+  EXPECT_EQ(searchGlosses(*lexicon_, "tough"), (std::vector<std::string>{"HARD"}));
+  EXPECT_EQ(searchGlosses(*lexicon_, "S20500"), (std::vector<std::string>{"HARD"}))
+      << "a symbol of its new code";
+  EXPECT_TRUE(searchGlosses(*lexicon_, "difficult").empty())
+      << "its old keyword is gone from the index";
   EXPECT_EQ(fullTextIndexProblem(path_), "");
 
   ASSERT_TRUE(lexicon_->remove(EntryKind::Sign, hard.id));
-  EXPECT_TRUE(glosses("tough").empty());
+  EXPECT_TRUE(searchGlosses(*lexicon_, "tough").empty());
   EXPECT_EQ(fullTextIndexProblem(path_), "");
 
   LexiconContent content;  // replace by import, with a new sign beside it
@@ -257,8 +72,8 @@ TEST_F(LexiconSearch, TheFullTextIndexFollowsEveryChangeOfASign) {
   ImportOptions replace;
   replace.replace = true;
   ASSERT_TRUE(lexicon_->importContent(content, replace));
-  EXPECT_EQ(glosses("effortless"), (std::vector<std::string>{"EASY"}));
-  EXPECT_EQ(glosses("calm"), (std::vector<std::string>{"CALM"}));
+  EXPECT_EQ(searchGlosses(*lexicon_, "effortless"), (std::vector<std::string>{"EASY"}));
+  EXPECT_EQ(searchGlosses(*lexicon_, "calm"), (std::vector<std::string>{"CALM"}));
   EXPECT_EQ(fullTextIndexProblem(path_), "");
 }
 
@@ -273,7 +88,7 @@ TEST_F(LexiconSearch, WritingCandidatesComeByGlossWordsAndNotationsAndFollowEver
   EXPECT_EQ(writing("leicht", "gsg"), (List{"LEICHT gloss=LEICHT"}));
   EXPECT_TRUE(writing("leicht").empty());
   // Related words are not autocomplete texts.
-  EXPECT_EQ(completions("signa"), (List{"signature>SIGN-NAME"}));
+  EXPECT_EQ(completionTexts(*lexicon_, "signa"), (List{"signature>SIGN-NAME"}));
 
   // Picks rank within a source, never across.
   auto sign = **lexicon_->sign("SIGN", "ase");
@@ -364,7 +179,7 @@ TEST_F(LexiconSearch, ReplacingASignKeepsWhatWasLearnt) {
   auto again = *lexicon_->complete("plain");
   ASSERT_EQ(again.size(), 1u);
   EXPECT_EQ(again[0].uses, 1);
-  EXPECT_EQ(completions("bas"), (std::vector<std::string>{"basic>SIMPLE"}));
+  EXPECT_EQ(completionTexts(*lexicon_, "bas"), (std::vector<std::string>{"basic>SIMPLE"}));
 }
 
 // Every query path (one character, two, longer) ranks like a plain sort of all candidates.
