@@ -30,17 +30,23 @@ bool isPostgresLocation(std::string_view location) {
 std::string redactedLocation(std::string_view location) {
   std::string text(location);
   if (!isPostgresLocation(text)) return text;
+  // A password given as a query parameter.
+  for (std::size_t p = text.find("password="); p != std::string::npos;
+       p = text.find("password=", p)) {
+    if (p == 0 || (text[p - 1] != '?' && text[p - 1] != '&')) {
+      ++p;
+      continue;
+    }
+    const std::size_t end = text.find('&', p);
+    text.erase(p, end == std::string::npos ? std::string::npos : end - p + 1);
+    if (!text.empty() && (text.back() == '&' || text.back() == '?')) text.pop_back();
+  }
   const std::size_t start = text.find("://") + 3;
   const std::size_t at = text.find('@', start);
-  const std::size_t slash = text.find('/', start);
+  const std::size_t slash = text.find_first_of("/?", start);
   if (at == std::string::npos || (slash != std::string::npos && slash < at)) return text;
   const std::size_t colon = text.find(':', start);
   if (colon != std::string::npos && colon < at) text.erase(colon, at - colon);
-  // A password given as a query parameter.
-  if (const std::size_t p = text.find("password="); p != std::string::npos) {
-    const std::size_t end = text.find('&', p);
-    text.erase(p, end == std::string::npos ? std::string::npos : end - p + 1);
-  }
   return text;
 }
 
@@ -73,8 +79,7 @@ Connection Connection::open(const std::string& uri) {
   if (PQstatus(conn) != CONNECTION_OK) {
     throw PgError("cannot connect: " + firstLine(PQerrorMessage(conn)), "08001");
   }
-  // Messages of the server in English (they are shown to people with Signwright's own).
-  connection.script("SET client_min_messages = warning; SET lc_messages = 'C'");
+  connection.script("SET client_min_messages = warning");
   return connection;
 }
 
