@@ -335,11 +335,11 @@ class SharedLexicon final : public LexiconStore, public EntryReader {
     });
   }
 
-  Status update(const HandConfigurationEntry& e) override { return updateEntry(e, std::nullopt); }
-  Status update(const PostureEntry& e) override { return updateEntry(e, std::nullopt); }
-  Status update(const FacialSignalEntry& e) override { return updateEntry(e, std::nullopt); }
-  Status update(const GestureEntry& e) override { return updateEntry(e, std::nullopt); }
-  Status update(const SignEntry& e) override { return updateEntry(e, std::nullopt); }
+  Status update(const HandConfigurationEntry& e) override { return updated(e); }
+  Status update(const PostureEntry& e) override { return updated(e); }
+  Status update(const FacialSignalEntry& e) override { return updated(e); }
+  Status update(const GestureEntry& e) override { return updated(e); }
+  Status update(const SignEntry& e) override { return updated(e); }
 
   Status remove(EntryKind kind, std::int64_t id) override {
     if (Status writable = requireWritable(); !writable) return writable;
@@ -425,24 +425,22 @@ class SharedLexicon final : public LexiconStore, public EntryReader {
   }
 
   Result<EntryRevision> saveSign(const SignEntry& entry, std::int64_t basedOn) override {
-    if (Status saved = updateEntry(entry, basedOn); !saved) return saved.error();
-    return currentRevision(entry.id);
+    return updateEntry(entry, basedOn);
   }
 
   Result<EntryRevision> markReviewed(std::int64_t signId, std::int64_t basedOn) override {
     if (Status writable = requireWritable(); !writable) return writable.error();
-    auto marked = guarded([&]() -> Status {
+    return guarded([&]() -> Result<EntryRevision> {
       pg::Transaction transaction(db_);
       pg::Rows row = db_.exec(
           "UPDATE lexicon.entry SET review = 'reviewed' WHERE id = $1 AND kind = 5 AND revision = "
-          "$2 RETURNING id",
+          "$2 RETURNING revision, changed_by, " +
+              utc("changed_at"),
           {str(signId), str(basedOn)});
       if (row.empty()) return conflict(signId, basedOn);
       transaction.commit();
-      return {};
+      return EntryRevision{row.integer(0, 0), row.text(0, 1), row.text(0, 2)};
     });
-    if (!marked) return marked.error();
-    return currentRevision(signId);
   }
 
   Result<std::vector<HistoryEvent>> signHistory(std::string_view gloss,
@@ -724,15 +722,18 @@ class SharedLexicon final : public LexiconStore, public EntryReader {
     return row.integer(0, 0);
   }
 
+  // The row's new revision, read in the same statement (a later read may see another's).
   template <typename Entry>
-  void replaceRow(std::int64_t id, const Entry& entry) {
+  EntryRevision replaceRow(std::int64_t id, const Entry& entry) {
     std::vector<Param> params = rowParams(entry);
     params.insert(params.begin(), str(id));
-    db_.exec(
+    pg::Rows row = db_.exec(
         "UPDATE lexicon.entry SET name = $2, language = $3, document = $4, review = $5, "
         "location_key = $6, gloss_text = $7, keyword_text = $8, related_text = $9, notation_text "
-        "= $10 WHERE id = $1",
+        "= $10 WHERE id = $1 RETURNING revision, changed_by, " +
+            utc("changed_at"),
         params);
+    return EntryRevision{row.integer(0, 0), row.text(0, 1), row.text(0, 2)};
   }
 
   template <typename Entry>
@@ -785,23 +786,20 @@ class SharedLexicon final : public LexiconStore, public EntryReader {
         row.text(0, 3) + "; yours is based on revision " + str(basedOn) + "); nothing was written"};
   }
 
-  Result<EntryRevision> currentRevision(std::int64_t id) {
-    return guarded([&]() -> Result<EntryRevision> {
-      pg::Rows row = db_.exec(
-          "SELECT revision, changed_by, " + utc("changed_at") + " FROM lexicon.entry WHERE id = $1",
-          {str(id)});
-      if (row.empty()) return Error{"no entry with id " + str(id)};
-      return EntryRevision{row.integer(0, 0), row.text(0, 1), row.text(0, 2)};
-    });
+  template <typename Entry>
+  Status updated(const Entry& entry) {
+    auto revision = updateEntry(entry, std::nullopt);
+    if (!revision) return revision.error();
+    return {};
   }
 
   template <typename Entry>
-  Status updateEntry(const Entry& entry, std::optional<std::int64_t> basedOn) {
-    if (Status writable = requireWritable(); !writable) return writable;
+  Result<EntryRevision> updateEntry(const Entry& entry, std::optional<std::int64_t> basedOn) {
+    if (Status writable = requireWritable(); !writable) return writable.error();
     constexpr EntryKind kind = kindOf<Entry>();
-    return guarded([&]() -> Status {
+    return guarded([&]() -> Result<EntryRevision> {
       pg::Transaction transaction(db_);
-      if (Status valid = checkEntry(entry); !valid) return valid;
+      if (Status valid = checkEntry(entry); !valid) return valid.error();
       // The row is locked first, so that nobody changes it between the check and the write.
       pg::Rows row = db_.exec(
           "SELECT document, revision FROM lexicon.entry WHERE id = $1 AND kind = $2 FOR UPDATE",
@@ -822,7 +820,7 @@ class SharedLexicon final : public LexiconStore, public EntryReader {
         targets = *found;
       }
       const std::string old = row.text(0, 0);
-      replaceRow(entry.id, entry);
+      const EntryRevision revision = replaceRow(entry.id, entry);
       // New candidates before the old ones go, so that a text both carry keeps what it learnt.
       std::map<CandidateKey, CandidateRow> rows;
       gatherCandidates(entry, entry.id, rows);
@@ -830,7 +828,7 @@ class SharedLexicon final : public LexiconStore, public EntryReader {
       removeCandidatesOf(kind, entry.id, old);
       if constexpr (std::is_same_v<Entry, SignEntry>) writeLinks(entry.id, entry, targets);
       transaction.commit();
-      return {};
+      return revision;
     });
   }
 

@@ -33,3 +33,14 @@ signwright_add_test(lexicon_backend_tests
   WHOLE)
 target_include_directories(lexicon_backend_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/lexicon/src)
+
+# 8 writers x 1,000 saves at once on the shared lexicon: tens of seconds, so slow.
+signwright_add_test(lexicon_load_tests
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/many_writers_load.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/lexicon_test_support.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/postgres_server.cpp
+  LIBS signwright_lexicon SQLite::SQLite3 PostgreSQL::PostgreSQL
+  LABELS slow
+  WHOLE)
+target_include_directories(lexicon_load_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/tests/support)
