@@ -278,6 +278,8 @@ class SharedLexicon final : public LexiconStore, public EntryReader {
     });
   }
 
+  Result<std::vector<std::string>> quickCheck() override { return std::vector<std::string>(); }
+
   Status addSignLanguage(const SignLanguage& language) override {
     if (Status writable = requireWritable(); !writable) return writable;
     if (!isLanguageCode(language.code)) {

@@ -16,6 +16,7 @@ class SqliteStore final : public LexiconStore {
   bool readOnly() const override { return lexicon_.readOnly(); }
 
   Result<Stats> stats() override { return lexicon_.stats(); }
+  Result<std::vector<std::string>> quickCheck() override { return lexicon_.quickCheck(); }
   Status addSignLanguage(const SignLanguage& language) override {
     return lexicon_.addSignLanguage(language);
   }

@@ -34,7 +34,8 @@ TEST(SharedLexiconLoad, EightWritersSaveAThousandTimesEachAndNothingIsLost) {
     ASSERT_TRUE(lexicon.add(samplePosture("neutral", 0, 0)));
     ASSERT_TRUE(lexicon.add(samplePosture("chest", 20, 90)));
     ASSERT_TRUE(lexicon.add(sampleHand("B")));
-    for (int s = 0; s < kSigns; ++s) ASSERT_TRUE(lexicon.add(sampleSign("SIGN-" + std::to_string(s))));
+    for (int s = 0; s < kSigns; ++s)
+      ASSERT_TRUE(lexicon.add(sampleSign("SIGN-" + std::to_string(s))));
   }
   std::string roles;
   for (int w = 0; w < kWriters; ++w) {
@@ -70,14 +71,14 @@ TEST(SharedLexiconLoad, EightWritersSaveAThousandTimesEachAndNothingIsLost) {
           continue;
         }
         SignEntry entry = **sign;
-        entry.words = {{"w" + std::to_string(w) + "s" + std::to_string(i), WordRelation::Keyword,
-                        1.0}};
+        entry.words = {
+            {"w" + std::to_string(w) + "s" + std::to_string(i), WordRelation::Keyword, 1.0}};
         auto saved = lexicon.saveSign(entry, (*revision)->revision);
         std::lock_guard lock(mutex);
         if (saved) {
           if (!outcome.acknowledged.emplace(std::pair(s, saved->revision), w).second)
-            outcome.problems.push_back(gloss + ": revision " +
-                                       std::to_string(saved->revision) + " acknowledged twice");
+            outcome.problems.push_back(gloss + ": revision " + std::to_string(saved->revision) +
+                                       " acknowledged twice");
         } else if (saved.error().message.find(" was changed by writer") != std::string::npos) {
           ++outcome.refused;
         } else {

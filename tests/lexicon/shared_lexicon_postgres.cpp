@@ -19,9 +19,11 @@ class SharedLexicon : public BackendTest {
   }
   // A login role of the server with one of the lexicon's roles.
   std::unique_ptr<LexiconStore> as(const std::string& role, const std::string& granted) {
-    server_->execute(database_, "DO $$ BEGIN IF NOT EXISTS (SELECT 1 FROM pg_roles WHERE rolname "
-                                "= '" + role + "') THEN CREATE ROLE " + role +
-                                    " LOGIN; END IF; END $$; GRANT " + granted + " TO " + role);
+    server_->execute(database_,
+                     "DO $$ BEGIN IF NOT EXISTS (SELECT 1 FROM pg_roles WHERE rolname "
+                     "= '" +
+                         role + "') THEN CREATE ROLE " + role + " LOGIN; END IF; END $$; GRANT " +
+                         granted + " TO " + role);
     auto store = openSharedLexicon(server_->uri(database_, role));
     EXPECT_TRUE(store) << store.error().message;
     return store ? std::move(store).value() : nullptr;
@@ -153,8 +155,7 @@ TEST_P(SharedLexicon, APasswordInTheUriIsRefusedAndNeverShown) {
       << unreachable.error().message;
 }
 
-INSTANTIATE_TEST_SUITE_P(PostgreSQL, SharedLexicon, ::testing::Values("postgresql"),
-                         backendName);
+INSTANTIATE_TEST_SUITE_P(PostgreSQL, SharedLexicon, ::testing::Values("postgresql"), backendName);
 
 }  // namespace
 }  // namespace signwright::lexicon::test

@@ -10,6 +10,7 @@
 #include "posture_input.hpp"
 #include "signwright/app/notation_session.hpp"
 #include "signwright/lexicon/lexicon.hpp"
+#include "signwright/lexicon/lexicon_store.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
 
 namespace signwright::cli {
@@ -21,6 +22,10 @@ using namespace signwright::lexicon;
 
 std::optional<Lexicon> openLexicon(const CommandContext& ctx, bool readOnly, int& exitCode) {
   return openCommandLexicon(ctx, readOnly, exitCode);
+}
+
+std::unique_ptr<LexiconStore> openStore(const CommandContext& ctx, bool readOnly, int& exitCode) {
+  return openCommandStore(ctx, readOnly, exitCode);
 }
 
 // The lexicon of a subcommand that takes only options and reads (stats, check).
@@ -39,9 +44,9 @@ std::optional<Lexicon> openToReadWithoutArguments(const CommandContext& ctx, con
 
 // A failure of the lexicon's file (its message starts with the path: damaged, busy, ...) is exit
 // status 1; any other is bad input (a query SQLite's full-text syntax refuses, ...).
-int lexiconOrInputFailure(const CommandContext& ctx, const Lexicon& lexicon,
+int lexiconOrInputFailure(const CommandContext& ctx, const LexiconStore& lexicon,
                           const std::string& message) {
-  const bool file = message.rfind(lexicon.path().string() + ":", 0) == 0;
+  const bool file = message.rfind(lexicon.location() + ":", 0) == 0;
   return ctx.fail(file ? kExitFailed : kExitBadInput, message);
 }
 
@@ -118,14 +123,16 @@ int runInit(CommandContext& ctx) {
 
 int runStats(CommandContext& ctx) {
   Arguments args(ctx.args, {"--json"}, {});
+  if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
+  if (!args.positionals().empty()) return ctx.fail(kExitBadInput, "takes no arguments");
   int exitCode = kExitOk;
-  auto lexicon = openToReadWithoutArguments(ctx, args, exitCode);
+  auto lexicon = openStore(ctx, true, exitCode);
   if (!lexicon) return exitCode;
   // Counting reads the indexes, not every row: the file is checked too (once per process).
   auto damage = lexicon->quickCheck();
   if (!damage) return ctx.fail(kExitFailed, damage.error().message);
   if (!damage->empty()) {
-    return ctx.fail(kExitFailed, damagedMessage(lexicon->path(),
+    return ctx.fail(kExitFailed, damagedMessage(lexicon->location(),
                                                 std::to_string(damage->size()) +
                                                     (damage->size() == 1 ? " problem, first: "
                                                                          : " problems, first: ") +
@@ -137,8 +144,8 @@ int runStats(CommandContext& ctx) {
     ctx.out << statsJson(*stats).dump(2) << '\n';
     return kExitOk;
   }
-  ctx.out << "lexicon " << lexicon->path().string() << " (schema version "
-          << lexicon->schemaVersion() << ")\n"
+  ctx.out << "lexicon " << lexicon->location() << " (schema version " << lexicon->schemaVersion()
+          << ")\n"
           << "  hand configurations " << stats->handConfigurations << '\n'
           << "  postures            " << stats->postures << '\n'
           << "  facial signals      " << stats->facialSignals << '\n'
@@ -157,7 +164,7 @@ int runImport(CommandContext& ctx) {
   const auto text = readInput(ctx, source);
   if (!text) return kExitFailed;
   int exitCode = kExitOk;
-  auto lexicon = openLexicon(ctx, false, exitCode);
+  auto lexicon = openStore(ctx, false, exitCode);
   if (!lexicon) return exitCode;
   ImportOptions options;
   options.replace = args.flag("--replace");
@@ -169,8 +176,7 @@ int runImport(CommandContext& ctx) {
   if (!report) {
     // Bad input is reported problem by problem; a database failure is one message.
     const std::string& message = report.error().message;
-    if (message.rfind(lexicon->path().string() + ":", 0) == 0)
-      return ctx.fail(kExitFailed, message);
+    if (message.rfind(lexicon->location() + ":", 0) == 0) return ctx.fail(kExitFailed, message);
     reportProblems(ctx, source == "-" ? "stdin" : source, message);
     ctx.err << "signwright: " << ctx.name << ": nothing was imported\n";
     return kExitBadInput;
@@ -182,7 +188,7 @@ int runImport(CommandContext& ctx) {
   } else {
     const Stats& a = report->added;
     const Stats& r = report->replaced;
-    ctx.out << "imported into " << lexicon->path().string() << ": " << a.signs << " signs, "
+    ctx.out << "imported into " << lexicon->location() << ": " << a.signs << " signs, "
             << a.handConfigurations << " hand configurations, " << a.postures << " postures, "
             << a.facialSignals << " facial signals, " << a.gestures << " gestures, "
             << a.signLanguages << " sign languages added";
@@ -206,7 +212,7 @@ int runExport(CommandContext& ctx) {
     return ctx.fail(kExitFailed, target + ": already exists (add --force to replace it)");
   }
   int exitCode = kExitOk;
-  auto lexicon = openLexicon(ctx, true, exitCode);
+  auto lexicon = openStore(ctx, true, exitCode);
   if (!lexicon) return exitCode;
   ExportOptions options;
   options.language = args.option("--language").value_or("");
@@ -234,7 +240,7 @@ int runSearch(CommandContext& ctx) {
   const auto limit = parseCount(ctx, args.option("--limit"), options.limit, "--limit", exitCode);
   if (!limit) return exitCode;
   options.limit = *limit;
-  auto lexicon = openLexicon(ctx, true, exitCode);
+  auto lexicon = openStore(ctx, true, exitCode);
   if (!lexicon) return exitCode;
   auto hits = lexicon->search(query, options);
   if (!hits) return lexiconOrInputFailure(ctx, *lexicon, hits.error().message);
@@ -362,7 +368,7 @@ int runComplete(CommandContext& ctx) {
     if (!choose) return exitCode;
     if (*choose == 0) return ctx.fail(kExitBadInput, "--choose: candidates are numbered from 1");
   }
-  auto lexicon = openLexicon(ctx, !choose, exitCode);
+  auto lexicon = openStore(ctx, !choose, exitCode);
   if (!lexicon) return exitCode;
   auto candidates = lexicon->complete(args.positionals()[0], options);
   if (!candidates) return lexiconOrInputFailure(ctx, *lexicon, candidates.error().message);
@@ -440,7 +446,7 @@ int runPostures(CommandContext& ctx) {
   if (!limit) return exitCode;
   const auto offset = parseCount(ctx, args.option("--offset"), 0, "--offset", exitCode);
   if (!offset) return exitCode;
-  auto lexicon = openLexicon(ctx, true, exitCode);
+  auto lexicon = openStore(ctx, true, exitCode);
   if (!lexicon) return exitCode;
   auto result = lexicon->findPostures(query, *limit, *offset);
   if (!result) return ctx.fail(kExitFailed, result.error().message);

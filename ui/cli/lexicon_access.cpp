@@ -46,6 +46,21 @@ std::optional<lexicon::Lexicon> openCommandLexicon(const CommandContext& ctx, bo
   return std::move(opened).value();
 }
 
+std::unique_ptr<lexicon::LexiconStore> openCommandStore(const CommandContext& ctx, bool readOnly,
+                                                        int& exitCode) {
+  if (ctx.global.database && lexicon::isPostgresLocation(*ctx.global.database)) {
+    auto shared = lexicon::openSharedLexicon(*ctx.global.database, {.readOnly = readOnly});
+    if (!shared) {
+      exitCode = ctx.fail(kExitFailed, shared.error().message);
+      return nullptr;
+    }
+    return std::move(shared).value();
+  }
+  auto lexicon = openCommandLexicon(ctx, readOnly, exitCode);
+  if (!lexicon) return nullptr;
+  return lexicon::sqliteStore(std::move(*lexicon));
+}
+
 app::SessionLexiconResolver commandResolver(const CommandContext& ctx) {
   return app::SessionLexiconResolver(sessionOptions(ctx), commandNotice(ctx));
 }

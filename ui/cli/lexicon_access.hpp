@@ -15,6 +15,7 @@
 #include "signwright/kernel/posture_reference.hpp"
 #include "signwright/kernel/sign_document.hpp"
 #include "signwright/lexicon/lexicon.hpp"
+#include "signwright/lexicon/lexicon_store.hpp"
 
 namespace signwright::cli {
 
@@ -32,6 +33,11 @@ std::optional<std::filesystem::path> commandLexiconPath(const CommandContext& ct
 
 std::optional<lexicon::Lexicon> openCommandLexicon(const CommandContext& ctx, bool readOnly,
                                                    int& exitCode);
+
+// The command's lexicon whichever backend holds it: --db postgresql://... opens the shared
+// lexicon (migrated once when opened for writing), anything else the lexicon file as above.
+std::unique_ptr<lexicon::LexiconStore> openCommandStore(const CommandContext& ctx, bool readOnly,
+                                                        int& exitCode);
 
 // A resolver of names in the command's lexicon, opened (read only) when a name is first asked for.
 app::SessionLexiconResolver commandResolver(const CommandContext& ctx);

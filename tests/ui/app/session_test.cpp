@@ -128,7 +128,11 @@ TEST_F(SessionTest, TheResolverFindsTheUserLexiconsNames) {
 TEST(DatabaseLocation, AURLIsNotAPath) {
   EXPECT_EQ(databaseLocationProblem("lexicon.sqlite"), "");
   EXPECT_EQ(databaseLocationProblem("./with:colon/lexicon.sqlite"), "");
-  EXPECT_NE(databaseLocationProblem("postgresql://team@server/signs"), "");
+  EXPECT_EQ(databaseLocationProblem("postgresql://team@server/signs"), "") << "a shared lexicon";
+  EXPECT_NE(databaseLocationProblem("postgresql://team:secret@server/signs"), "")
+      << "a password on the command line";
+  EXPECT_EQ(databaseLocationProblem("postgresql://team:secret@server/signs").find("secret"),
+            std::string::npos);
   EXPECT_NE(databaseLocationProblem("file:///tmp/x.sqlite"), "");
   EXPECT_NE(databaseLocationProblem(""), "");
 }

@@ -40,3 +40,14 @@ foreach(needed sw_notation_signwriting sw_notation_hamnosys sw_notation_stokoe s
     add_dependencies(cli_render_tests ${needed})
   endif()
 endforeach()
+
+# The lexicon commands on a shared lexicon: one PostgreSQL server for the program, so one CTest
+# test.
+find_package(PostgreSQL REQUIRED)
+signwright_add_test(cli_shared_lexicon_tests
+                    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/shared_lexicon_postgres.cpp
+                    ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
+                    ${PROJECT_SOURCE_DIR}/tests/support/postgres_server.cpp
+                    LIBS Signwright::kernel PostgreSQL::PostgreSQL LABELS integration WHOLE)
+target_include_directories(cli_shared_lexicon_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+add_dependencies(cli_shared_lexicon_tests signwright signwright_default_lexicon)

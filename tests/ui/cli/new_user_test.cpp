@@ -240,17 +240,24 @@ TEST(NewUser, AShapesContactIsPlayedByTheCommands) {
   EXPECT_EQ(Json::parse(solved.out)["contacts"], posture["contacts"]);
 }
 
-// 14. A --db that looks like a URL is not a path: refused (exit 2), and nothing is created.
+// 14. A --db that looks like a URL other than PostgreSQL's is not a path: refused (exit 2); a
+// PostgreSQL URI is a shared lexicon, never a path (a command that needs a file says so, exit 1);
+// nothing is created.
 TEST(NewUser, ADatabaseUrlIsRefused) {
   RoundTripScratch s;
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"--db", "postgresql://user@host/db", "lexicon", "stats"},
-           {"--db=postgres://host/db", "sign", "show", "LEARN"},
-           {"--db", "file:///tmp/x.sqlite", "lexicon", "init"},
-           {"--db", "postgresql://user@host/db"}}) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"--db", "file:///tmp/x.sqlite", "lexicon", "init"},
+                                             {"--db=ftp://host/db", "sign", "show", "LEARN"}}) {
     const auto result = runSignwright(args, "", {}, s.directory().string());
     EXPECT_EQ(result.exitCode, 2) << args[0] << ": " << result.err;
     EXPECT_NE(result.err.find("is a URL, not a path"), std::string::npos) << result.err;
+  }
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"--db=postgres://user@/db?host=/nowhere", "sign", "show", "LEARN"},
+           {"--db", "postgresql://user@/db?host=/nowhere", "lexicon", "init"}}) {
+    const auto result = runSignwright(args, "", {}, s.directory().string());
+    EXPECT_EQ(result.exitCode, 1) << args[0] << ": " << result.err;
+    EXPECT_NE(result.err.find("this needs a lexicon file"), std::string::npos) << result.err;
   }
   EXPECT_FALSE(fs::exists(s.directory() / "postgresql:"));
   EXPECT_FALSE(fs::exists(s.directory() / "postgres:"));

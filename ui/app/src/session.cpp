@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "signwright/lexicon/lexicon_store.hpp"
 #include "signwright/lexicon/user_lexicon.hpp"
 
 namespace signwright::app {
@@ -18,10 +19,18 @@ std::string databaseLocationProblem(const std::string& location) {
       const char c = location[i];
       scheme = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '+' || c == '-' || c == '.';
     }
+    if (lexicon::isPostgresLocation(location)) {
+      if (lexicon::holdsPassword(location)) {
+        return "--db: " + lexicon::redactedLocation(location) +
+               ": the URI holds a password; put it in ~/.pgpass (or PGPASSFILE) or a service file "
+               "(PGSERVICE), never on the command line";
+      }
+      return "";
+    }
     if (scheme) {
       return "--db: '" + location.substr(0, colon + 3) +
-             "...' is a URL, not a path; the lexicon is a SQLite file (--db PATH), and there is "
-             "no backend for URLs yet";
+             "...' is a URL, not a path; the lexicon is a SQLite file (--db PATH) or a shared "
+             "lexicon on PostgreSQL (--db postgresql://...)";
     }
   }
   // A special file (a FIFO would block or fail deep in SQLite); a folder is the lexicon's
@@ -39,6 +48,12 @@ std::string databaseLocationProblem(const std::string& location) {
 }
 
 Result<std::filesystem::path> lexiconLocation(const SessionOptions& options) {
+  if (options.database && lexicon::isPostgresLocation(*options.database)) {
+    return Error{lexicon::redactedLocation(*options.database) +
+                 ": a shared lexicon (PostgreSQL) is used by 'signwright lexicon stats|import|"
+                 "export|search|complete|postures|history|save|review'; this needs a lexicon "
+                 "file (--db PATH)"};
+  }
   if (options.database) return std::filesystem::path(*options.database);
   return lexicon::userLexiconPath();
 }

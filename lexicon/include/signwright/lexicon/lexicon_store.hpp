@@ -46,6 +46,9 @@ class LexiconStore {
   virtual bool readOnly() const = 0;
 
   virtual Result<Stats> stats() = 0;
+  // Damage found by a quick check of the whole store, once per process (Lexicon::quickCheck); a
+  // shared lexicon answers none (the server keeps its own pages).
+  virtual Result<std::vector<std::string>> quickCheck() = 0;
   virtual Status addSignLanguage(const SignLanguage& language) = 0;
   virtual Result<std::vector<SignLanguage>> signLanguages() = 0;
 

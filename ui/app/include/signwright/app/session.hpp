@@ -33,12 +33,14 @@ struct SessionOptions {
 // A sentence for people about what the session did ("created ... from the default lexicon").
 using Notice = std::function<void(const std::string&)>;
 
-// Why `location` cannot name a lexicon, or "" when it can. A value that looks like a URL
-// ("postgresql://...", "file://...") is not a path: there is no backend for it yet, and taking it
-// as a path would make folders named after it. Front ends check --db with it before anything else.
+// Why `location` cannot name a lexicon, or "" when it can: a path, or a PostgreSQL URI
+// (postgresql://, postgres://; a shared lexicon) that holds no password. Another URL
+// ("file://...") is not a path, and taking it as one would make folders named after it. Front
+// ends check --db with it before anything else.
 std::string databaseLocationProblem(const std::string& location);
 
-// Where the session's lexicon is, whether or not it exists yet ('lexicon init' makes it).
+// Where the session's lexicon file is, whether or not it exists yet ('lexicon init' makes it); an
+// error for a shared lexicon (a PostgreSQL URI), which is no file.
 Result<std::filesystem::path> lexiconLocation(const SessionOptions& options);
 
 // The session's lexicon file: the user lexicon is created from the bundled default when it does
