@@ -77,14 +77,18 @@ class SqliteEntryReader final : public EntryReader {
   sql::Database& db_;
 };
 
+// The reader a DatabaseResolver owns, made before the OverlayResolver that uses it (bases are
+// made in the order they are listed).
+struct SqliteReaderHolder {
+  explicit SqliteReaderHolder(sql::Database& db) : sqliteReader(db) {}
+  SqliteEntryReader sqliteReader;
+};
+
 // Names from the SQLite database, optionally looking first at content about to be imported.
-class DatabaseResolver final : public OverlayResolver {
+class DatabaseResolver final : private SqliteReaderHolder, public OverlayResolver {
  public:
   DatabaseResolver(sql::Database& db, const LexiconContent* overlay, bool cache)
-      : OverlayResolver(reader_, overlay, cache), reader_(db) {}
-
- private:
-  SqliteEntryReader reader_;
+      : SqliteReaderHolder(db), OverlayResolver(sqliteReader, overlay, cache) {}
 };
 
 // The overrides a facial signal applies to a posture (head.facialID, facialDegree, feature ids,

@@ -486,7 +486,11 @@ const char* const kLocationHelp =
 
 const CommandRegistration lexiconGroup{
     {"lexicon", "the lexicon of hand shapes, postures, facial signals, gestures and signs",
-     "usage: signwright [--db PATH] lexicon SUBCOMMAND ...\n\n"
+     "usage: signwright [--db PATH|URI] lexicon SUBCOMMAND ...\n\n"
+     "--db postgresql://... (a libpq URI; PGSERVICE and ~/.pgpass apply, a password in the URI\n"
+     "is refused) names a shared lexicon on PostgreSQL: stats, import, export, search, complete\n"
+     "and postures work on it as on a file, and history, save --revision and review use its\n"
+     "revisions and audit log (docs/lexicon.md, \"A shared lexicon on PostgreSQL\").\n\n"
      "The lexicon is a SQLite file. Without --db it is $XDG_DATA_HOME/signwright/lexicon.sqlite\n"
      "(~/.local/share/signwright/lexicon.sqlite), made from the bundled default lexicon on first\n"
      "use; an existing file is never overwritten. A file that is not a lexicon, is corrupt or "
