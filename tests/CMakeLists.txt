@@ -5,7 +5,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# signwright_add_test(<name> SOURCES ... [LIBS ...] [LABELS label])
+# signwright_add_test(<name> SOURCES ... [LIBS ...] [LABELS label] [WHOLE])
+# WHOLE: the program is one CTest test (for a program that starts something once for all its
+# tests, such as a PostgreSQL server).
 # One label per suite: gtest_discover_tests passes PROPERTIES on as key-value pairs, so a second
 # label would be read as a property name (and `ctest -LE render` would miss the suite).
 # One executable per suite; each TEST becomes a CTest test carrying the labels.
@@ -14,7 +16,7 @@ include(GoogleTest)
 # Under the sanitizers a program labelled render or slow is not built by default and registers no
 # tests: CI's sanitizer run leaves those labels out (.ci/run), so building them only cost time.
 function(signwright_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "WHOLE" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock ${ARG_LIBS})
@@ -33,7 +35,7 @@ function(signwright_add_test name)
     return()
   endif()
   list(LENGTH ARG_LABELS label_count)
-  if(label_count GREATER 1)
+  if(label_count GREATER 1 OR ARG_WHOLE)
     # gtest_discover_tests hands its properties on word by word, so a second label would arrive as
     # a property of its own: a program with several labels (gui slow) is one test.
     add_test(NAME ${name} COMMAND ${name})
