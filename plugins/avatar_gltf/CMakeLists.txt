@@ -7,11 +7,16 @@ if(NOT TinyGLTF_FOUND)
   return()
 endif()
 
+include(${PROJECT_SOURCE_DIR}/cmake/SignwrightEmbedFile.cmake)
+
 add_library(signwright_avatar_gltf STATIC
+  src/avatar_face.cpp
   src/gltf_avatar.cpp
   src/gltf_scene.cpp
   src/humanoid_map.cpp
   src/retarget.cpp)
+signwright_embed_file(signwright_avatar_gltf ${CMAKE_CURRENT_SOURCE_DIR}/data/face_map.json
+  signwright::avatar embeddedFaceMap)
 target_include_directories(signwright_avatar_gltf
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,11 +1,13 @@
 #include "signwright/avatar_gltf/gltf_avatar.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "avatar_face.hpp"
 #include "gltf_scene.hpp"
 #include "humanoid_map.hpp"
 #include "retarget.hpp"
@@ -115,6 +117,9 @@ struct GltfAvatar::State {
   std::vector<std::string> missing;
   std::unique_ptr<Retarget> retarget;
   plugin::CharacterVariant variant;
+  AvatarFace face;
+  glm::quat headRest{1, 0, 0, 0};
+  std::array<glm::quat, 2> eyeRest{};  // world rotations at rest: [0] right eye, [1] left eye
 };
 
 Result<std::unique_ptr<GltfAvatar>> GltfAvatar::create(const GltfAvatarOptions& options) {
@@ -170,6 +175,16 @@ Result<std::unique_ptr<GltfAvatar>> GltfAvatar::create(const GltfAvatarOptions& 
     nameCanonicalJoints(s.skeleton, state->map);
     addPalmCentres(s.skeleton, state->map, Retarget(s.skeleton, state->map));
     state->retarget = std::make_unique<Retarget>(s.skeleton, state->map);
+    auto face = AvatarFace::read(s.document, s.morphNames, defaultFaceMap());
+    if (!face.ok()) return fail(face.error().message);
+    state->face = std::move(face).value();
+    world = restWorld(s.skeleton);
+    auto restRotation = [&](CanonicalJoint j) {
+      const int joint = state->map.joint[index(j)];
+      return joint < 0 ? glm::quat(1, 0, 0, 0) : rotationOf(world[static_cast<std::size_t>(joint)]);
+    };
+    state->headRest = restRotation(CanonicalJoint::head);
+    state->eyeRest = {restRotation(CanonicalJoint::rEye), restRotation(CanonicalJoint::lEye)};
     const std::string stem = file.stem().string();
     state->variant.id = stem.empty() ? "avatar" : stem;
     const std::string meta = metaName(s.document);
@@ -200,6 +215,30 @@ int GltfAvatar::jointFor(CanonicalJoint canonical) const {
 
 const std::vector<std::string>& GltfAvatar::missingParts() const {
   return state_->missing;
+}
+
+const std::vector<std::string>& GltfAvatar::facialFeaturesLacking() const {
+  return state_->face.lacking();
+}
+
+std::string GltfAvatar::facialFeatureSource(std::string_view channel) const {
+  return state_->face.channelSource(channel);
+}
+
+std::vector<std::string> GltfAvatar::expressionNames() const {
+  return state_->face.expressionNames();
+}
+
+std::string GltfAvatar::lookAtType() const {
+  switch (state_->face.lookAt().kind) {
+    case LookAtKind::Bone:
+      return "bone";
+    case LookAtKind::Expression:
+      return "expression";
+    case LookAtKind::None:
+      break;
+  }
+  return "";
 }
 
 float GltfAvatar::armScale(Side side) const {
@@ -236,7 +275,17 @@ std::size_t GltfAvatar::doJointCount() const noexcept {
 Status GltfAvatar::doPose(const Posture& posture,
                           std::span<plugin::JointTransform> local) const noexcept {
   return plugin::guarded("pose", [&]() -> Status {
-    state_->retarget->pose(posture, local);
+    const AvatarFace& face = state_->face;
+    if (face.lookAt().kind == LookAtKind::None) {
+      // Without a lookAt the eye bones follow the canonical eyes.
+      state_->retarget->pose(posture, local);
+      return {};
+    }
+    Posture ahead = posture;
+    ahead[Dof::head_gazeTurnA] = 0.0f;
+    ahead[Dof::head_gazeRaiseA] = 0.0f;
+    state_->retarget->pose(ahead, local);
+    if (face.lookAt().kind == LookAtKind::Bone) aimEyes(posture, local);
     return {};
   });
 }
@@ -259,10 +308,37 @@ std::vector<std::string> GltfAvatar::doMorphTargetNames() const noexcept {
   return state_->scene.morphNames;
 }
 
-// The file's morph targets are not yet mapped onto the facial features: they stay at rest.
-Status GltfAvatar::doMorphWeights(const Posture&, std::span<float> weights) const noexcept {
-  std::fill(weights.begin(), weights.end(), 0.0f);
-  return {};
+// A bone lookAt: each eye bone turns from its rest, in the head's frame, by the angles the
+// file's range maps make of the posture's gaze (about the head's up axis, then its left-right
+// axis).
+void GltfAvatar::aimEyes(const Posture& posture, std::span<plugin::JointTransform> local) const {
+  const int head = state_->map.joint[index(CanonicalJoint::head)];
+  std::vector<glm::mat4> world(local.size());
+  state_->retarget->world(local, world);
+  const glm::quat headTurn =
+      rotationOf(world[static_cast<std::size_t>(head)]) * glm::inverse(state_->headRest);
+  const auto angles = state_->face.eyeAngles(posture);
+  const CanonicalJoint eyes[2] = {CanonicalJoint::rEye, CanonicalJoint::lEye};
+  for (std::size_t e = 0; e < 2; ++e) {
+    const int joint = state_->map.joint[index(eyes[e])];
+    if (joint < 0) continue;
+    const auto j = static_cast<std::size_t>(joint);
+    const glm::quat gaze = glm::angleAxis(glm::radians(angles[e].first), glm::vec3(0, 1, 0)) *
+                           glm::angleAxis(glm::radians(-angles[e].second), glm::vec3(1, 0, 0));
+    const int parent = state_->scene.skeleton.joints[j].parent;
+    const glm::quat parentRotation =
+        parent < 0 ? glm::quat(1, 0, 0, 0) : rotationOf(world[static_cast<std::size_t>(parent)]);
+    local[j].rotation =
+        glm::normalize(glm::inverse(parentRotation) * headTurn * gaze * state_->eyeRest[e]);
+  }
+}
+
+// The facial features through the file's expressions and morph targets (avatar_face.hpp).
+Status GltfAvatar::doMorphWeights(const Posture& posture, std::span<float> weights) const noexcept {
+  return plugin::guarded("morph weights", [&]() -> Status {
+    state_->face.morphWeights(posture, weights);
+    return {};
+  });
 }
 
 }  // namespace signwright::avatar

@@ -6,7 +6,7 @@ if(NOT TARGET signwright_avatar_gltf)
   return()
 endif()
 signwright_add_test(avatar_gltf_tests
-  SOURCES avatar_gltf_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_avatars.cpp
+  SOURCES avatar_gltf_test.cpp avatar_face_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_avatars.cpp
   LIBS signwright_avatar_gltf Signwright::plugin_host LABELS integration)
 target_include_directories(avatar_gltf_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(avatar_gltf_tests PRIVATE

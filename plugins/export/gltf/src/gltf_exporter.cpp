@@ -21,6 +21,7 @@
 #include "gltf_rig.hpp"
 #include "signwright/export/export_common.hpp"
 #include "signwright/kernel/plugin/export.hpp"
+#include "vrm_face.hpp"
 
 namespace {
 
@@ -569,7 +570,18 @@ class GltfExporter final : public Exporter {
       }
       doc["animations"] = ordered_json::array(
           {animationJson(builder, clip, skeleton, motion, morphNames.size(), morphed)});
-      if (vrm) addVrmExtension(doc, skeleton, std::move(vrmBones), clip.title);
+      if (vrm) {
+        std::vector<gltf::MorphNode> faceNodes;
+        for (const MorphedMeshNode& mesh : morphed)
+          faceNodes.push_back({mesh.node, mesh.weightIndices});
+        auto expressions = gltf::vrmExpressions(model, faceNodes);
+        if (!expressions.ok()) return expressions.error();
+        ordered_json lookAt = gltf::vrmLookAt(skeleton, vrmBones);
+        addVrmExtension(doc, skeleton, std::move(vrmBones), clip.title);
+        ordered_json& extension = doc["extensions"]["VRMC_vrm"];
+        if (!expressions->empty()) extension["expressions"] = std::move(expressions).value();
+        if (!lookAt.is_null()) extension["lookAt"] = std::move(lookAt);
+      }
       if (monitor.cancelled()) return Error{"cancelled"};
 
       const std::string bytes = kind.file.id == "gltf" ? builder.embedded() : builder.glb();

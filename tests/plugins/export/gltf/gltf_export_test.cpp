@@ -290,10 +290,16 @@ glm::vec3 vec3Of(const json& array) {
   return {array[0].get<float>(), array[1].get<float>(), array[2].get<float>()};
 }
 
+// What three.js with @pixiv/three-vrm reads of the VRM test avatar (read_vrm.mjs); `skip` says
+// why not when the readers are not installed.
+std::optional<json> threeVrmReport(std::string& skip) {
+  return nodeReport(READ_VRM_SCRIPT, "@pixiv/three-vrm",
+                    test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).vrm, skip);
+}
+
 TEST_F(GltfExport, ThreeVrmReadsTheVrmAvatarsHumanoidInATPose) {
   std::string skip;
-  auto report = nodeReport(READ_VRM_SCRIPT, "@pixiv/three-vrm",
-                           test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).vrm, skip);
+  auto report = threeVrmReport(skip);
   if (!report && !skip.empty()) GTEST_SKIP() << skip;
   ASSERT_TRUE(report && report->is_object());
   EXPECT_EQ((*report)["metaVersion"], "1");
@@ -317,6 +323,47 @@ TEST_F(GltfExport, ThreeVrmReadsTheVrmAvatarsHumanoidInATPose) {
   const CanonicalLandmarks body = canonicalLandmarks();
   EXPECT_NEAR(glm::length(elbow - shoulder), 1.1f * body.upperArmLength, 0.002f);
   EXPECT_NEAR(glm::length(wrist - elbow), 1.1f * body.forearmLength, 0.002f);
+}
+
+TEST_F(GltfExport, ThreeVrmMovesTheFacialMorphTargetsOfEachExpressionAndTurnsTheEyeBones) {
+  std::string skip;
+  auto report = threeVrmReport(skip);
+  if (!report && !skip.empty()) GTEST_SKIP() << skip;
+  ASSERT_TRUE(report && report->is_object());
+  const json& expressions = (*report)["expressions"];
+  // Each preset moves the generated avatar's targets its canonical feature moves, and no other.
+  const std::vector<std::pair<const char*, json>> wanted = {
+      {"blinkLeft", {{"eyeClosedLeft", 1.0}}},
+      {"blinkRight", {{"eyeClosedRight", 1.0}}},
+      {"blink", {{"eyeClosedLeft", 1.0}, {"eyeClosedRight", 1.0}}},
+      {"aa", {{"mouthOpen", 1.0}}},
+      {"ou", {{"lipsRounded", 1.0}}},
+      {"oh", {{"lipsRounded", 1.0}, {"mouthOpen", 0.5}}},
+      {"happy", {{"happiness", 1.0 / 1.2}}},
+      {"surprised", {{"surprise", 1.0 / 1.2}}}};
+  for (const auto& [name, targets] : wanted) {
+    ASSERT_TRUE(expressions.contains(name)) << name;
+    ASSERT_EQ(expressions[name].size(), targets.size()) << name << ": " << expressions[name];
+    for (const auto& [target, weight] : targets.items()) {
+      EXPECT_NEAR(expressions[name].value(target, 0.0), weight.get<double>(), 1e-4)
+          << name << " " << target;
+    }
+  }
+  EXPECT_FALSE(expressions.contains("relaxed"));
+  const json& lookAt = (*report)["lookAt"];
+  EXPECT_EQ(lookAt["type"], "bone");
+  EXPECT_DOUBLE_EQ(lookAt["horizontalOuter"]["inputMaxValue"].get<double>(), 40.0);
+  EXPECT_DOUBLE_EQ(lookAt["horizontalOuter"]["outputScale"].get<double>(), 40.0);
+  EXPECT_DOUBLE_EQ(lookAt["verticalUp"]["inputMaxValue"].get<double>(), 35.0);
+  // three-vrm's yaw 20, pitch -10 (its pitch is + down) turns both eye bones 20 degrees toward
+  // the avatar's left (+X) and 10 up, as Signwright's avatar file plugin turns them for
+  // head.gazeTurnA 20, head.gazeRaiseA 10.
+  for (const char* eye : {"leftEye", "rightEye"}) {
+    ASSERT_TRUE(lookAt["eyes"].contains(eye)) << eye;
+    const glm::vec3 d = vec3Of(lookAt["eyes"][eye]);
+    EXPECT_NEAR(glm::degrees(std::atan2(d.x, d.z)), 20.0f, 0.1f) << eye;
+    EXPECT_NEAR(glm::degrees(std::asin(d.y)), 10.0f, 0.1f) << eye;
+  }
 }
 
 // ---- The file read back with tinygltf -------------------------------------------------------

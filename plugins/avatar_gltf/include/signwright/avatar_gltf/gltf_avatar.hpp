@@ -39,11 +39,20 @@ class GltfAvatar final : public plugin::BodyModel {
   float armScale(Side side) const;
   // The avatar's palm centre, model space, for the joints' world matrices of a pose.
   glm::vec3 palmCentre(Side side, std::span<const glm::mat4> world) const;
+  // The face (data/face_map.json): the facial feature channels the file has no way to show, the
+  // map's source each other channel is shown by ("vrm1", "arkit", "generated", ...; "" when
+  // lacking), the file's VRM expressions (VRM 1.0 names) and its lookAt type ("bone",
+  // "expression", "" for none).
+  const std::vector<std::string>& facialFeaturesLacking() const;
+  std::string facialFeatureSource(std::string_view channel) const;
+  std::vector<std::string> expressionNames() const;
+  std::string lookAtType() const;
 
   struct State;
 
  private:
   explicit GltfAvatar(std::unique_ptr<State> state);
+  void aimEyes(const Posture& posture, std::span<plugin::JointTransform> local) const;
 
   std::vector<plugin::CharacterVariant> doVariants() const noexcept override;
   std::string doSelectedVariant() const noexcept override;
