@@ -7,6 +7,7 @@
 
 #include "plugin_checks.hpp"
 #include "signwright/kernel/dof.hpp"
+#include "signwright/kernel/facial_features.hpp"
 #include "signwright/kernel/number_format.hpp"
 
 namespace signwright::plugin {
@@ -109,6 +110,71 @@ Status BodyModel::morphWeights(const Posture& posture, std::span<float> weights)
     }
   }
   return {};
+}
+
+namespace {
+
+// head.facialID's values (kernel/data/dof_schema.json).
+constexpr std::array<std::string_view, 7> kExpressionNames{
+    "none", "anger", "disgust", "fear", "happiness", "sadness", "surprise"};
+
+std::span<const std::string_view> facialPartValues(FacialPart part) {
+  const std::array<std::span<const std::string_view>, kFacialPartCount> values{
+      kExpressionNames, kBrowNames, kLidNames, kLipsNames, kOpeningNames, kCheeksNames};
+  return values[static_cast<std::size_t>(part)];
+}
+
+}  // namespace
+
+std::string_view facialPartName(FacialPart part) {
+  constexpr std::array<std::string_view, kFacialPartCount> names{"expression", "brow",    "lid",
+                                                                 "lips",       "opening", "cheeks"};
+  return names[static_cast<std::size_t>(part)];
+}
+
+std::vector<FacialChoice> canonicalFacialChoices() {
+  std::vector<FacialChoice> choices;
+  for (std::size_t p = 0; p < kFacialPartCount; ++p) {
+    const auto part = static_cast<FacialPart>(p);
+    const auto names = facialPartValues(part);
+    for (std::size_t v = 0; v < names.size(); ++v)
+      choices.push_back({part, static_cast<int>(v), std::string(names[v]), true});
+  }
+  return choices;
+}
+
+Result<std::vector<FacialChoice>> BodyModel::facialChoices() const noexcept {
+  return guarded("facial choices", [&]() -> Result<std::vector<FacialChoice>> {
+    auto answer = doFacialChoices();
+    if (!answer.ok()) return answer;
+    std::array<std::vector<int>, kFacialPartCount> seen;
+    for (const FacialChoice& choice : *answer) {
+      const auto p = static_cast<std::size_t>(choice.part);
+      if (p >= kFacialPartCount) return Error{"the body model answered an unknown facial part"};
+      const std::string part(facialPartName(choice.part));
+      const auto size = static_cast<int>(facialPartValues(choice.part).size());
+      if (choice.value < 0 || choice.value >= size) {
+        return Error{"the body model answered " + part + " value " + std::to_string(choice.value) +
+                     ", which the kernel's facial codes do not have (0 to " +
+                     std::to_string(size - 1) + ")"};
+      }
+      if (std::find(seen[p].begin(), seen[p].end(), choice.value) != seen[p].end())
+        return Error{"the body model answered " + part + " value " + std::to_string(choice.value) +
+                     " twice"};
+      if (choice.name.empty())
+        return Error{"the body model answered " + part + " value " + std::to_string(choice.value) +
+                     " without a name"};
+      seen[p].push_back(choice.value);
+    }
+    for (std::size_t p = 0; p < kFacialPartCount; ++p) {
+      const auto part = static_cast<FacialPart>(p);
+      if (seen[p].size() != facialPartValues(part).size())
+        return Error{"the body model answered " + std::to_string(seen[p].size()) + " of the " +
+                     std::to_string(facialPartValues(part).size()) + " " +
+                     std::string(facialPartName(part)) + " choices"};
+    }
+    return answer;
+  });
 }
 
 Status validateSkeleton(const BodySkeleton& skeleton) {

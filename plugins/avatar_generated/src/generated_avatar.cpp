@@ -251,4 +251,38 @@ Status GeneratedAvatar::doMorphWeights(const Posture& posture,
   return {};
 }
 
+// The kernel's choices, named as it names them; a value is shown when data/face_rig.json gives
+// it a shape (every value but neutral moves some morph target).
+Result<std::vector<plugin::FacialChoice>> GeneratedAvatar::doFacialChoices() const noexcept {
+  return plugin::guarded("facial choices", [&]() -> Result<std::vector<plugin::FacialChoice>> {
+    const FaceRig& face = state_->face;
+    std::vector<plugin::FacialChoice> choices = plugin::canonicalFacialChoices();
+    for (plugin::FacialChoice& choice : choices) {
+      if (choice.value == 0) continue;
+      const auto v = static_cast<std::size_t>(choice.value);
+      switch (choice.part) {
+        case plugin::FacialPart::Expression:
+          choice.shown = face.expression[v] >= 0;
+          break;
+        case plugin::FacialPart::Brow:
+          choice.shown = !face.brow[0][v].empty() && !face.brow[1][v].empty();
+          break;
+        case plugin::FacialPart::Lid:
+          choice.shown = !face.lid[0][v].empty() && !face.lid[1][v].empty();
+          break;
+        case plugin::FacialPart::Lips:
+          choice.shown = !face.lips[v].empty();
+          break;
+        case plugin::FacialPart::Opening:
+          choice.shown = !face.opening[v].empty();
+          break;
+        case plugin::FacialPart::Cheeks:
+          choice.shown = !face.cheeks[v].empty();
+          break;
+      }
+    }
+    return choices;
+  });
+}
+
 }  // namespace signwright::avatar

@@ -341,4 +341,44 @@ Status GltfAvatar::doMorphWeights(const Posture& posture, std::span<float> weigh
   });
 }
 
+// The kernel's choices, named as it names them; a value is shown when the file shows the
+// channels it asks for (both eyes' for a brow or a lid).
+Result<std::vector<plugin::FacialChoice>> GltfAvatar::doFacialChoices() const noexcept {
+  return plugin::guarded("facial choices", [&]() -> Result<std::vector<plugin::FacialChoice>> {
+    std::vector<plugin::FacialChoice> choices = plugin::canonicalFacialChoices();
+    const std::span<const std::string_view> channels = faceChannelNames();
+    auto has = [&](std::string_view channel) {
+      return !state_->face.channelSource(channel).empty();
+    };
+    auto sided = [&](std::string_view stem) {
+      return has(std::string(stem) + "Right") && has(std::string(stem) + "Left");
+    };
+    for (plugin::FacialChoice& choice : choices) {
+      if (choice.value == 0) continue;
+      const auto v = static_cast<std::size_t>(choice.value);
+      switch (choice.part) {
+        case plugin::FacialPart::Expression:
+          choice.shown = has(channels[v - 1]);
+          break;
+        case plugin::FacialPart::Brow:
+          choice.shown = sided(v == 1 ? "browRaised" : "browFurrowed");
+          break;
+        case plugin::FacialPart::Lid:
+          choice.shown = sided(v == 1 ? "lidWide" : v == 2 ? "lidSquint" : "lidClosed");
+          break;
+        case plugin::FacialPart::Lips:
+          choice.shown = has(v == 1 ? "lipsRounded" : v == 2 ? "lipsStretched" : "lipsPressed");
+          break;
+        case plugin::FacialPart::Opening:
+          choice.shown = has("mouthOpen");
+          break;
+        case plugin::FacialPart::Cheeks:
+          choice.shown = has("cheeksPuffed");
+          break;
+      }
+    }
+    return choices;
+  });
+}
+
 }  // namespace signwright::avatar

@@ -34,6 +34,9 @@ class AvatarWithoutFile final : public plugin::BodyModel {
   Status doMorphWeights(const Posture&, std::span<float>) const noexcept override {
     return noFile();
   }
+  Result<std::vector<plugin::FacialChoice>> doFacialChoices() const noexcept override {
+    return noFile();
+  }
 };
 
 Result<std::unique_ptr<plugin::BodyModel>> createAvatar(const plugin::PluginContext& context) {

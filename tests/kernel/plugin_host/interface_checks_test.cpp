@@ -36,12 +36,12 @@ TEST(PluginKinds, NamesAndInterfaceIdsRoundTrip) {
     const auto parts = splitInterfaceId(interfaceId(kind));
     ASSERT_TRUE(parts.has_value()) << interfaceId(kind);
     EXPECT_EQ(parts->name.rfind("org.signwright.", 0), 0u);
-    // Every interface is at version 1 but the body model's (2 added a mesh's deviation), the
-    // renderer's (2 added drawMany(), 3 a target's keepsLastDraw) and the exporter's (2 exports
-    // clips of postures and drawn frames instead of a document's bytes).
-    const char* version = kind == PluginKind::Renderer                                    ? "3"
-                          : kind == PluginKind::BodyModel || kind == PluginKind::Exporter ? "2"
-                                                                                          : "1";
+    // Every interface is at version 1 but the body model's (2 added a mesh's deviation, 3 its
+    // facial choices), the renderer's (2 added drawMany(), 3 a target's keepsLastDraw) and the
+    // exporter's (2 exports clips of postures and drawn frames instead of a document's bytes).
+    const char* version = kind == PluginKind::Renderer || kind == PluginKind::BodyModel ? "3"
+                          : kind == PluginKind::Exporter                                ? "2"
+                                                                                        : "1";
     EXPECT_EQ(parts->version, version);
   }
   EXPECT_EQ(interfaceId(PluginKind::NotationSystem), "org.signwright.NotationSystem/1");
@@ -202,6 +202,7 @@ class FakeBody final : public BodyModel {
   BodySkeleton skeletonAnswer;
   LevelOfDetail levelAnswer;
   float weightAnswer = 0.5f;
+  std::vector<FacialChoice> choicesAnswer = canonicalFacialChoices();
 
   FakeBody() {
     skeletonAnswer.joints = {{"root", -1, {}, glm::mat4(1.0f)}, {"arm", 0, {}, glm::mat4(1.0f)}};
@@ -236,6 +237,9 @@ class FakeBody final : public BodyModel {
   Status doMorphWeights(const Posture&, std::span<float> weights) const noexcept override {
     weights[0] = weightAnswer;
     return {};
+  }
+  Result<std::vector<FacialChoice>> doFacialChoices() const noexcept override {
+    return choicesAnswer;
   }
 };
 
@@ -296,6 +300,41 @@ TEST(BodyModelChecks, MorphWeightsAreSizedAndInRange) {
   body.weightAnswer = 1.5f;
   EXPECT_EQ(body.morphWeights(Posture::neutral(), std::span<float>(&weight, 1)).error().message,
             "the body model answered weight 1.5 for morph target 0, outside [0, 1]");
+}
+
+TEST(BodyModelChecks, FacialChoicesAreTheKernelsValuesEachOnceAndNamed) {
+  const std::vector<FacialChoice> canonical = canonicalFacialChoices();
+  ASSERT_EQ(canonical.size(), 7u + 3u + 4u + 4u + 3u + 2u);
+  EXPECT_EQ(canonical[4].name, "happiness");
+  EXPECT_EQ(canonical[7 + 1].part, FacialPart::Brow);
+  EXPECT_EQ(canonical[7 + 1].name, "raised");
+  EXPECT_EQ(canonical.back().part, FacialPart::Cheeks);
+  EXPECT_EQ(canonical.back().name, "puffed");
+  FakeBody body;
+  auto fine = body.facialChoices();
+  ASSERT_TRUE(fine.ok()) << fine.error().message;
+  // Any order, a name of the body model's own, and choices it does not show are fine.
+  std::swap(body.choicesAnswer[0], body.choicesAnswer[5]);
+  body.choicesAnswer[3].name = "grin";
+  body.choicesAnswer[9].shown = false;
+  EXPECT_TRUE(body.facialChoices().ok());
+
+  body.choicesAnswer = canonical;
+  body.choicesAnswer.push_back({FacialPart::Lid, 4, "half shut", true});
+  EXPECT_EQ(body.facialChoices().error().message,
+            "the body model answered lid value 4, which the kernel's facial codes do not have (0 "
+            "to 3)");
+  body.choicesAnswer = canonical;
+  body.choicesAnswer.push_back(canonical[8]);
+  EXPECT_EQ(body.facialChoices().error().message, "the body model answered brow value 1 twice");
+  body.choicesAnswer = canonical;
+  body.choicesAnswer.pop_back();
+  EXPECT_EQ(body.facialChoices().error().message,
+            "the body model answered 1 of the 2 cheeks choices");
+  body.choicesAnswer = canonical;
+  body.choicesAnswer[2].name.clear();
+  EXPECT_EQ(body.facialChoices().error().message,
+            "the body model answered expression value 2 without a name");
 }
 
 // ---- Renderer ---------------------------------------------------------------------------------

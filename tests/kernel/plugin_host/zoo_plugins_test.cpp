@@ -74,6 +74,16 @@ TEST_F(ZooPlugin, BodyModelHasLevelsOfDetailMorphTargetsAndVariants) {
   float weight = -1.0f;
   ASSERT_TRUE(body.morphWeights(happy, std::span<float>(&weight, 1)).ok());
   EXPECT_FLOAT_EQ(weight, 0.75f);
+  // Its facial choices: every kernel value, but it shows only neutral ones and its smile.
+  auto choices = body.facialChoices();
+  ASSERT_TRUE(choices.ok()) << choices.error().message;
+  for (const FacialChoice& choice : *choices) {
+    const bool smile = choice.part == FacialPart::Expression && choice.value == 4;
+    EXPECT_EQ(choice.shown, choice.value == 0 || smile) << choice.name;
+    if (smile) {
+      EXPECT_EQ(choice.name, "smile");
+    }
+  }
 
   const float adultTrunk = body.skeleton()->joints[1].rest.translation.y;
   EXPECT_EQ(body.selectVariant("giant").error().message,

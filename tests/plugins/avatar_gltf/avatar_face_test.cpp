@@ -372,6 +372,51 @@ TEST_F(AvatarFace, ArkitNamedBlendShapesShowTheFeaturesWithoutVrmExpressions) {
       -15.0f, 0.05f);
 }
 
+// Whether the body model shows each facial choice, by part and value.
+std::map<std::pair<plugin::FacialPart, int>, bool> shownChoices(const BodyModel& model) {
+  auto choices = model.facialChoices();
+  EXPECT_TRUE(choices.ok()) << (choices.ok() ? "" : choices.error().message);
+  std::map<std::pair<plugin::FacialPart, int>, bool> out;
+  if (choices.ok()) {
+    for (const plugin::FacialChoice& choice : *choices)
+      out[{choice.part, choice.value}] = choice.shown;
+  }
+  return out;
+}
+
+TEST_F(AvatarFace, TheFacialChoicesSayWhatTheFileCanShow) {
+  auto vrm = load(files().vrm);
+  ASSERT_TRUE(vrm);
+  for (const auto& [choice, shown] : shownChoices(*vrm)) EXPECT_TRUE(shown);
+  for (const auto& [choice, shown] : shownChoices(generated())) EXPECT_TRUE(shown);
+  const fs::path file = rewritten("fewer-shapes.glb", [](json& doc) {
+    doc["extensions"].erase("VRMC_vrm");
+    doc.erase("extensionsUsed");
+    for (json& mesh : doc["meshes"]) {
+      if (!mesh.contains("extras")) continue;
+      for (json& name : mesh["extras"]["targetNames"]) {
+        if (name == "cheeksPuffed" || name == "lipsPressed" || name == "eyeSquintLeft" ||
+            name == "fear")
+          name = "unknown" + name.get<std::string>();
+      }
+    }
+  });
+  auto fewer = load(file);
+  ASSERT_TRUE(fewer);
+  const auto shown = shownChoices(*fewer);
+  using plugin::FacialPart;
+  EXPECT_FALSE(shown.at({FacialPart::Cheeks, 1}));
+  EXPECT_FALSE(shown.at({FacialPart::Lips, 3}));
+  EXPECT_FALSE(shown.at({FacialPart::Lid, 2}));  // one eye cannot squint
+  EXPECT_FALSE(shown.at({FacialPart::Expression, 3}));
+  EXPECT_TRUE(shown.at({FacialPart::Lid, 3}));
+  EXPECT_TRUE(shown.at({FacialPart::Lips, 1}));
+  EXPECT_TRUE(shown.at({FacialPart::Expression, 4}));
+  EXPECT_TRUE(shown.at({FacialPart::Cheeks, 0}));
+  const std::vector<std::string> lacking = {"fear", "lidSquintLeft", "lipsPressed", "cheeksPuffed"};
+  EXPECT_EQ(fewer->facialFeaturesLacking(), lacking);
+}
+
 TEST_F(AvatarFace, Vrm0BlendShapeGroupsAreReadByTheirPresetsAndPercentWeights) {
   const fs::path file = rewritten("vrm0-face.vrm", [](json& doc) {
     const json vrm1 = doc["extensions"]["VRMC_vrm"];

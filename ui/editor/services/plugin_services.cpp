@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "signwright/app/avatar_choice.hpp"
 #include "signwright/app/plugin_choice.hpp"
 #include "signwright/app/session.hpp"
 
@@ -120,6 +121,30 @@ std::shared_ptr<plugin::BodyModel> PluginServices::bodyModel(const std::string& 
   if (!model->selectVariant(chosen.substr(hash + 1))) return nullptr;
   bodyModels_[chosen] = model;
   return model;
+}
+
+Result<std::string> PluginServices::openAvatarFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  std::filesystem::path absolute = std::filesystem::absolute(file, ec);
+  if (ec) absolute = file;
+  const std::string id = "file:" + absolute.string();
+  if (bodyModels_.count(id) != 0) return id;
+  app::AvatarChoice choice;
+  choice.plugin = app::kAvatarFilePlugin;
+  choice.file = absolute;
+  choice.overrides = {{"file", absolute.string()}};
+  auto made = app::makeAvatar(*registry_, choice);
+  if (!made.ok()) return made.error();
+  std::shared_ptr<plugin::BodyModel> model = std::move(made).value();
+  const std::vector<plugin::CharacterVariant> variants = model->variants();
+  Choice character{text(id), text(absolute.filename().string()), QString()};
+  if (!variants.empty()) {
+    character.name = text(variants.front().name);
+    character.description = text(variants.front().description);
+  }
+  characters_.push_back(std::move(character));
+  bodyModels_[id] = std::move(model);
+  return id;
 }
 
 QString PluginServices::bodyModelProblem() const {

@@ -6,6 +6,7 @@
 
 #include <QString>
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -52,6 +53,10 @@ class PluginServices {
   // none. Shared: body models hold no GL state.
   std::shared_ptr<plugin::BodyModel> bodyModel(const std::string& character);
   QString bodyModelProblem() const;
+  // An avatar file (.vrm, .glb, .gltf) made a character through the avatar file plugin: its id
+  // is "file:<absolute path>". A file that cannot be read or is not a humanoid fails with the
+  // reason, and the characters stay as they were. Opening the same file again gives its id.
+  Result<std::string> openAvatarFile(const std::filesystem::path& file);
 
   Result<plugin::PluginPtr<plugin::InputDevice>> createMouseKeyboard();
 

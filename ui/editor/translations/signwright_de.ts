@@ -711,6 +711,41 @@ Bereich: %4 bis %5</translation>
     </message>
 </context>
 <context>
+    <name>signwright::editor::AvatarMenu</name>
+    <message>
+        <source>&amp;Avatar</source>
+        <translation>&amp;Avatar</translation>
+    </message>
+    <message>
+        <source>The avatar the views show: a character of the avatar plugins, or an avatar file (.vrm, .glb, .gltf).</source>
+        <translation>Der Avatar, den die Ansichten zeigen: eine Figur der Avatar-Plugins oder eine Avatar-Datei (.vrm, .glb, .gltf).</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation>&amp;Öffnen...</translation>
+    </message>
+    <message>
+        <source>Open an avatar</source>
+        <translation>Einen Avatar öffnen</translation>
+    </message>
+    <message>
+        <source>Avatars (*.vrm *.glb *.gltf);;All files (*)</source>
+        <translation>Avatare (*.vrm *.glb *.gltf);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Opens a VRM or glTF humanoid as the avatar.</source>
+        <translation>Öffnet einen VRM- oder glTF-Humanoiden als Avatar.</translation>
+    </message>
+    <message>
+        <source>Avatar not opened</source>
+        <translation>Avatar nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>%1 cannot be the avatar: %2</source>
+        <translation>%1 kann nicht der Avatar sein: %2</translation>
+    </message>
+</context>
+<context>
     <name>signwright::editor::AvatarView</name>
     <message>
         <source>Avatar</source>
@@ -1243,6 +1278,14 @@ Pfeiltasten: Links/Rechts wählen ein Gelenk, Tab seine nächste Bewegung, Auf/A
     <message>
         <source>the body model&apos;s own code %1</source>
         <translation>eigener Code %1 des Körpermodells</translation>
+    </message>
+    <message>
+        <source>%1 (not shown)</source>
+        <translation>%1 (nicht gezeigt)</translation>
+    </message>
+    <message>
+        <source>This avatar does not show it; it is stored, and other avatars show it.</source>
+        <translation>Dieser Avatar zeigt es nicht; es wird gespeichert, und andere Avatare zeigen es.</translation>
     </message>
     <message>
         <source>Facial signals in the lexicon</source>

@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <iterator>
+#include <span>
+#include <utility>
 
 #include "dof_labels.hpp"
 #include "facial_signal_model.hpp"
@@ -143,11 +145,21 @@ void FacialSignalPanel::retranslate() {
   expressionBox_->setTitle(tr("Expression"));
   expressions_[0]->setText(tr("None"));
   expressions_[0]->setToolTip(tr("A neutral face."));
+  const std::vector<plugin::FacialChoice> kernel = plugin::canonicalFacialChoices();
   for (int id = 1; id < 7; ++id) {
-    expressions_[static_cast<std::size_t>(id)]->setText(
-        expressionLabel(static_cast<lexicon::FacialExpression>(id)));
-    expressions_[static_cast<std::size_t>(id)]->setToolTip(
-        tr("One of the six basic expressions; set how strongly with Degree."));
+    QPushButton* button = expressions_[static_cast<std::size_t>(id)];
+    const plugin::FacialChoice* described = choice(plugin::FacialPart::Expression, id);
+    QString text = expressionLabel(static_cast<lexicon::FacialExpression>(id));
+    if (described && described->name != kernel[static_cast<std::size_t>(id)].name)
+      text = QString::fromStdString(described->name);
+    QString tip = tr("One of the six basic expressions; set how strongly with Degree.");
+    if (described && !described->shown) {
+      text = tr("%1 (not shown)").arg(text);
+      tip += QLatin1Char(' ') + tr("This avatar does not show it; it is stored, and other avatars "
+                                   "show it.");
+    }
+    button->setText(text);
+    button->setToolTip(tip);
   }
   degree_->setTitle(tr("Degree (1 = full)"));
   headBox_->setTitle(tr("Head and gaze"));
@@ -172,20 +184,24 @@ void FacialSignalPanel::retranslate() {
                 std::size(kLips) == kLipsNames.size() &&
                 std::size(kOpenings) == kOpeningNames.size() &&
                 std::size(kCheeks) == kCheeksNames.size());
-  auto name = [](QComboBox* combo, const char* const* names) {
-    for (int i = 0; i < combo->count(); ++i) combo->setItemText(i, tr(names[i]));
+  auto name = [this](QComboBox* combo, plugin::FacialPart part, const char* const* names,
+                     std::span<const std::string_view> kernelNames) {
+    for (int i = 0; i < combo->count(); ++i) {
+      combo->setItemText(i,
+                         choiceText(part, i, names[i], kernelNames[static_cast<std::size_t>(i)]));
+    }
   };
   for (std::size_t eye = 0; eye < 2; ++eye) {
-    name(brows_[eye], kBrows);
-    name(lids_[eye], kLids);
+    name(brows_[eye], plugin::FacialPart::Brow, kBrows, kBrowNames);
+    name(lids_[eye], plugin::FacialPart::Lid, kLids, kLidNames);
     browLabels_[eye]->setText(tr("Brow:"));
     lidLabels_[eye]->setText(tr("Eyelid:"));
     brows_[eye]->setToolTip(tr("Raised brows mark yes/no questions, furrowed brows wh-questions."));
     lids_[eye]->setToolTip(tr("How open the eye is."));
   }
-  name(lips_, kLips);
-  name(opening_, kOpenings);
-  name(cheeks_, kCheeks);
+  name(lips_, plugin::FacialPart::Lips, kLips, kLipsNames);
+  name(opening_, plugin::FacialPart::Opening, kOpenings, kOpeningNames);
+  name(cheeks_, plugin::FacialPart::Cheeks, kCheeks, kCheeksNames);
   lipsLabel_->setText(tr("Lips:"));
   openingLabel_->setText(tr("Opening:"));
   cheeksLabel_->setText(tr("Cheeks:"));
@@ -229,6 +245,28 @@ void FacialSignalPanel::refresh() {
   show(opening_, mouth ? static_cast<int>(mouth->opening) : 0, mouth.has_value());
   show(cheeks_, mouth ? static_cast<int>(mouth->cheeks) : 0, mouth.has_value());
   codes_[2]->setText(codeText(mouthCode, mouth.has_value()));
+}
+
+void FacialSignalPanel::setFacialChoices(std::vector<plugin::FacialChoice> choices) {
+  choices_ = std::move(choices);
+  retranslate();
+}
+
+const plugin::FacialChoice* FacialSignalPanel::choice(plugin::FacialPart part, int value) const {
+  for (const plugin::FacialChoice& c : choices_) {
+    if (c.part == part && c.value == value) return &c;
+  }
+  return nullptr;
+}
+
+QString FacialSignalPanel::choiceText(plugin::FacialPart part, int value, const char* kernelText,
+                                      std::string_view kernelName) const {
+  const plugin::FacialChoice* described = choice(part, value);
+  QString text = described && described->name != kernelName
+                     ? QString::fromStdString(described->name)
+                     : tr(kernelText);
+  if (described && !described->shown) text = tr("%1 (not shown)").arg(text);
+  return text;
 }
 
 QString FacialSignalPanel::codeText(std::int64_t code, bool known) const {

@@ -1,13 +1,15 @@
 #pragma once
 // The facial signals panel (a view of FacialSignalModel): the six basic expressions with their
 // degree, head nod/tilt/turn, gaze, eye-and-brow and mouth features, lexicon facial signals to use,
-// and saving the current one.
+// and saving the current one. The expressions and feature components are the choices the avatar's
+// body model describes (plugin::FacialChoice): its names, and which of them it shows.
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "editor_panel.hpp"
+#include "signwright/kernel/plugin/body_model.hpp"
 
 class QButtonGroup;
 class QGroupBox;
@@ -39,12 +41,24 @@ class FacialSignalPanel : public EditorPanel {
   QComboBox* openingChoice() const { return opening_; }
   QComboBox* cheeksChoice() const { return cheeks_; }
 
+  // The avatar's facial choices (BodyModel::facialChoices()); the kernel's, all shown, until set.
+  // What the posture stores is the same whatever the avatar: only the names and the marks of
+  // choices the avatar does not show change.
+  void setFacialChoices(std::vector<plugin::FacialChoice> choices);
+
  private:
   void retranslate() override;
   void refresh();
   void refreshSignals();
   void featureChosen();
   QString codeText(std::int64_t code, bool known) const;
+  // A choice's text: the translated kernel name, or the body model's own name, marked when the
+  // avatar does not show it.
+  QString choiceText(plugin::FacialPart part, int value, const char* kernelText,
+                     std::string_view kernelName) const;
+  const plugin::FacialChoice* choice(plugin::FacialPart part, int value) const;
+
+  std::vector<plugin::FacialChoice> choices_ = plugin::canonicalFacialChoices();
 
   FacialSignalModel& model_;
   LexiconSession* session_;

@@ -35,6 +35,7 @@
 #include <filesystem>
 
 #include "autosave.hpp"
+#include "avatar_menu.hpp"
 #include "avatar_view.hpp"
 #include "body_posture_model.hpp"
 #include "body_posture_panel.hpp"
@@ -119,6 +120,7 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
   if (services_ != nullptr) {
     sceneModel_->setAvailableCharacters(services_->characters());
     sceneModel_->setAvailableStyles(services_->styles());
+    restoreAvatar();
   }
   autosave_ = std::make_unique<Autosave>(
       *document_,
@@ -167,6 +169,19 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
   handPanel_ = new HandConfigurationPanel(*handModel_, tabs_);
   bodyPanel_ = new BodyPosturePanel(*bodyModel_, tabs_);
   facialPanel_ = new FacialSignalPanel(*facialModel_, session_, tabs_);
+  // The facial panel offers the choices the character's body model describes.
+  auto followCharacter = [this, shown = std::make_shared<std::optional<std::string>>()] {
+    const std::string character = document_->scene().character;
+    if (*shown == character) return;
+    *shown = character;
+    std::vector<plugin::FacialChoice> choices = plugin::canonicalFacialChoices();
+    if (auto model = services_ != nullptr ? services_->bodyModel(character) : nullptr) {
+      if (auto described = model->facialChoices(); described.ok()) choices = *described;
+    }
+    facialPanel_->setFacialChoices(std::move(choices));
+  };
+  connect(sceneModel_.get(), &SceneModel::changed, facialPanel_, followCharacter);
+  followCharacter();
   gesturePanel_ = new GesturePanel(*gestureModel_, session_, tabs_);
   {
     // SignWriting pictures find the Sutton fonts in the SignWriting plugin's folder on the
@@ -289,6 +304,28 @@ MainWindow::MainWindow(LexiconSession* session, PluginServices* services,
                session_->handConfigurations().empty();
 }
 
+QString MainWindow::lexiconPath() const {
+  return session_ != nullptr ? session_->path() : QString();
+}
+
+// The avatar remembered for this lexicon (View > Avatar) is the new document's character, with
+// nothing to undo; one that cannot be had any more is left out.
+void MainWindow::restoreAvatar() {
+  const QString remembered = QSettings().value(AvatarMenu::settingsKey(lexiconPath())).toString();
+  if (remembered.isEmpty() || remembered == sceneModel_->character()) return;
+  if (remembered.startsWith(QStringLiteral("file:"))) {
+    if (!services_->openAvatarFile(remembered.mid(5).toStdString()).ok()) return;
+    sceneModel_->setAvailableCharacters(services_->characters());
+  }
+  const auto& characters = services_->characters();
+  if (std::none_of(characters.begin(), characters.end(),
+                   [&](const Choice& c) { return c.id == remembered; })) {
+    return;
+  }
+  sceneModel_->setCharacter(remembered);
+  document_->undoStack()->clear();
+}
+
 MainWindow::~MainWindow() {
   // An export still running is cancelled (and waited for) before the models it read go.
   delete exportDialog_;
@@ -339,6 +376,8 @@ void MainWindow::buildMenus() {
   });
   resetCameras_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
   viewMenu_->addSeparator();
+  avatarMenu_ = new AvatarMenu(services_, *sceneModel_, lexiconPath(), this);
+  viewMenu_->addMenu(avatarMenu_);
   languageMenu_ = viewMenu_->addMenu(QString());
   languages_ = new QActionGroup(this);
   english_ = languageMenu_->addAction(languageName(QStringLiteral("en")), this,
@@ -432,6 +471,7 @@ void MainWindow::retranslate() {
   display_->setText(tr("&Display the gesture (ON/OFF)"));
   resetCameras_->setText(tr("&Reset the cameras"));
   languageMenu_->setTitle(tr("&Language"));
+  avatarMenu_->retranslate();
   jointMenu_->setTitle(tr("&Joints"));
   static const char* kJointTexts[] = {
       QT_TR_NOOP("Previous joint"),           QT_TR_NOOP("Next joint"),

@@ -46,6 +46,7 @@ class LocationSearchPanel;
 class OffscreenRenderer;
 class PluginServices;
 class SceneModel;
+class AvatarMenu;
 class ScenePanel;
 class SignModel;
 class SignWritingPictures;
@@ -89,6 +90,7 @@ class MainWindow : public QMainWindow {
   SignPanel* signPanel() const { return signPanel_; }
   LocationSearchPanel* locationPanel() const { return locationPanel_; }
   ScenePanel* scenePanel() const { return scenePanel_; }
+  AvatarMenu* avatarMenu() const { return avatarMenu_; }
   WritePanel* writePanel() const { return writePanel_; }
   AvatarView* view(ViewId view) const { return views_[viewIndex(view)]; }
   HandShapeStrip* strip(Side side) const { return strips_[sideIndex(side)]; }
@@ -126,6 +128,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void restoreAvatar();
+  QString lexiconPath() const;
   void retranslate();
   void checkComplete();
   void renderNextIcon();
@@ -185,6 +189,7 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu_ = nullptr;
   QMenu* jointMenu_ = nullptr;
   QMenu* languageMenu_ = nullptr;
+  AvatarMenu* avatarMenu_ = nullptr;
   QMenu* helpMenu_ = nullptr;
   FileActions* fileActions_ = nullptr;
   QAction* export_ = nullptr;

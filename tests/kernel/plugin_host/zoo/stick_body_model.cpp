@@ -152,6 +152,17 @@ class StickBodyModel final : public BodyModel {
     return {};
   }
 
+  // The stick figure's one face: it smiles for happiness, and shows nothing else.
+  Result<std::vector<FacialChoice>> doFacialChoices() const noexcept override {
+    std::vector<FacialChoice> choices = canonicalFacialChoices();
+    for (FacialChoice& choice : choices) {
+      const bool smile = choice.part == FacialPart::Expression && choice.value == 4;
+      choice.shown = choice.value == 0 || smile;
+      if (smile) choice.name = "smile";
+    }
+    return choices;
+  }
+
   std::string variant_ = "adult";
 };
 

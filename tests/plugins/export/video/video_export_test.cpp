@@ -41,6 +41,9 @@ class NoBody final : public plugin::BodyModel {
   }
   std::vector<std::string> doMorphTargetNames() const noexcept override { return {}; }
   Status doMorphWeights(const Posture&, std::span<float>) const noexcept override { return {}; }
+  Result<std::vector<plugin::FacialChoice>> doFacialChoices() const noexcept override {
+    return plugin::canonicalFacialChoices();
+  }
 };
 
 // The synthetic clip: a background with a horizontal ramp and a 40x40 square moving right and

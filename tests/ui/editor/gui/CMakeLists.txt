@@ -9,6 +9,7 @@ signwright_add_test(editor_gui_tests
           export_dialog_gui_test.cpp gui_main.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/gui_environment.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/run_command.cpp
+          ${PROJECT_SOURCE_DIR}/tests/support/test_avatars.cpp
   LIBS signwright_editor_widgets Qt6::Test
   LABELS gui)
 target_include_directories(editor_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -16,11 +17,12 @@ target_include_directories(editor_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 set_target_properties(editor_gui_tests PROPERTIES AUTOMOC ON)
 # The export dialog's tests load the zoo's exporter (tests/kernel/plugin_host) from its folder.
 target_compile_definitions(editor_gui_tests PRIVATE
-                           SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo")
+                           SIGNWRIGHT_PLUGIN_ZOO_DIR="${PROJECT_BINARY_DIR}/tests/plugin_zoo"
+                           SIGNWRIGHT_PLUGIN_DIR="${SIGNWRIGHT_PLUGIN_OUTPUT_DIR}")
 # The tests use the real plugins and the bundled lexicon from the build tree, and the executable.
 add_dependencies(editor_gui_tests signwright signwright_editor)
 foreach(needed sw_input_mouse_keyboard sw_renderer_gl sw_avatar_generated signwright_default_lexicon
-               sw_zoo_csv_exporter)
+               sw_zoo_csv_exporter sw_zoo_stick_figure sw_avatar_gltf sw_export_gltf)
   if(TARGET ${needed})
     add_dependencies(editor_gui_tests ${needed})
   endif()

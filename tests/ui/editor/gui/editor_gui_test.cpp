@@ -6,10 +6,12 @@
 #include <QDial>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSettings>
@@ -17,12 +19,16 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
+#include "avatar_menu.hpp"
 #include "avatar_view.hpp"
 #include "body_posture_model.hpp"
 #include "body_posture_panel.hpp"
@@ -36,8 +42,10 @@
 #include "hand_shape_catalog.hpp"
 #include "hand_shape_strip.hpp"
 #include "run_command.hpp"
+#include "scene_model.hpp"
 #include "sign_model.hpp"
 #include "sign_panel.hpp"
+#include "test_avatars.hpp"
 #include "value_controls.hpp"
 
 namespace signwright::test {
@@ -494,6 +502,118 @@ TEST(FacialSignalPanel, FeaturesAreChosenByNameAndUndone) {
   editor.redo();
   EXPECT_EQ(editor.posture()[Field::head_lEyeID], 2);
   EXPECT_EQ(panel->lidChoice(1)->currentIndex(), 2);
+}
+
+TEST(FacialSignalPanel, OffersTheChoicesTheAvatarsBodyModelDescribes) {
+  // The zoo's stick figure (a body model that shows only a smile) beside the real plugins.
+  QTemporaryDir plugins;
+  ASSERT_TRUE(plugins.isValid());
+  for (const char* file : {"sw_zoo_stick_figure.so", "sw_zoo_stick_figure.json"}) {
+    std::filesystem::copy_file(std::filesystem::path(SIGNWRIGHT_PLUGIN_ZOO_DIR) / file,
+                               std::filesystem::path(plugins.path().toStdString()) / file);
+  }
+  EditorWindow editor("facial-choices.sqlite", {plugins.path().toStdString()});
+  editor.window().showPanel(editor::Panel::Face);
+  auto* panel = editor.window().facialPanel();
+  // The generated signer shows every choice, under the kernel's (translated) names.
+  editor.window().sceneModel().setCharacter(
+      QStringLiteral("org.signwright.avatar.generated#adult-female-medium"));
+  EXPECT_EQ(panel->lidChoice(0)->itemText(3), QStringLiteral("Closed"));
+  EXPECT_EQ(panel->expressionButton(4)->text(), QStringLiteral("Happiness"));
+  EXPECT_EQ(panel->expressionButton(1)->text(), QStringLiteral("Anger"));
+
+  editor.window().sceneModel().setCharacter(
+      QStringLiteral("org.signwright.zoo.stick-figure#adult"));
+  // Its own name for happiness; what it does not show is marked, and still chosen and stored.
+  EXPECT_EQ(panel->expressionButton(4)->text(), QStringLiteral("smile"));
+  EXPECT_EQ(panel->expressionButton(1)->text(), QStringLiteral("Anger (not shown)"));
+  EXPECT_EQ(panel->lidChoice(0)->itemText(0), QStringLiteral("Open"));
+  EXPECT_EQ(panel->lidChoice(0)->itemText(3), QStringLiteral("Closed (not shown)"));
+  EXPECT_EQ(panel->cheeksChoice()->itemText(1), QStringLiteral("Puffed (not shown)"));
+  reveal(panel->lidChoice(0));
+  panel->lidChoice(0)->setCurrentIndex(3);
+  emit panel->lidChoice(0)->activated(3);
+  EXPECT_EQ(editor.posture()[Field::head_rEyeID], 3) << "the stored code keeps its meaning";
+  click(panel->expressionButton(4));
+  EXPECT_EQ(editor.posture()[Field::head_facialID], 4);
+  // Back on the generated signer, the same posture reads with its names.
+  editor.window().sceneModel().setCharacter(
+      QStringLiteral("org.signwright.avatar.generated#adult-female-medium"));
+  EXPECT_EQ(panel->lidChoice(0)->currentText(), QStringLiteral("Closed"));
+  EXPECT_EQ(panel->expressionButton(4)->text(), QStringLiteral("Happiness"));
+}
+
+// The open message box of the window that says why an avatar was refused, closed; "" for none.
+QString takeRefusal(QWidget& window) {
+  QString text;
+  for (QMessageBox* box : window.findChildren<QMessageBox*>()) {
+    if (!box->isVisible()) continue;
+    text = box->text();
+    box->close();
+  }
+  return text;
+}
+
+TEST(AvatarMenu, OpensAFileAvatarRefusesBrokenOnesAndIsRememberedPerLexicon) {
+  const std::filesystem::path vrm = test::testAvatars(SIGNWRIGHT_PLUGIN_DIR).vrm;
+  ASSERT_TRUE(std::filesystem::exists(vrm));
+  QTemporaryDir scratch;
+  ASSERT_TRUE(scratch.isValid());
+  const QString garbage = scratch.filePath(QStringLiteral("garbage.vrm"));
+  const QString box = scratch.filePath(QStringLiteral("box.gltf"));
+  {
+    QFile out(garbage);
+    ASSERT_TRUE(out.open(QIODevice::WriteOnly));
+    out.write("glTF not really");
+    QFile json(box);
+    ASSERT_TRUE(json.open(QIODevice::WriteOnly));
+    json.write(R"({"asset": {"version": "2.0"}})");
+  }
+  const QString fileId = QStringLiteral("file:") + QString::fromStdString(vrm.string());
+  {
+    EditorWindow editor("avatar-menu.sqlite");
+    editor::AvatarMenu* menu = editor.window().avatarMenu();
+    ASSERT_NE(menu, nullptr);
+    editor::SceneModel& scene = editor.window().sceneModel();
+    const QString before = scene.character();
+    // Broken files are refused with the reason, and the avatar stays.
+    EXPECT_FALSE(menu->openFile(garbage));
+    EXPECT_TRUE(takeRefusal(editor.window())
+                    .startsWith(QStringLiteral("garbage.vrm cannot be the avatar: ")));
+    EXPECT_FALSE(menu->openFile(box));
+    const QString refusal = takeRefusal(editor.window());
+    EXPECT_TRUE(refusal.startsWith(QStringLiteral("box.gltf cannot be the avatar: ")));
+    EXPECT_TRUE(refusal.endsWith(QStringLiteral("box.gltf: it has no triangle mesh to draw")))
+        << refusal.toStdString();
+    EXPECT_EQ(scene.character(), before);
+    // A VRM humanoid becomes the avatar and is listed, checked, in View > Avatar.
+    ASSERT_TRUE(menu->openFile(QString::fromStdString(vrm.string())));
+    EXPECT_EQ(takeRefusal(editor.window()), QString());
+    EXPECT_EQ(scene.character(), fileId);
+    emit menu->aboutToShow();
+    QAction* checked = nullptr;
+    for (QAction* action : menu->actions()) {
+      if (action->isChecked()) checked = action;
+    }
+    ASSERT_NE(checked, nullptr);
+    EXPECT_NE(checked->toolTip().indexOf(QStringLiteral("VRM 1.0 humanoid from signer.vrm")), -1)
+        << checked->toolTip().toStdString();
+    // The facial panel offers what the file shows (all of it for the project's VRM).
+    EXPECT_EQ(editor.window().facialPanel()->lidChoice(1)->itemText(3), QStringLiteral("Closed"));
+    editor.undo();
+    EXPECT_EQ(scene.character(), before) << "choosing an avatar is an edit of the scene";
+    editor.redo();
+  }
+  {
+    // The same lexicon again: the new document has that avatar, with nothing to undo.
+    EditorWindow again("avatar-menu.sqlite");
+    EXPECT_EQ(again.window().sceneModel().character(), fileId);
+    EXPECT_EQ(again.document().undoStack()->count(), 0);
+  }
+  {
+    EditorWindow other("other-avatar-lexicon.sqlite");
+    EXPECT_NE(other.window().sceneModel().character(), fileId);
+  }
 }
 
 TEST(MainView, DraggingAJointTurnsItWithinItsLimits) {

@@ -2,7 +2,8 @@
 // The avatar interface. A body model has its own skeleton and skinned mesh; it takes the canonical,
 // avatar-independent Posture and answers its own joints' local transforms, so every avatar can take
 // every posture. It also gives the mesh per level of detail with skin weights, facial morph targets
-// by name and the weights the posture's facial fields ask of them, and character variants.
+// by name and the weights the posture's facial fields ask of them, the facial choices it shows
+// (named, for editors), and character variants.
 
 #include <array>
 #include <cstddef>
@@ -22,7 +23,7 @@
 #include "signwright/kernel/posture.hpp"
 #include "signwright/kernel/result.hpp"
 
-#define SIGNWRIGHT_BODY_MODEL_INTERFACE_ID "org.signwright.BodyModel/2"
+#define SIGNWRIGHT_BODY_MODEL_INTERFACE_ID "org.signwright.BodyModel/3"
 
 namespace signwright::plugin {
 
@@ -92,6 +93,28 @@ struct LevelOfDetail {
   std::vector<MorphTarget> morphTargets;
 };
 
+// A part of the posture's facial codes (signwright/kernel/facial_features.hpp): the expression
+// (head.facialID), an eye's brow or lid (head.rEyeID, head.lEyeID: 10 x brow + lid), or the
+// mouth's lips, opening or cheeks (head.mouthID: 100 x cheeks + 10 x opening + lips).
+enum class FacialPart : std::uint8_t { Expression, Brow, Lid, Lips, Opening, Cheeks };
+inline constexpr std::size_t kFacialPartCount = 6;
+std::string_view facialPartName(FacialPart part);  // "expression", "brow", ...
+
+// One choice an editor offers for a facial part: the value the posture stores for it (the
+// facialID, or the component's digit in the kernel's tables, so that what a document stores
+// keeps its meaning with every body model), the body model's name for it, and whether this body
+// model shows it (a choice it does not show is still stored and shown by others).
+struct FacialChoice {
+  FacialPart part = FacialPart::Expression;
+  int value = 0;
+  std::string name;
+  bool shown = true;
+};
+
+// The kernel's choices, each part in the order of its table, named as the kernel names them
+// ("neutral", "raised", ...; the expressions "none", "anger", ... "surprise"), all shown.
+std::vector<FacialChoice> canonicalFacialChoices();
+
 struct CharacterVariant {
   std::string id;  // stable, used in files ("adult-female")
   std::string name;
@@ -130,6 +153,10 @@ class BodyModel : public PluginInterface {
   // head.mouthID, eye IDs): `weights` has exactly morphTargetNames().size() entries.
   Status morphWeights(const Posture& posture, std::span<float> weights) const noexcept;
 
+  // The facial choices of the selected variant, checked: each part's values are the kernel's
+  // (every one of them, once, in any order), every name is not empty.
+  Result<std::vector<FacialChoice>> facialChoices() const noexcept;
+
  private:
   virtual std::vector<CharacterVariant> doVariants() const noexcept = 0;
   virtual std::string doSelectedVariant() const noexcept = 0;
@@ -142,6 +169,7 @@ class BodyModel : public PluginInterface {
   virtual std::vector<std::string> doMorphTargetNames() const noexcept = 0;
   virtual Status doMorphWeights(const Posture& posture,
                                 std::span<float> weights) const noexcept = 0;
+  virtual Result<std::vector<FacialChoice>> doFacialChoices() const noexcept = 0;
 };
 
 // The checks skeleton() and levelOfDetail() apply, for plugins and tests that build these by hand.

@@ -65,6 +65,7 @@ class GltfAvatar final : public plugin::BodyModel {
   Result<plugin::LevelOfDetail> doLevelOfDetail(std::size_t level) const noexcept override;
   std::vector<std::string> doMorphTargetNames() const noexcept override;
   Status doMorphWeights(const Posture& posture, std::span<float> weights) const noexcept override;
+  Result<std::vector<plugin::FacialChoice>> doFacialChoices() const noexcept override;
 
   std::unique_ptr<State> state_;
 };
