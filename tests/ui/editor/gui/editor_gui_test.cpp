@@ -583,7 +583,7 @@ TEST(AvatarMenu, OpensAFileAvatarRefusesBrokenOnesAndIsRememberedPerLexicon) {
     EXPECT_FALSE(menu->openFile(box));
     const QString refusal = takeRefusal(editor.window());
     EXPECT_TRUE(refusal.startsWith(QStringLiteral("box.gltf cannot be the avatar: ")));
-    EXPECT_TRUE(refusal.endsWith(QStringLiteral("box.gltf: it has no triangle mesh to draw")))
+    EXPECT_TRUE(refusal.endsWith(QStringLiteral("box.gltf: its scene has no nodes")))
         << refusal.toStdString();
     EXPECT_EQ(scene.character(), before);
     // A VRM humanoid becomes the avatar and is listed, checked, in View > Avatar.
