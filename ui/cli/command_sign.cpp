@@ -1,12 +1,19 @@
-// signwright sign show GLOSS | signwright sentence "GLOSS GLOSS ..."
+// signwright sign show GLOSS | sign sample GLOSS --time T | signwright sentence "GLOSS GLOSS ..."
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "command.hpp"
 #include "lexicon_access.hpp"
+#include "option_values.hpp"
 #include "signwright/app/sentence_composition.hpp"
+#include "signwright/kernel/forward_kinematics.hpp"
+#include "signwright/kernel/gesture_sampler.hpp"
 #include "signwright/kernel/number_format.hpp"
+#include "signwright/kernel/posture_json.hpp"
 #include "signwright/kernel/sentence.hpp"
 #include "signwright/kernel/sign_document.hpp"
 #include "signwright/lexicon/lexicon.hpp"
@@ -22,11 +29,23 @@ const char* segmentName(SegmentType type) {
   return type == SegmentType::Hold ? "H" : "M";
 }
 
-// The sign GLOSS of `language` from the lexicon; reports and sets exitCode on failure.
-std::optional<SignTimeline> loadSign(const CommandContext& ctx, const LexiconResolver& resolver,
-                                     const std::string& gloss, const std::string& language,
+// The one GLOSS of `args` in --language (default ase), flattened with the command's lexicon;
+// reports and sets exitCode on failure.
+std::optional<SignTimeline> loadSign(const CommandContext& ctx, const Arguments& args,
                                      int& exitCode) {
-  auto timeline = app::signTimeline(resolver, gloss, language);
+  if (!args.ok()) {
+    exitCode = ctx.fail(kExitBadInput, args.error());
+    return std::nullopt;
+  }
+  if (args.positionals().size() != 1) {
+    exitCode = ctx.fail(kExitBadInput, "takes one gloss");
+    return std::nullopt;
+  }
+  auto db = openCommandLexicon(ctx, true, exitCode);
+  if (!db) return std::nullopt;
+  auto resolver = db->resolver();
+  auto timeline = app::signTimeline(*resolver, args.positionals()[0],
+                                    args.option("--language").value_or("ase"));
   if (!timeline) {
     exitCode = ctx.failLines(kExitBadInput, timeline.error().message);
     return std::nullopt;
@@ -35,15 +54,9 @@ std::optional<SignTimeline> loadSign(const CommandContext& ctx, const LexiconRes
 }
 
 int runShow(CommandContext& ctx) {
-  Arguments args(ctx.args, {"--json"}, {"--language"});
-  if (!args.ok()) return ctx.fail(kExitBadInput, args.error());
-  if (args.positionals().size() != 1) return ctx.fail(kExitBadInput, "takes one gloss");
-  const std::string language = args.option("--language").value_or("ase");
+  const Arguments args(ctx.args, {"--json"}, {"--language"});
   int exitCode = kExitOk;
-  auto db = openCommandLexicon(ctx, true, exitCode);
-  if (!db) return exitCode;
-  auto resolver = db->resolver();
-  auto timeline = loadSign(ctx, *resolver, args.positionals()[0], language, exitCode);
+  auto timeline = loadSign(ctx, args, exitCode);
   if (!timeline) return exitCode;
   if (args.flag("--json")) {
     Json parts = Json::array();
@@ -90,6 +103,73 @@ int runShow(CommandContext& ctx) {
   for (const Segment& s : timeline->segments) {
     ctx.out << "  " << segmentName(s.type) << "  " << secondsText(s.start) << " - "
             << secondsText(s.end) << " s\n";
+  }
+  return kExitOk;
+}
+
+std::string vectorText(const glm::vec3& v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%7.3f %7.3f %7.3f", v.x, v.y, v.z);
+  return text;
+}
+
+// The posture of a sign at a time: the flattened sign sampled as a gesture (as render and export
+// sample it). --json prints the posture document with its computed fields, which `render -` and
+// `posture` read; the text names the segment the time falls in, where the hands and elbows are
+// and every value away from the neutral posture.
+int runSample(CommandContext& ctx) {
+  const Arguments args(ctx.args, {"--json"}, {"--language", "--time"});
+  int exitCode = kExitOk;
+  const auto timeText = args.ok() ? args.option("--time") : std::nullopt;
+  if (args.ok() && !timeText) return ctx.fail(kExitBadInput, "--time SECONDS is required");
+  const auto time = timeText ? parseNumber(*timeText) : std::nullopt;
+  if (timeText && !time)
+    return ctx.fail(kExitBadInput, "--time: '" + *timeText + "' is not a number of seconds");
+  auto timeline = loadSign(ctx, args, exitCode);
+  if (!timeline) return exitCode;
+  auto track = GestureTrack::build(timeline->toGesture());
+  if (!track) return ctx.failLines(kExitBadInput, track.error().message);
+  const double start = track->startTime();
+  const double end = track->endTime();
+  // The duration as `sign show` prints it is inside, whatever its last digit's rounding.
+  constexpr double kRounding = 5e-4;
+  if (*time < start - kRounding || *time > end + kRounding) {
+    return ctx.fail(kExitBadInput, "--time " + *timeText + ": " + timeline->gloss + " lasts from " +
+                                       secondsText(start) + " to " + secondsText(end) + " s");
+  }
+  const double at = std::clamp(*time, start, end);
+  Posture posture = sampleGesture(*track, at);
+  fillComputedFields(posture);
+  if (args.flag("--json")) {
+    ctx.out << postureToJson(posture).dump(2) << '\n';
+    return kExitOk;
+  }
+  ctx.out << timeline->gloss << " (" << timeline->language << ") at " << secondsText(at) << " s of "
+          << secondsText(start) << " - " << secondsText(end) << " s";
+  for (const Segment& s : timeline->segments) {
+    if (at >= s.start && at <= s.end) {
+      ctx.out << ", in " << (s.type == SegmentType::Hold ? "the hold " : "the movement ")
+              << secondsText(s.start) << " - " << secondsText(s.end) << " s";
+      break;
+    }
+  }
+  ctx.out << "\nBody frame (m):          x       y       z\n";
+  for (const Side side : {Side::Right, Side::Left}) {
+    const std::size_t i = sideIndex(side);
+    const char* name = side == Side::Right ? "right" : "left ";
+    ctx.out << "  " << name << " palm   " << vectorText(posture.computed.palmCenter[i]) << '\n';
+    ctx.out << "  " << name << " elbow  " << vectorText(posture.computed.elbowCenter[i]) << '\n';
+  }
+  ctx.out << "Away from neutral:\n";
+  const Posture neutral = Posture::neutral();
+  for (std::size_t d = 0; d < kDofCount; ++d) {
+    if (std::abs(posture.dofs[d] - neutral.dofs[d]) < 1e-3f) continue;
+    const Dof dof = static_cast<Dof>(d);
+    ctx.out << "  " << dofDisplayPath(dof) << " = " << formatFloat(posture.dofs[d]) << '\n';
+  }
+  for (std::size_t f = 0; f < kFieldCount; ++f) {
+    if (posture.fields[f] == neutral.fields[f]) continue;
+    ctx.out << "  " << fieldInfo(static_cast<Field>(f)).path << " = " << posture.fields[f] << '\n';
   }
   return kExitOk;
 }
@@ -143,6 +223,15 @@ const CommandRegistration show{
      "Flattens the sign from the lexicon and prints its parts (nested signs indented), its\n"
      "movement (M) and hold (H) segments with times, and its duration.\n",
      runShow}};
+const CommandRegistration sample{
+    {"sign sample", "the posture of a sign at a time",
+     "usage: signwright sign sample GLOSS --time SECONDS [--language ase] [--json] [--db PATH]\n\n"
+     "Flattens the sign from the lexicon and samples it at the time (in [0, its duration], as\n"
+     "'sign show' gives it), as render and export do. Prints the segment the time falls in,\n"
+     "the palm and elbow centres in the body frame and every value away from the neutral\n"
+     "posture; --json prints the posture document (signwright.posture/1) with its computed\n"
+     "fields, which 'signwright render -' draws.\n",
+     runSample}};
 const CommandRegistration sentence{
     {"sentence", "a sentence of signs as one timeline with its transitions",
      "usage: signwright sentence \"GLOSS GLOSS ...\" [--language ase] [--tempo X] [--json]\n"

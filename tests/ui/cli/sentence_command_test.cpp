@@ -1,4 +1,4 @@
-// `signwright sign show` and `signwright sentence` on the bundled default lexicon.
+// `signwright sign show`, `sign sample` and `signwright sentence` on the bundled default lexicon.
 #include <cstdlib>
 #include <filesystem>
 
@@ -35,6 +35,58 @@ TEST(SignShow, UnknownGlossIsBadInput) {
   const auto result = runSignwright({"--db", defaultLexicon(), "sign", "show", "FLOOBLE"});
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_NE(result.err.find("no sign FLOOBLE in ase"), std::string::npos) << result.err;
+}
+
+// LEARN ends with the right fingertips at the forehead: sampled at its end the right palm is at
+// the head, well above where it starts (on the left palm), and the document reads as a posture.
+TEST(SignSample, PrintsThePostureAtATime) {
+  const auto show = runSignwright({"--db", defaultLexicon(), "sign", "show", "LEARN", "--json"});
+  ASSERT_EQ(show.exitCode, 0) << show.err;
+  const double duration = nlohmann::json::parse(show.out)["duration"].get<double>();
+  auto sample = [&](double time) {
+    const auto result = runSignwright({"--db", defaultLexicon(), "sign", "sample", "LEARN",
+                                       "--time", std::to_string(time), "--json"});
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    return nlohmann::json::parse(result.out);
+  };
+  const auto start = sample(0.0);
+  const auto end = sample(duration);
+  EXPECT_EQ(end["format"], "signwright.posture/1");
+  const double startY = start["rHand"]["palmCenter"][1].get<double>();
+  const double endY = end["rHand"]["palmCenter"][1].get<double>();
+  EXPECT_GT(endY, 0.6) << "the forehead";
+  EXPECT_GT(endY - startY, 0.3);
+  // Halfway the hand is between the two.
+  const double middleY = sample(duration / 2)["rHand"]["palmCenter"][1].get<double>();
+  EXPECT_GT(middleY, startY);
+  EXPECT_LT(middleY, endY);
+  // The text names the segment and the hands.
+  const auto text = runSignwright(
+      {"--db", defaultLexicon(), "sign", "sample", "LEARN", "--time", std::to_string(duration)});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("LEARN (ase) at"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("right palm"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("rShoulder.swingA = "), std::string::npos) << text.out;
+}
+
+TEST(SignSample, RefusesATimeOutsideTheSignAndBadArguments) {
+  const auto late =
+      runSignwright({"--db", defaultLexicon(), "sign", "sample", "LEARN", "--time", "60"});
+  EXPECT_EQ(late.exitCode, 2);
+  EXPECT_NE(late.err.find("signwright: sign sample: --time 60: LEARN lasts from 0.000 to"),
+            std::string::npos)
+      << late.err;
+  EXPECT_TRUE(late.out.empty());
+  const auto missing = runSignwright({"--db", defaultLexicon(), "sign", "sample", "LEARN"});
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("--time SECONDS is required"), std::string::npos) << missing.err;
+  EXPECT_EQ(runSignwright({"--db", defaultLexicon(), "sign", "sample", "LEARN", "--time", "soon"})
+                .exitCode,
+            2);
+  const auto unknown =
+      runSignwright({"--db", defaultLexicon(), "sign", "sample", "FLOOBLE", "--time", "0"});
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_NE(unknown.err.find("no sign FLOOBLE in ase"), std::string::npos) << unknown.err;
 }
 
 TEST(Sentence, WeLearnEnglishHasTransitionsBetweenItsSigns) {
