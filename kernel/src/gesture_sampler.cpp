@@ -57,6 +57,20 @@ Result<GestureTrack> GestureTrack::build(const Gesture& gesture) {
   return track;
 }
 
+namespace {
+
+// Every sample's last steps: the hand constraints, then the hands kept apart.
+void finish(const GestureSampleJob& job, Posture& out) {
+  if (job.applyConstraints)
+    solvePosture(out, job.constraintOptions ? *job.constraintOptions : HandConstraintOptions{});
+  if (job.collisions != nullptr) job.collisions->clear();
+  if (!job.keepHandsApart || deepestOverlap(out) <= KeepApartOptions{}.tolerance) return;
+  std::vector<CollisionMove> moves = keepApart(out);
+  if (job.collisions != nullptr) *job.collisions = std::move(moves);
+}
+
+}  // namespace
+
 bool GestureSampleJob::Validate() const {
   return track != nullptr && output != nullptr && track->keyCount() > 0 && std::isfinite(time);
 }
@@ -75,8 +89,7 @@ bool GestureSampleJob::Run() const {
     out.constraintsOff = keyframe.posture.constraintsOff;
     out.thumbContacts = keyframe.posture.thumbContacts;
     out.computed.valid = false;
-    if (applyConstraints)
-      solvePosture(out, constraintOptions ? *constraintOptions : HandConstraintOptions{});
+    finish(*this, out);
     return true;
   }
   // Segment [k, k+1] with times[k] <= time < times[k+1].
@@ -123,14 +136,15 @@ bool GestureSampleJob::Run() const {
                                                          after.posture.thumbContacts[side]);
   }
   out.computed.valid = false;
-  if (applyConstraints)
-    solvePosture(out, constraintOptions ? *constraintOptions : HandConstraintOptions{});
+  finish(*this, out);
   return true;
 }
 
-Posture sampleGesture(const GestureTrack& track, double time) {
+Posture sampleGesture(const GestureTrack& track, double time,
+                      std::vector<CollisionMove>* collisions) {
   Posture posture = Posture::neutral();
   GestureSampleJob job{&track, time, &posture};
+  job.collisions = collisions;
   job.Run();
   return posture;
 }

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <glm/geometric.hpp>
+
 #include "command.hpp"
 #include "lexicon_access.hpp"
 #include "option_values.hpp"
@@ -138,7 +140,8 @@ int runSample(CommandContext& ctx) {
                                        secondsText(start) + " to " + secondsText(end) + " s");
   }
   const double at = std::clamp(*time, start, end);
-  Posture posture = sampleGesture(*track, at);
+  std::vector<CollisionMove> moves;
+  Posture posture = sampleGesture(*track, at, &moves);
   fillComputedFields(posture);
   if (args.flag("--json")) {
     ctx.out << postureToJson(posture).dump(2) << '\n';
@@ -159,6 +162,15 @@ int runSample(CommandContext& ctx) {
     const char* name = side == Side::Right ? "right" : "left ";
     ctx.out << "  " << name << " palm   " << vectorText(posture.computed.palmCenter[i]) << '\n';
     ctx.out << "  " << name << " elbow  " << vectorText(posture.computed.elbowCenter[i]) << '\n';
+  }
+  for (const CollisionMove& move : moves) {
+    const glm::vec3 cm = move.offset * 100.0f;
+    char line[240];
+    std::snprintf(line, sizeof line, "%.1f cm (%.1f, %.1f, %.1f): the %s was %.1f cm inside the %s",
+                  glm::length(cm), cm.x, cm.y, cm.z, move.part.c_str(), move.depth * 100.0f,
+                  move.obstacle.c_str());
+    ctx.out << "Kept apart: the " << (move.side == Side::Right ? "right" : "left") << " hand moved "
+            << line << '\n';
   }
   ctx.out << "Away from neutral:\n";
   const Posture neutral = Posture::neutral();
@@ -228,8 +240,10 @@ const CommandRegistration sample{
      "usage: signwright sign sample GLOSS --time SECONDS [--language ase] [--json] [--db PATH]\n\n"
      "Flattens the sign from the lexicon and samples it at the time (in [0, its duration], as\n"
      "'sign show' gives it), as render and export do. Prints the segment the time falls in,\n"
-     "the palm and elbow centres in the body frame and every value away from the neutral\n"
-     "posture; --json prints the posture document (signwright.posture/1) with its computed\n"
+     "the palm and elbow centres in the body frame, where the sampler moved a hand to keep\n"
+     "the hands out of each other and out of the body, and why, and every value away from\n"
+     "the neutral posture; --json prints the posture document (signwright.posture/1) with its "
+     "computed\n"
      "fields, which 'signwright render -' draws.\n",
      runSample}};
 const CommandRegistration sentence{

@@ -69,6 +69,21 @@ TEST(SignSample, PrintsThePostureAtATime) {
   EXPECT_NE(text.out.find("rShoulder.swingA = "), std::string::npos) << text.out;
 }
 
+// FAMILY starts with the two hands touching: the sampler keeps them apart and says where.
+TEST(SignSample, SaysWhereItKeptTheHandsApart) {
+  const auto text =
+      runSignwright({"--db", defaultLexicon(), "sign", "sample", "FAMILY", "--time", "0"});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("Kept apart: the right hand moved"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("Kept apart: the left hand moved"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" inside the left "), std::string::npos) << text.out;
+  // HELLO's hand at its end touches nothing: nothing to say.
+  const auto apart =
+      runSignwright({"--db", defaultLexicon(), "sign", "sample", "HELLO", "--time", "0.75"});
+  ASSERT_EQ(apart.exitCode, 0) << apart.err;
+  EXPECT_EQ(apart.out.find("Kept apart"), std::string::npos) << apart.out;
+}
+
 TEST(SignSample, RefusesATimeOutsideTheSignAndBadArguments) {
   const auto late =
       runSignwright({"--db", defaultLexicon(), "sign", "sample", "LEARN", "--time", "60"});

@@ -8,13 +8,15 @@
 // neighbouring keys) and at the ends, so motion eases in and out of holds. The whole-body
 // orientation is interpolated as a quaternion (slerp, the shorter way round). Integer fields step:
 // each takes the value of the keyframe at or before the time. Every sample then passes through
-// the hand constraint solver.
+// the hand constraint solver, and its hands are kept out of each other and out of the body
+// (body_collision.hpp).
 
 #include <span>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "signwright/kernel/body_collision.hpp"
 #include "signwright/kernel/gesture.hpp"
 #include "signwright/kernel/hand_constraint_solver.hpp"
 
@@ -55,12 +57,19 @@ struct GestureSampleJob {
   // contact both neighbouring keys declare holds in every in-between.
   bool applyConstraints = true;
   const HandConstraintOptions* constraintOptions = nullptr;  // optional, not owned; null: defaults
+  // Then the hands are kept out of each other, the other forearm, the head and the torso
+  // (keepApart); `collisions`, when given, receives where a hand was moved and why. (Run
+  // allocates only when a hand is moved.)
+  bool keepHandsApart = true;
+  std::vector<CollisionMove>* collisions = nullptr;  // optional, not owned
 
   bool Validate() const;
   bool Run() const;
 };
 
-// Samples at `time` (convenience wrapper around GestureSampleJob).
-Posture sampleGesture(const GestureTrack& track, double time);
+// Samples at `time` (convenience wrapper around GestureSampleJob); `collisions`, when given,
+// receives the moves that kept the hands apart.
+Posture sampleGesture(const GestureTrack& track, double time,
+                      std::vector<CollisionMove>* collisions = nullptr);
 
 }  // namespace signwright
