@@ -248,8 +248,9 @@ TEST(AvatarFileLevels, TheRenderersChooserTakesCoarserMeshesWhereTheyAreWithinAP
 TEST(AvatarFileLevels, AreCachedAndReadBackByALaterAvatarOfTheSameFile) {
   const Loaded& l = vrm();
   ASSERT_TRUE(l.avatar);
-  char pattern[] = "/tmp/signwright-gltf-cache-XXXXXX";
-  ASSERT_NE(::mkdtemp(pattern), nullptr);
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / "signwright-gltf-cache-XXXXXX").string();
+  ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
   const std::filesystem::path folder = pattern;
   auto cachedAvatar = [&] {
     avatar::GltfAvatarOptions options;

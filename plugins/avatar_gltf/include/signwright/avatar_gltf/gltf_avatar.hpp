@@ -7,8 +7,8 @@
 
 #include <memory>
 #include <string>
-#include <utility>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "signwright/kernel/canonical_body.hpp"
